@@ -1,0 +1,15 @@
+add_library(asmplan_app STATIC
+  CountCommand.cpp
+  ExplainCommand.cpp
+  GraphCommand.cpp
+  GraphSession.cpp
+  ProductArgument.cpp
+)
+target_include_directories(asmplan_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(asmplan_app PUBLIC asmplan::core)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(asmplan_app PUBLIC CLI11::CLI11)
+endif()
+
+add_executable(asmplan main.cpp)
+target_link_libraries(asmplan PRIVATE asmplan_app)

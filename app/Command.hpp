@@ -1,0 +1,20 @@
+// A subcommand: its CLI11 parser and what to run once it has parsed.
+#pragma once
+
+#include <functional>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+
+namespace asmplan::app {
+
+struct Command {
+  CLI::App* parser = nullptr;
+  std::function<int()> run;
+};
+
+Command addGraphCommand(CLI::App& app);
+Command addCountCommand(CLI::App& app);
+Command addExplainCommand(CLI::App& app);
+
+}  // namespace asmplan::app

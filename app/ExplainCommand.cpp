@@ -1,0 +1,120 @@
+// asmplan explain PRODUCT --split "A|B" [--json]: why a split is feasible or not.
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/Command.hpp"
+#include "app/ExitCodes.hpp"
+#include "app/ProductArgument.hpp"
+#include "core/GraphJson.hpp"
+#include "core/PartSetSyntax.hpp"
+#include "core/SplitExplanation.hpp"
+
+namespace asmplan::app {
+
+namespace {
+
+struct ExplainOptions {
+  ProductArgument product;
+  std::string split;
+  bool json = false;
+};
+
+std::string sideState(const Product& p, const PartSet& s, bool connected, bool stable) {
+  std::string m = p.partSetName(s) + ": ";
+  if (!connected) return m + "NOT connected through its own liaisons";
+  if (!stable) return m + "connected, but declared unstable";
+  return m + "connected and stable";
+}
+
+void printText(const ProductAnalysis& a, const SplitExplanation& e) {
+  const Product& p = a.product();
+  const DirectionSet& dirs = a.directions();
+  std::cout << "split " << p.partSetName(e.first) << " | " << p.partSetName(e.second) << " of " << p.name << "\n";
+  std::cout << "  " << sideState(p, e.first, e.firstConnected, e.firstStable) << "\n";
+  std::cout << "  " << sideState(p, e.second, e.secondConnected, e.secondStable) << "\n";
+  for (auto [i, j] : e.overlaps)
+    std::cout << "  " << p.parts[i].name << " and " << p.parts[j].name
+              << " interpenetrate in the assembled pose (deeper than the contact tolerance): they block each other "
+                 "in every direction\n";
+  if (!e.geometric) {
+    std::cout << "  no geometry (synthetic family): every split is feasible\n";
+  } else {
+    int freeCount = 0;
+    for (const auto& v : e.directions) {
+      std::cout << "  " << p.partSetName(e.first) << " along " << dirs.names[v.direction] << ": ";
+      if (v.free) {
+        std::cout << "free\n";
+        ++freeCount;
+        continue;
+      }
+      std::cout << "blocked:";
+      for (std::size_t k = 0; k < v.blocks.size(); ++k)
+        std::cout << (k ? "," : "") << " " << p.parts[v.blocks[k].first].name << " by "
+                  << p.parts[v.blocks[k].second].name;
+      std::cout << "\n";
+    }
+    if (freeCount == 0)
+      std::cout << "  the two sides cannot be separated along any of the " << dirs.size() << " candidate directions\n";
+  }
+  if (e.override)
+    std::cout << "  the model " << (e.override->feasible ? "allows" : "forbids") << " this split: " << e.override->reason
+              << "\n";
+  std::cout << "verdict: " << (e.feasible ? "feasible" : "infeasible") << "\n";
+}
+
+void printJson(const ProductAnalysis& a, const SplitExplanation& e) {
+  const Product& p = a.product();
+  const DirectionSet& dirs = a.directions();
+  auto names = [&](const PartSet& s) {
+    nlohmann::ordered_json arr = nlohmann::ordered_json::array();
+    s.forEach([&](int i) { arr.push_back(p.parts[i].name); });
+    return arr;
+  };
+  nlohmann::ordered_json j;
+  j["product"] = p.name;
+  j["split"] = p.partSetName(e.first) + "|" + p.partSetName(e.second);
+  j["sides"] = {{{"parts", names(e.first)}, {"connected", e.firstConnected}, {"stable", e.firstStable}},
+                {{"parts", names(e.second)}, {"connected", e.secondConnected}, {"stable", e.secondStable}}};
+  j["geometric"] = e.geometric;
+  nlohmann::ordered_json ds = nlohmann::ordered_json::array();
+  for (const auto& v : e.directions) {
+    nlohmann::ordered_json d;
+    d["name"] = dirs.names[v.direction];
+    d["vector"] = nlohmann::ordered_json::parse(vectorJson(dirs.vectors[v.direction]));
+    d["free"] = v.free;
+    nlohmann::ordered_json blocks = nlohmann::ordered_json::array();
+    for (auto [i, k] : v.blocks) blocks.push_back({{"part", p.parts[i].name}, {"blocked_by", p.parts[k].name}});
+    d["blocks"] = blocks;
+    ds.push_back(d);
+  }
+  j["directions"] = ds;
+  nlohmann::ordered_json ov = nlohmann::ordered_json::array();
+  for (auto [i, k] : e.overlaps) ov.push_back({p.parts[i].name, p.parts[k].name});
+  j["overlaps"] = ov;
+  if (e.override) j["override"] = {{"feasible", e.override->feasible}, {"reason", e.override->reason}};
+  else j["override"] = nullptr;
+  j["feasible"] = e.feasible;
+  std::cout << j.dump(2) << "\n";
+}
+
+}  // namespace
+
+Command addExplainCommand(CLI::App& app) {
+  auto opts = std::make_shared<ExplainOptions>();
+  CLI::App* sub = app.add_subcommand("explain", "say why a split is feasible or which part blocks which");
+  opts->product.addTo(sub);
+  sub->add_option("--split", opts->split, "the split, as A|B with parts joined by + (e.g. \"stick|cap+receptacle\")")
+      ->required();
+  sub->add_flag("--json", opts->json, "print the explanation as JSON");
+  return {sub, [opts]() -> int {
+            const auto analysis = opts->product.load();
+            const auto [a, b] = parseSplit(analysis->product(), opts->split, "--split", "\"" + opts->split + "\"");
+            const SplitExplanation e = explainSplit(*analysis, a, b);
+            if (opts->json) printJson(*analysis, e);
+            else printText(*analysis, e);
+            return kOk;
+          }};
+}
+
+}  // namespace asmplan::app

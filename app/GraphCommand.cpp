@@ -1,0 +1,72 @@
+// asmplan graph PRODUCT [--json] [--out FILE]: the AND/OR graph and its counts.
+#include <iostream>
+#include <map>
+
+#include "app/Command.hpp"
+#include "app/ExitCodes.hpp"
+#include "app/GraphSession.hpp"
+#include "core/AtomicFile.hpp"
+#include "core/GraphJson.hpp"
+
+namespace asmplan::app {
+
+namespace {
+
+struct GraphOptions {
+  GraphSession session;
+  bool json = false;
+  std::string out;
+};
+
+void printSummary(std::ostream& os, const Product& p, const AndOrGraph& g, const GraphCounts& c) {
+  os << p.name << ": " << p.partCount() << " parts, " << p.liaisons.size() << " liaisons\n";
+  os << "AND/OR graph: " << c.nodes << " nodes, " << c.hyperarcs << " hyperarcs";
+  const int arity = g.maxArity();
+  os << (arity <= 2 ? " (binary)" : " (up to " + std::to_string(arity) + " children)") << "\n";
+  std::map<int, int, std::greater<>> layers;
+  for (std::size_t n = 0; n < g.nodeCount(); ++n) ++layers[g.nodeSize(n)];
+  os << "  nodes by size:";
+  for (auto [size, count] : layers) os << " " << size << ":" << count;
+  os << "\n  trees (assembly plans): " << c.trees << "\n  sequences: " << c.sequences << "\n  states: " << c.states
+     << "\n";
+  constexpr std::size_t kListed = 40;
+  if (g.hyperarcCount() > kListed) return;
+  os << "hyperarcs:\n";
+  for (std::size_t n = 0, h = 0; n < g.nodeCount(); ++n) {
+    for (; h < g.lastArc(n); ++h) {
+      const auto kids = g.arcChildren(h);
+      os << "  h" << h << "  " << p.partSetName(g.nodeParts(n)) << " -> ";
+      for (std::size_t k = 0; k < kids.size(); ++k) os << (k ? " | " : "") << p.partSetName(g.nodeParts(kids[k]));
+      os << "  " << g.operationNames[g.arcOperation(h)] << " w=" << g.arcWeight(h);
+      const auto d = g.arcDirection(h);
+      if (d != kNoDirection)
+        os << "  (" << p.partSetName(g.nodeParts(kids[g.arcMovingChild(h)])) << " leaves along " << g.directionNames[d]
+           << ")";
+      os << "\n";
+    }
+  }
+}
+
+}  // namespace
+
+Command addGraphCommand(CLI::App& app) {
+  auto opts = std::make_shared<GraphOptions>();
+  CLI::App* sub = app.add_subcommand("graph", "build the AND/OR graph of all assembly plans and count it");
+  opts->session.addTo(sub);
+  sub->add_flag("--json", opts->json, "print the graph as JSON (see docs/graph-json.md)");
+  sub->add_option("--out", opts->out, "also write the JSON graph to this file");
+  return {sub, [opts]() -> int {
+            GraphSession& s = opts->session;
+            if (int rc = s.build(); rc != kOk) return rc;
+            const GraphCounts counts = countAll(s.built.graph);
+            const Product& p = s.analysis->product();
+            if (!opts->out.empty())
+              writeFileAtomically(opts->out, [&](std::ostream& os) { writeGraphJson(os, s.built.graph, counts, p); });
+            if (opts->json) writeGraphJson(std::cout, s.built.graph, counts, p);
+            else printSummary(std::cout, p, s.built.graph, counts);
+            std::cout.flush();
+            return s.checkPlanExists(counts);
+          }};
+}
+
+}  // namespace asmplan::app

@@ -1,0 +1,24 @@
+#include "app/ProductArgument.hpp"
+
+#include "core/InputError.hpp"
+#include "core/ProductLoader.hpp"
+#include "core/Synthetic.hpp"
+
+namespace asmplan::app {
+
+void ProductArgument::addTo(CLI::App* sub) {
+  sub->add_option("PRODUCT", path, "product folder or its product.json");
+  sub->add_option("--synthetic", synthetic,
+                  "a synthetic family instead of a product: complete:N, chain:N, star:N, random:N:DEGREE:SEED");
+}
+
+std::unique_ptr<ProductAnalysis> ProductArgument::load() const {
+  if (!path.empty() && !synthetic.empty())
+    throw InputError("", "PRODUCT", "give either a product or --synthetic, not both");
+  if (path.empty() && synthetic.empty())
+    throw InputError("", "PRODUCT", "missing: give a product folder, a product.json or --synthetic FAMILY:N");
+  Product p = synthetic.empty() ? loadProduct(path) : syntheticProduct(synthetic);
+  return std::make_unique<ProductAnalysis>(std::move(p));
+}
+
+}  // namespace asmplan::app

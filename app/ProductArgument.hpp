@@ -1,0 +1,23 @@
+// The PRODUCT argument shared by the commands: a product folder, its
+// product.json, or --synthetic FAMILY:N.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "core/ProductAnalysis.hpp"
+
+namespace asmplan::app {
+
+struct ProductArgument {
+  std::string path;
+  std::string synthetic;
+
+  void addTo(CLI::App* sub);
+  // Loads and analyses the product; throws InputError on bad input.
+  std::unique_ptr<ProductAnalysis> load() const;
+};
+
+}  // namespace asmplan::app

@@ -1,0 +1,40 @@
+// asmplan: assembly planning with AND/OR graphs.
+#include <iostream>
+#include <vector>
+
+#include "app/Command.hpp"
+#include "app/ExitCodes.hpp"
+#include "core/InputError.hpp"
+
+int main(int argc, char** argv) {
+  using namespace asmplan;
+  CLI::App cli{"asmplan: the AND/OR graph of a product's assembly plans, its counts and its searches"};
+  cli.name("asmplan");
+  cli.require_subcommand(1);
+  std::vector<app::Command> commands{app::addGraphCommand(cli), app::addCountCommand(cli),
+                                     app::addExplainCommand(cli)};
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "asmplan: " << e.what() << " (see asmplan --help)\n";
+    return app::kBadInput;
+  }
+  try {
+    for (auto& c : commands)
+      if (c.parser->parsed()) return c.run();
+    return app::kBadInput;
+  } catch (const InputError& e) {
+    std::cerr << "asmplan: " << e.what() << "\n";
+    return app::kBadInput;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "asmplan: out of memory\n";
+    return app::kInternal;
+  } catch (const std::exception& e) {
+    std::cerr << "asmplan: internal error: " << e.what() << "\n";
+    return app::kInternal;
+  }
+}

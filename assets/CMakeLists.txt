@@ -1,0 +1,2 @@
+# Generators of the committed example meshes (developer tools).
+add_executable(asmplan-make-simple generators/SimpleProduct.cpp)

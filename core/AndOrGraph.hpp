@@ -1,0 +1,76 @@
+// The AND/OR graph of a product's assembly plans (reference §2): nodes are
+// subassemblies, hyperarcs split a node into k children by one feasible
+// operation. Stored as flat arrays with offsets; built once, then read-only.
+//
+// Node order: by size, largest first (node 0 is the whole product), and in
+// product order within a size. So every child has a larger id than its parent
+// and a reverse sweep over the ids is a bottom-up order.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/PartSet.hpp"
+
+namespace asmplan {
+
+inline constexpr std::uint16_t kNoDirection = 0xFFFF;
+
+class AndOrGraph {
+ public:
+  // Descriptive data copied from the product.
+  std::string productName;
+  std::vector<std::string> partNames;
+  std::vector<std::string> operationNames;
+  std::vector<Eigen::Vector3d> directions;
+  std::vector<std::string> directionNames;
+
+  int partCount() const { return static_cast<int>(partNames.size()); }
+  int wordsPerSet() const { return words_; }
+  std::size_t nodeCount() const { return dof_.size(); }
+  std::size_t hyperarcCount() const { return weight_.size(); }
+
+  PartSet nodeParts(std::size_t n) const;
+  int nodeSize(std::size_t n) const;
+  int nodeDof(std::size_t n) const { return dof_[n]; }
+  // -1 when s is not a node.
+  long long findNode(const PartSet& s) const;
+
+  // Hyperarcs leaving node n: ids [first, last).
+  std::uint32_t firstArc(std::size_t n) const { return arcBegin_[n]; }
+  std::uint32_t lastArc(std::size_t n) const { return arcBegin_[n + 1]; }
+  std::uint32_t arcParent(std::size_t h) const;
+  std::span<const std::uint32_t> arcChildren(std::size_t h) const {
+    return {children_.data() + childBegin_[h], childBegin_[h + 1] - childBegin_[h]};
+  }
+  int arcWeight(std::size_t h) const { return weight_[h]; }
+  int arcOperation(std::size_t h) const { return operation_[h]; }
+  // The child that moves away from the others, as an index into arcChildren(h).
+  int arcMovingChild(std::size_t h) const { return moving_[h]; }
+  // Index into directions, or kNoDirection when the split is feasible without
+  // a geometric direction (synthetic families, overrides without direction).
+  std::uint16_t arcDirection(std::size_t h) const { return direction_[h]; }
+  int maxArity() const;
+
+  // Bytes held by the node and hyperarc arrays.
+  std::size_t memoryBytes() const;
+
+ private:
+  friend class AndOrGraphAssembler;
+  int words_ = 1;
+  std::vector<std::uint64_t> masks_;     // words_ per node
+  std::vector<std::int16_t> dof_;
+  std::vector<std::uint32_t> arcBegin_;  // nodes + 1
+  std::vector<std::uint32_t> childBegin_;  // hyperarcs + 1
+  std::vector<std::uint32_t> children_;
+  std::vector<std::int32_t> weight_;
+  std::vector<std::uint16_t> direction_;
+  std::vector<std::uint8_t> operation_;
+  std::vector<std::uint8_t> moving_;
+};
+
+}  // namespace asmplan

@@ -1,0 +1,376 @@
+#include "core/AndOrGraphBuilder.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <stdexcept>
+#include <unordered_set>
+
+#include "core/AndOrGraphAssembler.hpp"
+#include "core/Mobility.hpp"
+#include "core/SubsetTable.hpp"
+
+namespace asmplan {
+
+namespace {
+
+// Subset states beyond SubsetTable::kUnknown; node ids are >= 0.
+constexpr std::int32_t kNotCsp = -2;
+constexpr std::int32_t kCspNotNode = -3;
+
+struct LimitHit {
+  std::string why;
+};
+
+template <int W, bool Direct>
+class Builder {
+ public:
+  using Set = BasicPartSet<W>;
+
+  Builder(const Product& p, const SplitFeasibility& f, const BuildOptions& o)
+      : p_(p), feas_(f), costs_(p), opt_(o), n_(p.partCount()), table_(p.partCount()),
+        zob_(zobristKeys(p.partCount())) {
+    const auto adj = p.adjacency();
+    for (const auto& a : adj) adj_.push_back(widen<W>(a));
+    for (const auto& u : p.unstable) unstable_.insert(widen<W>(u));
+    for (const auto& l : p.liaisons) allRigid_ = allRigid_ && l.joint.type == JointType::Rigid;
+    bySize_.resize(n_ + 1);
+    scratch_.resize(n_ + 1);  // one level per recursion depth; never reallocated
+  }
+
+  BuildResult run() {
+    BuildResult r;
+    const Set all = Set::firstN(n_);
+    if (!connected(all)) {
+      r.status = BuildStatus::NotAssemblable;
+      r.message = "the liaison graph is not connected";
+      return r;
+    }
+    if (unstable_.count(all)) {
+      r.status = BuildStatus::NotAssemblable;
+      r.message = "the whole product is declared unstable";
+      return r;
+    }
+    const std::size_t rootSlot = table_.slot(all, zobrist(all));
+    table_.state(rootSlot) = kCspNotNode;
+    try {
+      makeNode(all, rootSlot);
+      for (int size = n_; size >= 1; --size) {
+        auto& bucket = bySize_[size];
+        std::sort(bucket.begin(), bucket.end(),
+                  [&](std::uint32_t a, std::uint32_t b) { return masks_[a].lexLess(masks_[b]); });
+        for (std::uint32_t tmp : bucket) {
+          finalOf_[tmp] = static_cast<std::uint32_t>(order_.size());
+          order_.push_back(tmp);
+          arcBegin_.push_back(static_cast<std::uint32_t>(weight_.size()));
+          if (size > 1) expand(masks_[tmp]);
+        }
+      }
+    } catch (const LimitHit& e) {
+      r.status = BuildStatus::LimitReached;
+      r.message = e.why;
+      return r;
+    }
+    arcBegin_.push_back(static_cast<std::uint32_t>(weight_.size()));
+    assemble(r.graph);
+    return r;
+  }
+
+ private:
+  std::uint64_t zobrist(const Set& s) const {
+    std::uint64_t z = 0;
+    s.forEach([&](int i) { z ^= zob_[i]; });
+    return z;
+  }
+
+  bool connected(const Set& s) const {
+    const int start = s.lowest();
+    if (start < 0) return false;
+    Set reached = Set::single(start), frontier = reached;
+    while (frontier.any()) {
+      Set next;
+      frontier.forEach([&](int i) { next |= adj_[i]; });
+      next = (next & s).minus(reached);
+      reached |= next;
+      frontier = next;
+    }
+    return reached == s;
+  }
+
+  // The csp state of s, computing it on first sight. `knownConnected` skips
+  // the connectivity test for sets built connected.
+  std::int32_t& cspState(const Set& s, std::uint64_t z, bool knownConnected, std::size_t& slotOut) {
+    slotOut = table_.slot(s, z);
+    std::int32_t& st = table_.state(slotOut);
+    if (st == SubsetTable<W, Direct>::kUnknown) {
+      const bool ok = (knownConnected || connected(s)) && !unstable_.count(s);
+      st = ok ? kCspNotNode : kNotCsp;
+    }
+    return st;
+  }
+
+  std::uint32_t makeNode(const Set& s, std::size_t slot) {
+    std::int32_t& st = table_.state(slot);
+    if (st >= 0) return static_cast<std::uint32_t>(st);
+    if (masks_.size() >= opt_.maxNodes)
+      throw LimitHit{"the graph has more than " + std::to_string(opt_.maxNodes) + " nodes"};
+    const auto id = static_cast<std::uint32_t>(masks_.size());
+    st = static_cast<std::int32_t>(id);
+    masks_.push_back(s);
+    dof_.push_back(static_cast<std::int16_t>(allRigid_ || s.count() == 1 ? 0 : internalDof(p_, widen<8>(s))));
+    finalOf_.push_back(0);
+    bySize_[s.count()].push_back(id);
+    return id;
+  }
+
+  void addArc(std::initializer_list<std::uint32_t> children, int moving, int direction, int op) {
+    checkArcLimit();
+    int w = op >= 0 ? costs_.complexity(op) : 0;
+    for (std::uint32_t c : children) w += dof_[c];
+    children_.insert(children_.end(), children);
+    childBegin_.push_back(static_cast<std::uint32_t>(children_.size()));
+    weight_.push_back(w);
+    direction_.push_back(direction < 0 ? kNoDirection : static_cast<std::uint16_t>(direction));
+    operation_.push_back(static_cast<std::uint8_t>(op < 0 ? 0 : op));
+    moving_.push_back(static_cast<std::uint8_t>(moving));
+  }
+
+  void checkArcLimit() const {
+    if (weight_.size() >= opt_.maxHyperarcs)
+      throw LimitHit{"the graph has more than " + std::to_string(opt_.maxHyperarcs) + " hyperarcs"};
+  }
+
+  // Binary splits of s: every connected C holding s's lowest part whose
+  // complement is connected too (each unordered split once).
+  void expand(const Set s) {  // by value: makeNode grows masks_
+    const std::uint64_t zs = zobrist(s);
+    const int v0 = s.lowest();
+    Set c0 = Set::single(v0);
+    Set n0 = (adj_[v0] & s).minus(c0);
+    enumerateConnected(s, c0, zob_[v0], n0, c0, 0, [&](const Set& c, std::uint64_t zc) {
+      const Set r = s.minus(c);
+      std::size_t slotR, slotC;
+      if (cspState(r, zs ^ zc, false, slotR) == kNotCsp) return;
+      if (cspState(c, zc, true, slotC) == kNotCsp) return;
+      // The smaller side moves; with equal sides, the one without s's lowest part.
+      const bool cMoves = c.count() < r.count();
+      const int dir = cMoves ? feas_.check(c, r) : feas_.check(r, c);
+      if (dir == kInfeasible) return;
+      const std::uint32_t ic = makeNode(c, slotC);
+      const std::uint32_t ir = makeNode(r, slotR);
+      const Set kids[2] = {c, r};
+      addArc({ic, ir}, cMoves ? 0 : 1, dir, costs_.operation<W>(kids));
+    });
+    if (opt_.maxArity > 2) expandMulti(s);
+  }
+
+  // Every connected C with c0 <= C <= s, grown from c (connected, holding
+  // c0) by adding neighbours outside `excluded` (DPccp's csg enumeration:
+  // each connected set once). Emits every C but s itself.
+  template <typename Emit>
+  void enumerateConnected(const Set& s, const Set& c, std::uint64_t zc, const Set& nbrs, const Set& excluded,
+                          int depth, Emit&& emit) {
+    if (!(c == s)) emit(c, zc);
+    const Set cand = nbrs.minus(excluded);
+    if (cand.none()) return;
+    const Set excluded2 = excluded | cand;
+    auto& idx = scratch_[depth].idx;
+    idx.clear();
+    cand.forEach([&](int i) { idx.push_back(i); });
+    const int k = static_cast<int>(idx.size());
+    if (k > 40)
+      throw LimitHit{"a subassembly has " + std::to_string(k) +
+                     " parts next to one connected subset: more than 2^40 splits to enumerate"};
+    auto& adjOf = scratch_[depth].adj;
+    auto& zOf = scratch_[depth].z;
+    auto& setOf = scratch_[depth].set;
+    const std::size_t count = std::size_t{1} << k;
+    const bool table = k <= 16;
+    if (table) {
+      adjOf.resize(count);
+      zOf.resize(count);
+      setOf.resize(count);
+      adjOf[0] = Set{};
+      zOf[0] = 0;
+      setOf[0] = Set{};
+    }
+    for (std::size_t t = 1; t < count; ++t) {
+      Set tset, tadj;
+      std::uint64_t tz = 0;
+      if (table) {
+        const int b = std::countr_zero(t);
+        const std::size_t rest = t & (t - 1);
+        tset = setOf[rest];
+        tset.set(idx[b]);
+        tadj = adjOf[rest] | adj_[idx[b]];
+        tz = zOf[rest] ^ zob_[idx[b]];
+        setOf[t] = tset;
+        adjOf[t] = tadj;
+        zOf[t] = tz;
+      } else {
+        for (int b = 0; b < k; ++b)
+          if (t >> b & 1) {
+            tset.set(idx[b]);
+            tadj |= adj_[idx[b]];
+            tz ^= zob_[idx[b]];
+          }
+      }
+      const Set c2 = c | tset;
+      const Set n2 = ((nbrs | tadj) & s).minus(c2);
+      enumerateConnected(s, c2, zc ^ tz, n2, excluded2, depth + 1, emit);
+    }
+  }
+
+  // k-connectors (3 <= k <= maxArity): partitions of s into csp blocks where
+  // every block but the largest can leave the others along some direction.
+  void expandMulti(const Set& s) {
+    std::vector<Set> blocks;
+    partition(s, s, blocks);
+  }
+
+  void partition(const Set& s, const Set& rest, std::vector<Set>& blocks) {
+    const int v = rest.lowest();
+    const Set others = rest.minus(Set::single(v));
+    std::vector<int> free;
+    others.forEach([&](int i) { free.push_back(i); });
+    if (free.size() > 24) throw LimitHit{"k-connectors are only generated for subassemblies of at most 25 parts"};
+    for (std::size_t t = 0; t < (std::size_t{1} << free.size()); ++t) {
+      Set b = Set::single(v);
+      for (std::size_t k = 0; k < free.size(); ++k)
+        if (t >> k & 1) b.set(free[k]);
+      std::size_t slot;
+      if (cspState(b, zobrist(b), false, slot) == kNotCsp) continue;
+      blocks.push_back(b);
+      if (b == rest) {
+        if (blocks.size() >= 3) tryMulti(s, blocks);
+      } else if (static_cast<int>(blocks.size()) < opt_.maxArity) {
+        partition(s, rest.minus(b), blocks);
+      }
+      blocks.pop_back();
+    }
+  }
+
+  void tryMulti(const Set& s, const std::vector<Set>& blocks) {
+    std::size_t base = 0, smallest = 0;
+    for (std::size_t k = 1; k < blocks.size(); ++k) {
+      if (blocks[k].count() > blocks[base].count()) base = k;
+      if (blocks[k].count() < blocks[smallest].count()) smallest = k;
+    }
+    int smallestDir = kFeasibleNoDirection;
+    for (std::size_t k = 0; k < blocks.size(); ++k) {
+      if (k == base) continue;
+      const int d = feas_.check(blocks[k], s.minus(blocks[k]));
+      if (d == kInfeasible) return;
+      if (k == smallest) smallestDir = d;
+    }
+    std::vector<std::uint32_t> ids;
+    for (const auto& b : blocks) {
+      std::size_t slot;
+      cspState(b, zobrist(b), true, slot);
+      ids.push_back(makeNode(b, slot));
+    }
+    checkArcLimit();
+    int w = 0;
+    for (auto id : ids) w += dof_[id];
+    const int op = costs_.operation<W>(std::span<const Set>(blocks));
+    if (op >= 0) w += costs_.complexity(op);
+    children_.insert(children_.end(), ids.begin(), ids.end());
+    childBegin_.push_back(static_cast<std::uint32_t>(children_.size()));
+    weight_.push_back(w);
+    direction_.push_back(smallestDir < 0 ? kNoDirection : static_cast<std::uint16_t>(smallestDir));
+    operation_.push_back(static_cast<std::uint8_t>(op < 0 ? 0 : op));
+    moving_.push_back(static_cast<std::uint8_t>(smallest));
+  }
+
+  // Moves the arrays into the graph in final node order, children sorted by id.
+  void assemble(AndOrGraph& g) {
+    AndOrGraphAssembler a(g);
+    a.words() = W;
+    auto& masks = a.masks();
+    masks.resize(order_.size() * W);
+    auto& dof = a.dof();
+    dof.resize(order_.size());
+    for (std::size_t f = 0; f < order_.size(); ++f) {
+      for (int k = 0; k < W; ++k) masks[f * W + k] = masks_[order_[f]].w[k];
+      dof[f] = dof_[order_[f]];
+    }
+    for (std::size_t h = 0; h + 1 < childBegin_.size(); ++h) {
+      const std::uint32_t b = childBegin_[h], e = childBegin_[h + 1];
+      const std::uint32_t movingTmp = children_[b + moving_[h]];
+      for (std::uint32_t k = b; k < e; ++k) children_[k] = finalOf_[children_[k]];
+      std::sort(children_.begin() + b, children_.begin() + e);
+      const std::uint32_t movingFinal = finalOf_[movingTmp];
+      moving_[h] = static_cast<std::uint8_t>(std::find(children_.begin() + b, children_.begin() + e, movingFinal) -
+                                             (children_.begin() + b));
+    }
+    a.arcBegin() = std::move(arcBegin_);
+    a.childBegin() = std::move(childBegin_);
+    a.children() = std::move(children_);
+    a.weight() = std::move(weight_);
+    a.direction() = std::move(direction_);
+    a.operation() = std::move(operation_);
+    a.moving() = std::move(moving_);
+  }
+
+  struct Scratch {
+    std::vector<int> idx;
+    std::vector<Set> adj, set;
+    std::vector<std::uint64_t> z;
+  };
+
+  const Product& p_;
+  const SplitFeasibility& feas_;
+  CostModel costs_;
+  BuildOptions opt_;
+  int n_;
+  SubsetTable<W, Direct> table_;
+  std::vector<std::uint64_t> zob_;
+  std::vector<Set> adj_;
+  std::unordered_set<Set, PartSetHash> unstable_;
+  bool allRigid_ = true;
+
+  std::vector<Set> masks_;  // by temporary id
+  std::vector<std::int16_t> dof_;
+  std::vector<std::uint32_t> finalOf_;
+  std::vector<std::vector<std::uint32_t>> bySize_;
+  std::vector<std::uint32_t> order_;  // final id -> temporary id
+
+  std::vector<std::uint32_t> arcBegin_;
+  std::vector<std::uint32_t> childBegin_{0};
+  std::vector<std::uint32_t> children_;
+  std::vector<std::int32_t> weight_;
+  std::vector<std::uint16_t> direction_;
+  std::vector<std::uint8_t> operation_;
+  std::vector<std::uint8_t> moving_;
+  std::vector<Scratch> scratch_;
+};
+
+template <int W, bool Direct>
+BuildResult run(const Product& p, const SplitFeasibility& f, const BuildOptions& o) {
+  Builder<W, Direct> b(p, f, o);
+  return b.run();
+}
+
+}  // namespace
+
+BuildResult buildAndOrGraph(const Product& p, const SplitFeasibility& feasibility, const DirectionSet& directions,
+                            const BuildOptions& options) {
+  if (options.maxArity < 2) throw std::invalid_argument("buildAndOrGraph: maxArity must be at least 2");
+  if (p.partCount() < 1) throw std::invalid_argument("buildAndOrGraph: the product has no parts");
+  if (p.operations.size() > 255) throw std::invalid_argument("buildAndOrGraph: more than 255 operation types");
+  if (directions.size() >= kNoDirection) throw std::invalid_argument("buildAndOrGraph: too many directions");
+  const int n = p.partCount();
+  BuildResult r = n <= 22    ? run<1, true>(p, feasibility, options)
+                  : n <= 64  ? run<1, false>(p, feasibility, options)
+                  : n <= 128 ? run<2, false>(p, feasibility, options)
+                  : n <= 256 ? run<4, false>(p, feasibility, options)
+                             : run<8, false>(p, feasibility, options);
+  AndOrGraph& g = r.graph;
+  g.productName = p.name;
+  for (const auto& part : p.parts) g.partNames.push_back(part.name);
+  for (const auto& op : p.operations) g.operationNames.push_back(op.name);
+  g.directions = directions.vectors;
+  g.directionNames = directions.names;
+  return r;
+}
+
+}  // namespace asmplan

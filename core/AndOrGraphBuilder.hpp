@@ -1,0 +1,39 @@
+// Generates the AND/OR graph top-down from the whole product, with
+// memoisation over subassemblies held as bitsets (reference §2).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "core/AndOrGraph.hpp"
+#include "core/CostModel.hpp"
+#include "core/Product.hpp"
+#include "core/SplitFeasibility.hpp"
+
+namespace asmplan {
+
+struct BuildOptions {
+  int maxArity = 2;  // 2: binary hyperarcs; K > 2 also allows k-connectors up to K children
+  std::uint64_t maxNodes = 100'000'000;
+  std::uint64_t maxHyperarcs = 2'000'000'000;
+};
+
+enum class BuildStatus {
+  Complete,
+  NotAssemblable,  // the whole product is not a connected, stable subassembly
+  LimitReached,    // maxNodes or maxHyperarcs hit: the graph is partial
+};
+
+struct BuildResult {
+  AndOrGraph graph;
+  BuildStatus status = BuildStatus::Complete;
+  std::string message;  // why, when not Complete
+};
+
+// The graph of `p` under `feasibility`; weights from the default cost model.
+// Directions in the result are those of `directions` (may be empty for
+// products without geometry).
+BuildResult buildAndOrGraph(const Product& p, const SplitFeasibility& feasibility, const DirectionSet& directions,
+                            const BuildOptions& options = {});
+
+}  // namespace asmplan

@@ -1,0 +1,27 @@
+add_library(asmplan_core STATIC
+  AndOrGraph.cpp
+  AndOrGraphBuilder.cpp
+  AtomicFile.cpp
+  CostModel.cpp
+  Counts.cpp
+  DirectionalBlocking.cpp
+  GraphJson.cpp
+  Directions.cpp
+  Joint.cpp
+  JsonReader.cpp
+  MeshLoader.cpp
+  Mobility.cpp
+  NoPlanReason.cpp
+  PartSetSyntax.cpp
+  Product.cpp
+  ProductAnalysis.cpp
+  ProductLoader.cpp
+  SplitExplanation.cpp
+  SplitFeasibility.cpp
+  Synthetic.cpp
+)
+add_library(asmplan::core ALIAS asmplan_core)
+target_include_directories(asmplan_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(asmplan_core
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Boost::headers
+  PRIVATE assimp::assimp PkgConfig::FCL)

@@ -1,0 +1,49 @@
+// Directional blocking (reference §3): for every ordered pair of parts (i, j)
+// and every candidate direction d, whether j blocks i when i translates along
+// d to infinity. Computed once from the meshes with FCL, stored as bitsets.
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include "core/Directions.hpp"
+#include "core/PartSet.hpp"
+#include "core/Product.hpp"
+
+namespace asmplan {
+
+class DirectionalBlocking {
+ public:
+  // Every part needs a mesh. Touching within p.contactTolerance does not block.
+  static DirectionalBlocking compute(const Product& p, const DirectionSet& directions);
+
+  int partCount() const { return parts_; }
+  int directionCount() const { return dirs_; }
+  // The parts that block part i moving along direction d.
+  const PartSet& blockers(int d, int i) const { return blockers_[static_cast<std::size_t>(d) * parts_ + i]; }
+  // Pairs (i < j) that interpenetrate in the assembled pose by more than the
+  // tolerance; such pairs block each other in every direction.
+  const std::vector<std::pair<int, int>>& overlaps() const { return overlaps_; }
+  // Number of pair-direction sweeps that reached FCL (the others were culled).
+  long long sweepsTested() const { return sweeps_; }
+
+  // Whether `moving` can leave `fixed` along d: no part of `moving` is
+  // blocked by a part of `fixed`. A few word operations per moving part.
+  template <int W>
+  bool free(int d, const BasicPartSet<W>& moving, const BasicPartSet<W>& fixed) const {
+    const PartSet* row = &blockers_[static_cast<std::size_t>(d) * parts_];
+    bool blocked = false;
+    moving.forEach([&](int i) {
+      if (!blocked) blocked = widen<W>(row[i]).intersects(fixed);
+    });
+    return !blocked;
+  }
+
+ private:
+  int parts_ = 0, dirs_ = 0;
+  std::vector<PartSet> blockers_;
+  std::vector<std::pair<int, int>> overlaps_;
+  long long sweeps_ = 0;
+};
+
+}  // namespace asmplan

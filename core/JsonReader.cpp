@@ -1,0 +1,158 @@
+#include "core/JsonReader.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace asmplan {
+
+namespace {
+
+std::string kindName(const nlohmann::json& v) {
+  switch (v.type()) {
+    case nlohmann::json::value_t::null: return "null";
+    case nlohmann::json::value_t::object: return "an object";
+    case nlohmann::json::value_t::array: return "an array";
+    case nlohmann::json::value_t::string: return "a string";
+    case nlohmann::json::value_t::boolean: return "a boolean";
+    case nlohmann::json::value_t::number_integer:
+    case nlohmann::json::value_t::number_unsigned:
+    case nlohmann::json::value_t::number_float: return "a number";
+    default: return "an unsupported value";
+  }
+}
+
+// Turns a byte offset into 1-based line and column.
+std::pair<std::size_t, std::size_t> lineColumn(const std::string& text, std::size_t offset) {
+  std::size_t line = 1, col = 1;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      col = 1;
+    } else {
+      ++col;
+    }
+  }
+  return {line, col};
+}
+
+}  // namespace
+
+nlohmann::json parseJsonText(const std::string& text, const std::string& file) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // nlohmann reports the byte just past the offending token.
+    const std::size_t at = e.byte > 0 ? e.byte - 1 : 0;
+    auto [line, col] = lineColumn(text, at);
+    std::string what = e.what();
+    // Keep the library's description, drop its "[json.exception...]" prefix.
+    const auto pos = what.find("error: ");
+    if (pos != std::string::npos) what = what.substr(pos + 7);
+    throw InputError(file, "line " + std::to_string(line) + ", column " + std::to_string(col),
+                     "malformed JSON: " + what);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file, "", std::string("malformed JSON: ") + e.what());
+  }
+}
+
+nlohmann::json parseJsonFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot open the file for reading");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw InputError(path, "", "cannot read the file");
+  return parseJsonText(ss.str(), path);
+}
+
+void JsonReader::fail(const std::string& reason) const {
+  throw InputError(file_, path_.empty() ? "(top level)" : path_, reason);
+}
+
+std::string JsonReader::childPath(std::string_view key) const {
+  return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+}
+
+bool JsonReader::has(std::string_view key) const {
+  return v_->is_object() && v_->contains(key);
+}
+
+JsonReader JsonReader::field(std::string_view key) const {
+  requireObject();
+  auto it = v_->find(key);
+  if (it == v_->end()) fail("missing required field \"" + std::string(key) + "\"");
+  return JsonReader(*it, file_, childPath(key));
+}
+
+std::optional<JsonReader> JsonReader::optionalField(std::string_view key) const {
+  requireObject();
+  auto it = v_->find(key);
+  if (it == v_->end()) return std::nullopt;
+  return JsonReader(*it, file_, childPath(key));
+}
+
+JsonReader JsonReader::at(std::size_t index) const {
+  return JsonReader((*v_)[index], file_, path_ + "[" + std::to_string(index) + "]");
+}
+
+void JsonReader::onlyKeys(std::initializer_list<std::string_view> allowed) const {
+  requireObject();
+  for (auto it = v_->begin(); it != v_->end(); ++it) {
+    bool ok = false;
+    for (auto a : allowed) ok = ok || it.key() == a;
+    if (!ok) {
+      std::string list;
+      for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      throw InputError(file_, childPath(it.key()),
+                       "unknown field \"" + it.key() + "\" (expected one of: " + list + ")");
+    }
+  }
+}
+
+void JsonReader::requireObject() const {
+  if (!v_->is_object()) fail("expected an object, found " + kindName(*v_));
+}
+
+std::size_t JsonReader::arraySize() const {
+  if (!v_->is_array()) fail("expected an array, found " + kindName(*v_));
+  return v_->size();
+}
+
+std::string JsonReader::string() const {
+  if (!v_->is_string()) fail("expected a string, found " + kindName(*v_));
+  return v_->get<std::string>();
+}
+
+double JsonReader::number() const {
+  if (!v_->is_number()) fail("expected a number, found " + kindName(*v_));
+  const double d = v_->get<double>();
+  if (!std::isfinite(d)) fail("the number is not finite");
+  return d;
+}
+
+long long JsonReader::integer(long long lo, long long hi) const {
+  if (!v_->is_number_integer() && !v_->is_number_unsigned()) {
+    if (v_->is_number_float()) fail("expected an integer, found " + v_->dump());
+    fail("expected an integer, found " + kindName(*v_));
+  }
+  if (v_->is_number_unsigned() && v_->get<unsigned long long>() > static_cast<unsigned long long>(hi))
+    fail("the value " + v_->dump() + " is out of range [" + std::to_string(lo) + ", " +
+         std::to_string(hi) + "]");
+  const long long x = v_->get<long long>();
+  if (x < lo || x > hi)
+    fail("the value " + std::to_string(x) + " is out of range [" + std::to_string(lo) + ", " +
+         std::to_string(hi) + "]");
+  return x;
+}
+
+bool JsonReader::boolean() const {
+  if (!v_->is_boolean()) fail("expected true or false, found " + kindName(*v_));
+  return v_->get<bool>();
+}
+
+std::array<double, 3> JsonReader::vec3() const {
+  if (!v_->is_array() || v_->size() != 3) fail("expected an array of 3 numbers");
+  return {at(0).number(), at(1).number(), at(2).number()};
+}
+
+}  // namespace asmplan

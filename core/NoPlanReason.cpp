@@ -1,0 +1,55 @@
+#include "core/NoPlanReason.hpp"
+
+namespace asmplan {
+
+std::vector<bool> completableNodes(const AndOrGraph& g) {
+  std::vector<bool> ok(g.nodeCount(), false);
+  for (std::size_t v = g.nodeCount(); v-- > 0;) {
+    if (g.nodeSize(v) == 1) {
+      ok[v] = true;
+      continue;
+    }
+    for (std::uint32_t h = g.firstArc(v); h < g.lastArc(v) && !ok[v]; ++h) {
+      bool all = true;
+      for (std::uint32_t c : g.arcChildren(h)) all = all && ok[c];
+      ok[v] = all;
+    }
+  }
+  return ok;
+}
+
+std::string noPlanReason(const Product& p, const BuildResult& r) {
+  if (r.status == BuildStatus::NotAssemblable) {
+    const auto comps = liaisonComponents(p);
+    if (comps.size() > 1) {
+      std::string m = "the liaison graph is not connected: it has " + std::to_string(comps.size()) + " components (";
+      for (std::size_t k = 0; k < comps.size(); ++k) {
+        if (k == 4) {
+          m += ", ...";
+          break;
+        }
+        m += (k ? ", " : "") + p.partSetName(comps[k]);
+      }
+      return m + "); add the liaisons that join them";
+    }
+    return r.message;
+  }
+  if (r.status == BuildStatus::LimitReached) return r.message;
+  const AndOrGraph& g = r.graph;
+  if (g.nodeCount() == 0) return "the graph is empty";
+  const auto ok = completableNodes(g);
+  if (ok[0]) return "";
+  if (g.firstArc(0) == g.lastArc(0))
+    return "no split of the whole product is feasible (asmplan explain --split A|B shows what blocks a split)";
+  std::string m = "every split of the whole product leads to a subassembly that cannot be taken apart:";
+  int listed = 0;
+  for (std::size_t v = 0; v < g.nodeCount() && listed < 3; ++v) {
+    if (g.nodeSize(v) > 1 && g.firstArc(v) == g.lastArc(v)) {
+      m += (listed ? "," : "") + std::string(" ") + p.partSetName(g.nodeParts(v));
+      ++listed;
+    }
+  }
+  return m + (listed ? " has no feasible split" : "");
+}
+
+}  // namespace asmplan

@@ -1,0 +1,17 @@
+// Says why a product has no assembly plan, in words a user can act on.
+#pragma once
+
+#include <string>
+
+#include "core/AndOrGraphBuilder.hpp"
+#include "core/Product.hpp"
+
+namespace asmplan {
+
+// Whether every node can be taken down to single parts, per node (bottom-up).
+std::vector<bool> completableNodes(const AndOrGraph& g);
+
+// Empty when a plan exists; otherwise one sentence (or a few) saying why not.
+std::string noPlanReason(const Product& p, const BuildResult& r);
+
+}  // namespace asmplan

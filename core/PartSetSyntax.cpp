@@ -1,0 +1,38 @@
+#include "core/PartSetSyntax.hpp"
+
+#include "core/InputError.hpp"
+
+namespace asmplan {
+
+PartSet parsePartSet(const Product& p, const std::string& text, const std::string& source,
+                     const std::string& place) {
+  PartSet s;
+  if (text.empty()) throw InputError(source, place, "empty part set");
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = text.find('+', start);
+    const std::string name = text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    if (name.empty()) throw InputError(source, place, "empty part name in \"" + text + "\"");
+    const int i = p.partIndex(name);
+    if (i < 0) throw InputError(source, place, "unknown part \"" + name + "\" in \"" + text + "\"");
+    if (s.test(i)) throw InputError(source, place, "part \"" + name + "\" is named twice in \"" + text + "\"");
+    s.set(i);
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return s;
+}
+
+std::pair<PartSet, PartSet> parseSplit(const Product& p, const std::string& text,
+                                       const std::string& source, const std::string& place) {
+  const std::size_t bar = text.find('|');
+  if (bar == std::string::npos || text.find('|', bar + 1) != std::string::npos)
+    throw InputError(source, place, "a split is written A|B with exactly one '|', got \"" + text + "\"");
+  const PartSet a = parsePartSet(p, text.substr(0, bar), source, place);
+  const PartSet b = parsePartSet(p, text.substr(bar + 1), source, place);
+  if (a.intersects(b))
+    throw InputError(source, place, "the two sides of \"" + text + "\" share " + p.partSetName(a & b));
+  return {a, b};
+}
+
+}  // namespace asmplan

@@ -1,0 +1,22 @@
+// The text forms of part sets: "cap+stick" (a set) and "stick|cap+receptacle"
+// (a split into two sides). Errors name the offending part.
+#pragma once
+
+#include <string>
+#include <utility>
+
+#include "core/PartSet.hpp"
+#include "core/Product.hpp"
+
+namespace asmplan {
+
+// Parses "a+b+c". Throws InputError(source, place, reason) for an empty set,
+// an empty name, an unknown part or a part named twice.
+PartSet parsePartSet(const Product& p, const std::string& text, const std::string& source,
+                     const std::string& place);
+
+// Parses "A|B" with both sides non-empty and disjoint.
+std::pair<PartSet, PartSet> parseSplit(const Product& p, const std::string& text,
+                                       const std::string& source, const std::string& place);
+
+}  // namespace asmplan

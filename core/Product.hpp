@@ -1,0 +1,79 @@
+// The product model: parts, liaisons and the planning options of a product.
+// Built once by a loader (or a synthetic family), validated, then read-only.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "core/Joint.hpp"
+#include "core/Mesh.hpp"
+#include "core/PartSet.hpp"
+
+namespace asmplan {
+
+struct Part {
+  std::string name;
+  std::string meshFile;  // as written in the product file, relative to it
+  std::string meshPath;  // resolved path
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // part frame -> global frame
+  std::array<float, 3> colour{0.7f, 0.7f, 0.7f};
+  std::shared_ptr<const TriangleMesh> mesh;  // in the part frame; null without geometry
+};
+
+// An operation type and what it costs (reference §4).
+struct Operation {
+  std::string name;
+  int complexity = 1;
+  int disassemblyComplexity = 1;
+};
+
+struct Liaison {
+  int a = 0, b = 0;  // part indices, a != b
+  Joint joint;
+  int operation = 0;  // index into Product::operations
+};
+
+// A split forced feasible or infeasible by the model, where geometry cannot tell.
+struct SplitOverride {
+  PartSet first, second;  // disjoint, both non-empty
+  bool feasible = false;
+  std::string reason;
+  std::optional<Eigen::Vector3d> direction;  // for allowed splits: how `first` leaves
+};
+
+struct Product {
+  std::string name;
+  std::string units = "mm";
+  std::string sourceFile;  // product.json, or "synthetic:..." for a family
+  std::vector<Part> parts;
+  std::vector<Liaison> liaisons;
+  std::vector<Operation> operations;
+  std::vector<Eigen::Vector3d> extraDirections;  // unit vectors
+  std::vector<PartSet> unstable;
+  std::vector<SplitOverride> splitOverrides;
+  double contactTolerance = 0.1;
+  bool hasGeometry = true;  // false: every split is feasible (synthetic families)
+  bool hasDisassemblyWeights = false;
+
+  int partCount() const { return static_cast<int>(parts.size()); }
+  // -1 when no part has that name.
+  int partIndex(const std::string& name) const;
+  PartSet allParts() const { return PartSet::firstN(partCount()); }
+  // Liaison graph adjacency: adjacency()[i] holds the parts that share a liaison with i.
+  std::vector<PartSet> adjacency() const;
+  std::string partSetName(const PartSet& s) const;  // "cap+stick", product order
+};
+
+// Whether s is connected through liaisons among its own parts.
+bool isConnected(const std::vector<PartSet>& adjacency, const PartSet& s);
+
+// The connected components of the whole liaison graph, in product order.
+std::vector<PartSet> liaisonComponents(const Product& p);
+
+}  // namespace asmplan

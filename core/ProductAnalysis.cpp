@@ -1,0 +1,19 @@
+#include "core/ProductAnalysis.hpp"
+
+namespace asmplan {
+
+ProductAnalysis::ProductAnalysis(Product product) : product_(std::move(product)) {
+  if (product_.hasGeometry) {
+    directions_ = candidateDirections(product_);
+    blocking_ = DirectionalBlocking::compute(product_, directions_);
+  } else if (!product_.splitOverrides.empty()) {
+    directions_ = candidateDirections(product_);
+  }
+  feasibility_ = std::make_unique<SplitFeasibility>(product_, directions_, blocking());
+}
+
+BuildResult ProductAnalysis::buildGraph(const BuildOptions& options) const {
+  return buildAndOrGraph(product_, *feasibility_, directions_, options);
+}
+
+}  // namespace asmplan

@@ -1,0 +1,37 @@
+// What planning needs beside the product itself: its candidate directions,
+// its directional blocking (for products with geometry) and the split
+// feasibility built on them. Computed once; read-only after.
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include "core/AndOrGraphBuilder.hpp"
+#include "core/DirectionalBlocking.hpp"
+#include "core/Directions.hpp"
+#include "core/Product.hpp"
+#include "core/SplitFeasibility.hpp"
+
+namespace asmplan {
+
+class ProductAnalysis {
+ public:
+  explicit ProductAnalysis(Product product);
+  ProductAnalysis(const ProductAnalysis&) = delete;
+  ProductAnalysis& operator=(const ProductAnalysis&) = delete;
+
+  const Product& product() const { return product_; }
+  const DirectionSet& directions() const { return directions_; }
+  const DirectionalBlocking* blocking() const { return blocking_ ? &*blocking_ : nullptr; }
+  const SplitFeasibility& feasibility() const { return *feasibility_; }
+
+  BuildResult buildGraph(const BuildOptions& options = {}) const;
+
+ private:
+  Product product_;
+  DirectionSet directions_;
+  std::optional<DirectionalBlocking> blocking_;
+  std::unique_ptr<SplitFeasibility> feasibility_;
+};
+
+}  // namespace asmplan

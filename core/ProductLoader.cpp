@@ -1,0 +1,315 @@
+#include "core/ProductLoader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "core/InputError.hpp"
+#include "core/JsonReader.hpp"
+#include "core/MeshLoader.hpp"
+#include "core/PartSetSyntax.hpp"
+
+namespace asmplan {
+
+namespace fs = std::filesystem;
+
+std::vector<Operation> defaultOperations() {
+  return {{"screw", 4, 4}, {"insert", 2, 2}, {"place", 1, 1}};
+}
+
+namespace {
+
+constexpr long long kMaxComplexity = 1000000;
+
+Eigen::Vector3d toVec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+
+Eigen::Vector3d unitVector(const JsonReader& r) {
+  const Eigen::Vector3d v = toVec(r.vec3());
+  const double n = v.norm();
+  if (!(n > 1e-12)) r.fail("the direction vector is zero");
+  if (!std::isfinite(n)) r.fail("the direction vector is too long");
+  return v / n;
+}
+
+std::array<float, 3> parseColour(const JsonReader& r) {
+  if (r.value().is_string()) {
+    const std::string s = r.string();
+    auto hex = [](char c) -> int {
+      if (c >= '0' && c <= '9') return c - '0';
+      if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+      if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+      return -1;
+    };
+    bool ok = s.size() == 7 && s[0] == '#';
+    std::array<float, 3> c{};
+    for (int k = 0; ok && k < 3; ++k) {
+      const int hi = hex(s[1 + 2 * k]), lo = hex(s[2 + 2 * k]);
+      ok = hi >= 0 && lo >= 0;
+      c[k] = static_cast<float>(hi * 16 + lo) / 255.0f;
+    }
+    if (!ok) r.fail("a colour is \"#rrggbb\" or [r, g, b] in 0..1, got \"" + s + "\"");
+    return c;
+  }
+  const auto v = r.vec3();
+  for (int k = 0; k < 3; ++k)
+    if (v[k] < 0.0 || v[k] > 1.0) r.at(k).fail("colour components lie in 0..1");
+  return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
+}
+
+Eigen::Matrix3d parseRotationMatrix(const JsonReader& r) {
+  if (r.arraySize() != 3) r.fail("a rotation matrix is 3 rows of 3 numbers");
+  Eigen::Matrix3d m;
+  for (int i = 0; i < 3; ++i) {
+    const auto row = r.at(i);
+    if (row.arraySize() != 3) row.fail("a rotation matrix row has 3 numbers");
+    for (int j = 0; j < 3; ++j) m(i, j) = row.at(j).number();
+  }
+  const double orth = (m.transpose() * m - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  if (orth > 1e-6) r.fail("not a rotation: the rows are not orthonormal (R^T R differs from I by " +
+                          std::to_string(orth) + ")");
+  if (m.determinant() < 0) r.fail("not a rotation: the determinant is -1 (a reflection)");
+  return m;
+}
+
+Eigen::Matrix3d parseQuaternion(const JsonReader& r) {
+  if (r.arraySize() != 4) r.fail("a quaternion is [x, y, z, w]");
+  const Eigen::Quaterniond q(r.at(3).number(), r.at(0).number(), r.at(1).number(), r.at(2).number());
+  if (std::abs(q.norm() - 1.0) > 1e-6)
+    r.fail("not a rotation: the quaternion's norm is " + std::to_string(q.norm()) + ", not 1");
+  return q.normalized().toRotationMatrix();
+}
+
+Eigen::Isometry3d parsePose(const JsonReader& r) {
+  r.onlyKeys({"translation", "rotation", "quaternion"});
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  if (auto t = r.optionalField("translation")) pose.translation() = toVec(t->vec3());
+  auto rot = r.optionalField("rotation");
+  auto quat = r.optionalField("quaternion");
+  if (rot && quat) quat->fail("give either \"rotation\" or \"quaternion\", not both");
+  if (rot) pose.linear() = parseRotationMatrix(*rot);
+  if (quat) pose.linear() = parseQuaternion(*quat);
+  return pose;
+}
+
+Joint parseJoint(const JsonReader& r) {
+  r.requireObject();
+  const auto typeField = r.field("type");
+  const auto type = parseJointType(typeField.string());
+  if (!type)
+    typeField.fail("unknown joint type \"" + typeField.string() +
+                   "\" (expected rigid, cylindrical, revolute, prismatic, spherical or planar)");
+  Joint j;
+  j.type = *type;
+  switch (j.type) {
+    case JointType::Rigid: r.onlyKeys({"type"}); break;
+    case JointType::Cylindrical:
+    case JointType::Revolute:
+      r.onlyKeys({"type", "axis", "point"});
+      j.axis = unitVector(r.field("axis"));
+      j.point = toVec(r.field("point").vec3());
+      break;
+    case JointType::Prismatic:
+      r.onlyKeys({"type", "axis"});
+      j.axis = unitVector(r.field("axis"));
+      break;
+    case JointType::Spherical:
+      r.onlyKeys({"type", "centre"});
+      j.point = toVec(r.field("centre").vec3());
+      break;
+    case JointType::Planar:
+      r.onlyKeys({"type", "normal"});
+      j.axis = unitVector(r.field("normal"));
+      break;
+  }
+  return j;
+}
+
+void parseOperationTable(const JsonReader& r, std::vector<Operation>& ops, bool disassembly) {
+  r.requireObject();
+  for (auto it = r.value().begin(); it != r.value().end(); ++it) {
+    const JsonReader v = r.field(it.key());
+    if (it.key().empty()) v.fail("an operation name must not be empty");
+    const int c = static_cast<int>(v.integer(0, kMaxComplexity));
+    auto found = std::find_if(ops.begin(), ops.end(), [&](const Operation& o) { return o.name == it.key(); });
+    if (disassembly) {
+      if (found == ops.end())
+        v.fail("unknown operation \"" + it.key() + "\" (disassembly weights apply to the operations table)");
+      found->disassemblyComplexity = c;
+    } else if (found == ops.end()) {
+      ops.push_back({it.key(), c, c});
+    } else {
+      found->complexity = c;
+      found->disassemblyComplexity = c;
+    }
+  }
+}
+
+double defaultTolerance(const std::string& units) {
+  // 0.1 mm, the tolerance that zero-clearance fits of meshed CAD parts need.
+  if (units == "mm") return 0.1;
+  if (units == "cm") return 0.01;
+  if (units == "m") return 0.0001;
+  return 0.004;  // in
+}
+
+}  // namespace
+
+Product loadProduct(const std::string& path, const LoadOptions& options) {
+  std::error_code ec;
+  fs::path file = path;
+  if (fs::is_directory(file, ec)) file /= "product.json";
+  const std::string fname = file.string();
+  if (!fs::exists(file, ec)) {
+    if (file.filename() == "product.json" && fs::is_directory(file.parent_path(), ec))
+      throw InputError(path, "", "the folder has no product.json");
+    throw InputError(fname, "", "no such file or folder");
+  }
+  const nlohmann::json doc = parseJsonFile(fname);
+  const JsonReader root(doc, fname);
+  root.onlyKeys({"name", "units", "contact_tolerance", "parts", "liaisons", "operations", "disassembly",
+                 "directions", "unstable", "splits", "format"});
+
+  Product p;
+  p.sourceFile = fname;
+  if (auto f = root.optionalField("format")) {
+    if (f->string() != "asmplan-product/1")
+      f->fail("unsupported format \"" + f->string() + "\" (this asmplan reads asmplan-product/1)");
+  }
+  const auto nameField = root.field("name");
+  p.name = nameField.string();
+  if (p.name.empty()) nameField.fail("the product name must not be empty");
+  if (auto u = root.optionalField("units")) {
+    p.units = u->string();
+    if (p.units != "mm" && p.units != "cm" && p.units != "m" && p.units != "in")
+      u->fail("unknown units \"" + p.units + "\" (expected mm, cm, m or in)");
+  }
+  p.contactTolerance = defaultTolerance(p.units);
+  if (auto t = root.optionalField("contact_tolerance")) {
+    p.contactTolerance = t->number();
+    if (p.contactTolerance < 0) t->fail("the contact tolerance must not be negative");
+  }
+
+  // Parts.
+  const auto parts = root.field("parts");
+  const std::size_t n = parts.arraySize();
+  if (n == 0) parts.fail("a product needs at least one part");
+  if (n > static_cast<std::size_t>(kMaxParts))
+    parts.fail("a product has at most " + std::to_string(kMaxParts) + " parts, this one has " + std::to_string(n));
+  const fs::path base = file.parent_path();
+  std::map<std::string, int> index;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto pr = parts.at(i);
+    pr.onlyKeys({"name", "mesh", "pose", "colour"});
+    Part part;
+    const auto nf = pr.field("name");
+    part.name = nf.string();
+    if (part.name.empty()) nf.fail("a part name must not be empty");
+    if (part.name.find_first_of("+|,") != std::string::npos)
+      nf.fail("a part name must not contain '+', '|' or ',' (they separate names on the command line)");
+    if (auto [it, fresh] = index.emplace(part.name, static_cast<int>(i)); !fresh)
+      nf.fail("duplicate part name \"" + part.name + "\" (also parts[" + std::to_string(it->second) + "])");
+    const auto mf = pr.field("mesh");
+    part.meshFile = mf.string();
+    if (part.meshFile.empty()) mf.fail("the mesh path must not be empty");
+    part.meshPath = (base / part.meshFile).lexically_normal().string();
+    if (auto pose = pr.optionalField("pose")) part.pose = parsePose(*pose);
+    if (auto c = pr.optionalField("colour")) part.colour = parseColour(*c);
+    if (options.loadMeshes) {
+      try {
+        part.mesh = std::make_shared<const TriangleMesh>(loadMesh(part.meshPath));
+      } catch (const InputError& e) {
+        mf.fail("mesh \"" + part.meshFile + "\": " + e.reason());
+      }
+    }
+    p.parts.push_back(std::move(part));
+  }
+
+  // Operations (before liaisons, which refer to them).
+  p.operations = defaultOperations();
+  if (auto ops = root.optionalField("operations")) parseOperationTable(*ops, p.operations, false);
+  if (auto dis = root.optionalField("disassembly")) {
+    dis->onlyKeys({"operations"});
+    parseOperationTable(dis->field("operations"), p.operations, true);
+    p.hasDisassemblyWeights = true;
+  }
+
+  // Liaisons.
+  if (auto ls = root.optionalField("liaisons")) {
+    std::map<std::pair<int, int>, std::size_t> seen;
+    for (std::size_t k = 0; k < ls->arraySize(); ++k) {
+      const auto lr = ls->at(k);
+      lr.onlyKeys({"parts", "joint", "operation"});
+      const auto pf = lr.field("parts");
+      if (pf.arraySize() != 2) pf.fail("a liaison joins exactly two parts");
+      int ends[2];
+      for (int e = 0; e < 2; ++e) {
+        const auto nm = pf.at(e);
+        const std::string s = nm.string();
+        auto it = index.find(s);
+        if (it == index.end()) nm.fail("unknown part \"" + s + "\"");
+        ends[e] = it->second;
+      }
+      if (ends[0] == ends[1]) pf.fail("a liaison of part \"" + p.parts[ends[0]].name + "\" with itself");
+      const auto key = std::minmax(ends[0], ends[1]);
+      if (auto [it, fresh] = seen.emplace(key, k); !fresh)
+        pf.fail("duplicate liaison between \"" + p.parts[ends[0]].name + "\" and \"" + p.parts[ends[1]].name +
+                "\" (also liaisons[" + std::to_string(it->second) + "])");
+      Liaison l;
+      l.a = ends[0];
+      l.b = ends[1];
+      l.joint = parseJoint(lr.field("joint"));
+      const auto of = lr.field("operation");
+      const std::string op = of.string();
+      auto found = std::find_if(p.operations.begin(), p.operations.end(),
+                                [&](const Operation& o) { return o.name == op; });
+      if (found == p.operations.end()) {
+        std::string known;
+        for (const auto& o : p.operations) known += (known.empty() ? "" : ", ") + o.name;
+        of.fail("unknown operation \"" + op + "\" (known: " + known + "; add it to \"operations\")");
+      }
+      l.operation = static_cast<int>(found - p.operations.begin());
+      p.liaisons.push_back(l);
+    }
+  }
+
+  if (auto ds = root.optionalField("directions")) {
+    for (std::size_t k = 0; k < ds->arraySize(); ++k) p.extraDirections.push_back(unitVector(ds->at(k)));
+  }
+
+  if (auto us = root.optionalField("unstable")) {
+    for (std::size_t k = 0; k < us->arraySize(); ++k) {
+      const auto ur = us->at(k);
+      const PartSet s = parsePartSet(p, ur.string(), fname, ur.path());
+      if (s.count() < 2) ur.fail("a single part is always stable; list subassemblies of two or more parts");
+      p.unstable.push_back(s);
+    }
+  }
+
+  if (auto ss = root.optionalField("splits")) {
+    for (std::size_t k = 0; k < ss->arraySize(); ++k) {
+      const auto sr = ss->at(k);
+      sr.onlyKeys({"split", "feasible", "reason", "direction"});
+      const auto spf = sr.field("split");
+      SplitOverride o;
+      std::tie(o.first, o.second) = parseSplit(p, spf.string(), fname, spf.path());
+      o.feasible = sr.field("feasible").boolean();
+      const auto rf = sr.field("reason");
+      o.reason = rf.string();
+      if (o.reason.empty()) rf.fail("say why geometry is overridden");
+      if (auto d = sr.optionalField("direction")) {
+        if (!o.feasible) d->fail("a direction is only given for a split that is allowed");
+        o.direction = unitVector(*d);
+      }
+      for (std::size_t j = 0; j < p.splitOverrides.size(); ++j) {
+        const auto& q = p.splitOverrides[j];
+        if ((q.first == o.first && q.second == o.second) || (q.first == o.second && q.second == o.first))
+          spf.fail("this split is already overridden in splits[" + std::to_string(j) + "]");
+      }
+      p.splitOverrides.push_back(std::move(o));
+    }
+  }
+  return p;
+}
+
+}  // namespace asmplan
