@@ -7,6 +7,8 @@
 #include "app/GraphSession.hpp"
 #include "core/AtomicFile.hpp"
 #include "core/GraphJson.hpp"
+#include "core/InputError.hpp"
+#include "core/StateGraph.hpp"
 
 namespace asmplan::app {
 
@@ -15,6 +17,8 @@ namespace {
 struct GraphOptions {
   GraphSession session;
   bool json = false;
+  bool states = false;
+  std::size_t maxStates = 100000;
   std::string out;
 };
 
@@ -55,14 +59,28 @@ Command addGraphCommand(CLI::App& app) {
   opts->session.addTo(sub);
   sub->add_flag("--json", opts->json, "print the graph as JSON (see docs/graph-json.md)");
   sub->add_option("--out", opts->out, "also write the JSON graph to this file");
+  sub->add_flag("--states", opts->states, "include the graph of assembly states in the JSON (small products)");
+  sub->add_option("--max-states", opts->maxStates, "refuse --states beyond this many configurations")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{10'000'000}));
   return {sub, [opts]() -> int {
             GraphSession& s = opts->session;
             if (int rc = s.build(); rc != kOk) return rc;
             const GraphCounts counts = countAll(s.built.graph);
             const Product& p = s.analysis->product();
+            std::optional<StateGraph> states;
+            if (opts->states) {
+              if (counts.states > opts->maxStates)
+                throw InputError("", "--states",
+                                 "the graph of assembly states has " + counts.states.str() +
+                                     " configurations, more than --max-states " + std::to_string(opts->maxStates) +
+                                     "; asmplan count reports its size without building it");
+              states = buildStateGraph(s.built.graph, opts->maxStates);
+            }
+            const StateGraph* sg = states ? &*states : nullptr;
             if (!opts->out.empty())
-              writeFileAtomically(opts->out, [&](std::ostream& os) { writeGraphJson(os, s.built.graph, counts, p); });
-            if (opts->json) writeGraphJson(std::cout, s.built.graph, counts, p);
+              writeFileAtomically(opts->out,
+                                  [&](std::ostream& os) { writeGraphJson(os, s.built.graph, counts, p, sg); });
+            if (opts->json) writeGraphJson(std::cout, s.built.graph, counts, p, sg);
             else printSummary(std::cout, p, s.built.graph, counts);
             std::cout.flush();
             return s.checkPlanExists(counts);

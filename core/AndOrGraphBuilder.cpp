@@ -220,8 +220,9 @@ class Builder {
     }
   }
 
-  // k-connectors (3 <= k <= maxArity): partitions of s into csp blocks where
-  // every block but the largest can leave the others along some direction.
+  // k-connectors (3 <= k <= maxArity): partitions of s into csp blocks of
+  // which all but at most one (the base the others are brought to) can leave
+  // the rest along some direction.
   void expandMulti(const Set& s) {
     std::vector<Set> blocks;
     partition(s, s, blocks);
@@ -250,17 +251,18 @@ class Builder {
   }
 
   void tryMulti(const Set& s, const std::vector<Set>& blocks) {
-    std::size_t base = 0, smallest = 0;
-    for (std::size_t k = 1; k < blocks.size(); ++k) {
-      if (blocks[k].count() > blocks[base].count()) base = k;
-      if (blocks[k].count() < blocks[smallest].count()) smallest = k;
-    }
-    int smallestDir = kFeasibleNoDirection;
+    int stuck = 0, moving = -1, movingDir = kFeasibleNoDirection;
     for (std::size_t k = 0; k < blocks.size(); ++k) {
-      if (k == base) continue;
       const int d = feas_.check(blocks[k], s.minus(blocks[k]));
-      if (d == kInfeasible) return;
-      if (k == smallest) smallestDir = d;
+      if (d == kInfeasible) {
+        if (++stuck > 1) return;
+        continue;
+      }
+      // The arc records the smallest block that leaves, and its direction.
+      if (moving < 0 || blocks[k].count() < blocks[moving].count()) {
+        moving = static_cast<int>(k);
+        movingDir = d;
+      }
     }
     std::vector<std::uint32_t> ids;
     for (const auto& b : blocks) {
@@ -276,9 +278,9 @@ class Builder {
     children_.insert(children_.end(), ids.begin(), ids.end());
     childBegin_.push_back(static_cast<std::uint32_t>(children_.size()));
     weight_.push_back(w);
-    direction_.push_back(smallestDir < 0 ? kNoDirection : static_cast<std::uint16_t>(smallestDir));
+    direction_.push_back(movingDir < 0 ? kNoDirection : static_cast<std::uint16_t>(movingDir));
     operation_.push_back(static_cast<std::uint8_t>(op < 0 ? 0 : op));
-    moving_.push_back(static_cast<std::uint8_t>(smallest));
+    moving_.push_back(static_cast<std::uint8_t>(moving));
   }
 
   // Moves the arrays into the graph in final node order, children sorted by id.

@@ -18,6 +18,7 @@ add_library(asmplan_core STATIC
   ProductLoader.cpp
   SplitExplanation.cpp
   SplitFeasibility.cpp
+  StateGraph.cpp
   Synthetic.cpp
 )
 add_library(asmplan::core ALIAS asmplan_core)

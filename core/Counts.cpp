@@ -60,6 +60,10 @@ BigInt sequencesGeneral(const AndOrGraph& g) {
       std::vector<BigInt> comb{BigInt(1)};
       for (std::uint32_t c : g.arcChildren(h)) {
         const auto& sc = s[c];
+        if (sc.empty()) {  // a child that cannot be taken apart
+          comb.clear();
+          break;
+        }
         std::vector<BigInt> next(comb.size() + sc.size() - 1);
         for (std::size_t a = 0; a < comb.size(); ++a) {
           if (comb[a].is_zero()) continue;
@@ -68,6 +72,7 @@ BigInt sequencesGeneral(const AndOrGraph& g) {
         }
         comb = std::move(next);
       }
+      if (comb.empty()) continue;
       if (acc.size() < comb.size() + 1) acc.resize(comb.size() + 1);
       for (std::size_t m = 0; m < comb.size(); ++m) acc[m + 1] += comb[m];
     }

@@ -50,7 +50,8 @@ nlohmann::ordered_json countsJson(const GraphCounts& c) {
   return j;
 }
 
-void writeGraphJson(std::ostream& out, const AndOrGraph& g, const GraphCounts& counts, const Product& product) {
+void writeGraphJson(std::ostream& out, const AndOrGraph& g, const GraphCounts& counts, const Product& product,
+                    const StateGraph* states) {
   out << "{\n  \"product\": " << quoted(g.productName) << ",\n  \"parts\": [";
   for (int i = 0; i < g.partCount(); ++i) out << (i ? ", " : "") << quoted(g.partNames[i]);
   out << "],\n  \"nodes\": [";
@@ -88,6 +89,22 @@ void writeGraphJson(std::ostream& out, const AndOrGraph& g, const GraphCounts& c
           << ", \"feasible\": " << (o.feasible ? "true" : "false") << ", \"reason\": " << quoted(o.reason) << "}";
     }
     out << "\n  ]";
+  }
+  if (states) {
+    out << ",\n  \"state_graph\": {\n    \"configurations\": [";
+    for (std::size_t i = 0; i < states->configurations.size(); ++i) {
+      out << (i ? ",\n      [" : "\n      [");
+      const auto& c = states->configurations[i];
+      for (std::size_t k = 0; k < c.size(); ++k) out << (k ? ", " : "") << c[k];
+      out << "]";
+    }
+    out << "\n    ],\n    \"edges\": [";
+    for (std::size_t i = 0; i < states->edges.size(); ++i) {
+      const auto& e = states->edges[i];
+      out << (i ? ",\n      " : "\n      ") << "{\"from\": " << e.from << ", \"to\": " << e.to
+          << ", \"hyperarc\": " << e.hyperarc << "}";
+    }
+    out << "\n    ]\n  }";
   }
   out << ",\n  \"counts\": " << countsJson(counts).dump() << "\n}\n";
 }

@@ -10,6 +10,7 @@
 #include "core/AndOrGraph.hpp"
 #include "core/Counts.hpp"
 #include "core/Product.hpp"
+#include "core/StateGraph.hpp"
 
 namespace asmplan {
 
@@ -17,8 +18,10 @@ namespace asmplan {
 nlohmann::ordered_json countsJson(const GraphCounts& c);
 
 // Streams the whole graph; `product` supplies the split overrides, which are
-// listed, and which mark the hyperarcs they allowed.
-void writeGraphJson(std::ostream& out, const AndOrGraph& g, const GraphCounts& counts, const Product& product);
+// listed, and which mark the hyperarcs they allowed. With `states`, the graph
+// of assembly states is included as "state_graph".
+void writeGraphJson(std::ostream& out, const AndOrGraph& g, const GraphCounts& counts, const Product& product,
+                    const StateGraph* states = nullptr);
 
 // A direction vector as JSON numbers, shortest round-trip form, no "-0".
 std::string vectorJson(const Eigen::Vector3d& v);

@@ -39,18 +39,30 @@ std::pair<std::size_t, std::size_t> lineColumn(const std::string& text, std::siz
 }  // namespace
 
 nlohmann::json parseJsonText(const std::string& text, const std::string& file) {
+  auto place = [&](std::size_t offset) {
+    auto [line, col] = lineColumn(text, offset);
+    return "line " + std::to_string(line) + ", column " + std::to_string(col);
+  };
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     // nlohmann reports the byte just past the offending token.
-    const std::size_t at = e.byte > 0 ? e.byte - 1 : 0;
-    auto [line, col] = lineColumn(text, at);
     std::string what = e.what();
-    // Keep the library's description, drop its "[json.exception...]" prefix.
-    const auto pos = what.find("error: ");
-    if (pos != std::string::npos) what = what.substr(pos + 7);
-    throw InputError(file, "line " + std::to_string(line) + ", column " + std::to_string(col),
-                     "malformed JSON: " + what);
+    const auto colon = what.find(": ");
+    if (what.find("parse error") != std::string::npos && colon != std::string::npos) what = what.substr(colon + 2);
+    throw InputError(file, place(e.byte > 0 ? e.byte - 1 : 0), "malformed JSON: " + what);
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number too large for a double, e.g. 1e999: not finite. Find it.
+    std::string what = e.what();
+    const auto q1 = what.find('\'');
+    const auto q2 = q1 == std::string::npos ? q1 : what.find('\'', q1 + 1);
+    std::string where;
+    if (q2 != std::string::npos) {
+      const auto at = text.find(what.substr(q1 + 1, q2 - q1 - 1));
+      if (at != std::string::npos) where = place(at);
+    }
+    throw InputError(file, where, "a number is too large: not finite" +
+                                      (q2 != std::string::npos ? " (" + what.substr(q1 + 1, q2 - q1 - 1) + ")" : ""));
   } catch (const nlohmann::json::exception& e) {
     throw InputError(file, "", std::string("malformed JSON: ") + e.what());
   }

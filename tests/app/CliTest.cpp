@@ -1,0 +1,155 @@
+// The asmplan binary as a user runs it: outputs, exit codes, messages.
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+#include "tests/support/TestProducts.hpp"
+
+namespace asmplan {
+namespace {
+
+struct Outcome {
+  int code = -1;
+  std::string out, err;
+};
+
+Outcome run(const std::string& args) {
+  const auto dir = test::tempDir();
+  const std::string cmd = std::string(ASMPLAN_BINARY) + " " + args + " > " + (dir / "out").string() + " 2> " +
+                          (dir / "err").string();
+  const int status = std::system(cmd.c_str());
+  Outcome r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = test::readFile(dir / "out");
+  r.err = test::readFile(dir / "err");
+  return r;
+}
+
+std::string simple() { return test::simpleProductDir().string(); }
+
+TEST(Cli, GraphSummaryOfTheSimpleProduct) {
+  const Outcome r = run("graph " + simple());
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("AND/OR graph: 12 nodes, 15 hyperarcs"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("trees (assembly plans): 8"), std::string::npos);
+  EXPECT_NE(r.out.find("sequences: 10"), std::string::npos);
+  EXPECT_NE(r.out.find("states: 11"), std::string::npos);
+}
+
+TEST(Cli, GraphJsonIsDeterministicAndWrittenToOut) {
+  const auto dir = test::tempDir();
+  const Outcome a = run("graph " + simple() + " --json --out " + (dir / "g.json").string());
+  const Outcome b = run("graph " + simple() + "/product.json --json");
+  ASSERT_EQ(a.code, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_EQ(test::readFile(dir / "g.json"), a.out);
+  const auto j = nlohmann::json::parse(a.out);
+  EXPECT_EQ(j["counts"]["trees"], "8");
+  // Only the file itself is left in the folder: no temporaries.
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 1);
+}
+
+TEST(Cli, CountJsonPrintsTheCountsObjectAlone) {
+  const Outcome r = run("count --synthetic complete:9 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["nodes"], 511);
+  EXPECT_EQ(j["states"], "21147");
+  EXPECT_EQ(j.size(), 5u);
+}
+
+TEST(Cli, StatesFlagIncludesTheStateGraph) {
+  const Outcome r = run("graph " + simple() + " --json --states");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["state_graph"]["configurations"].size(), 11u);
+  const Outcome big = run("graph --synthetic complete:9 --states --max-states 100");
+  EXPECT_EQ(big.code, 2);
+  EXPECT_NE(big.err.find("21147 configurations, more than --max-states 100"), std::string::npos) << big.err;
+}
+
+TEST(Cli, ExplainNamesTheBlockingParts) {
+  const Outcome r = run("explain " + simple() + " --split 'stick|cap+receptacle+handle'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("stick along +z: blocked: stick by cap"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("stick along -z: blocked: stick by handle"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("verdict: infeasible"), std::string::npos);
+  const Outcome f = run("explain " + simple() + " --split 'cap|stick+receptacle+handle' --json");
+  ASSERT_EQ(f.code, 0) << f.err;
+  const auto j = nlohmann::json::parse(f.out);
+  EXPECT_TRUE(j["feasible"]);
+  bool upFree = false;
+  for (const auto& d : j["directions"]) upFree = upFree || (d["name"] == "+z" && d["free"]);
+  EXPECT_TRUE(upFree);
+}
+
+TEST(Cli, BadInputExitsTwoWithOneMessage) {
+  const Outcome missing = run("graph /nonexistent/product");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.err.find("/nonexistent/product: no such file or folder"), std::string::npos) << missing.err;
+  const Outcome split = run("explain " + simple() + " --split 'stik|cap'");
+  EXPECT_EQ(split.code, 2);
+  EXPECT_NE(split.err.find("unknown part \"stik\""), std::string::npos) << split.err;
+  const Outcome family = run("count --synthetic ring:4");
+  EXPECT_EQ(family.code, 2);
+  const Outcome option = run("graph " + simple() + " --max-arity 1");
+  EXPECT_EQ(option.code, 2);
+  const Outcome none = run("graph");
+  EXPECT_EQ(none.code, 2);
+  EXPECT_NE(none.err.find("PRODUCT"), std::string::npos) << none.err;
+  const Outcome dir = run("graph " + simple() + " --json --out /nonexistent/dir/g.json");
+  EXPECT_EQ(dir.code, 2);
+  EXPECT_TRUE(dir.out.empty());
+}
+
+TEST(Cli, DisconnectedProductHasNoPlan) {
+  const auto d = test::tempDir();
+  std::filesystem::copy(test::simpleProductDir() / "meshes", d / "meshes");
+  test::writeFile(d / "product.json", R"({"name": "apart", "parts": [
+      {"name": "cap", "mesh": "meshes/cap.obj"}, {"name": "stick", "mesh": "meshes/stick.obj"},
+      {"name": "receptacle", "mesh": "meshes/receptacle.obj"}, {"name": "handle", "mesh": "meshes/handle.obj"}],
+    "liaisons": [{"parts": ["cap", "stick"], "joint": {"type": "rigid"}, "operation": "place"},
+                 {"parts": ["receptacle", "handle"], "joint": {"type": "rigid"}, "operation": "screw"}]})");
+  const Outcome r = run("graph " + d.string());
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.err.find("no assembly plan exists for apart: the liaison graph is not connected: it has 2 components "
+                       "(cap+stick, receptacle+handle)"),
+            std::string::npos)
+      << r.err;
+}
+
+TEST(Cli, TrappedPartMeansNoPlan) {
+  // Forbid every split that separates the stick from the parts it touches:
+  // every subassembly with the stick becomes a dead end.
+  const auto d = test::tempDir();
+  std::filesystem::copy(test::simpleProductDir() / "meshes", d / "meshes");
+  std::string json = test::readFile(test::simpleProductDir() / "product.json");
+  json.insert(json.rfind('}'), R"(, "splits": [
+      {"split": "stick|receptacle", "feasible": false, "reason": "test"},
+      {"split": "stick|cap+receptacle", "feasible": false, "reason": "test"},
+      {"split": "stick|receptacle+handle", "feasible": false, "reason": "test"},
+      {"split": "stick+handle|receptacle", "feasible": false, "reason": "test"},
+      {"split": "cap+stick|receptacle", "feasible": false, "reason": "test"},
+      {"split": "cap|stick", "feasible": false, "reason": "test"},
+      {"split": "stick|handle", "feasible": false, "reason": "test"}])");
+  test::writeFile(d / "product.json", json);
+  const Outcome r = run("count " + d.string());
+  EXPECT_EQ(r.code, 3) << r.out << r.err;
+  EXPECT_NE(r.err.find("no assembly plan exists for simple: every split of the whole product leads to a "
+                       "subassembly that cannot be taken apart"),
+            std::string::npos)
+      << r.err;
+}
+
+TEST(Cli, HelpExitsZero) {
+  const Outcome r = run("graph --help");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.out.find("--max-arity"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace asmplan

@@ -1,0 +1,220 @@
+#include "core/AndOrGraph.hpp"
+
+#include <map>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "core/AndOrGraphBuilder.hpp"
+#include "core/GraphJson.hpp"
+#include "core/PartSetSyntax.hpp"
+#include "core/ProductAnalysis.hpp"
+#include "core/ProductLoader.hpp"
+#include "core/Synthetic.hpp"
+#include "tests/support/TestProducts.hpp"
+
+namespace asmplan {
+namespace {
+
+struct Simple : ::testing::Test {
+  static ProductAnalysis& analysis() {
+    static ProductAnalysis a(loadProduct(test::simpleProductDir().string()));
+    return a;
+  }
+  static const AndOrGraph& graph() {
+    static BuildResult r = analysis().buildGraph();
+    return r.graph;
+  }
+  static std::string name(std::size_t node) { return analysis().product().partSetName(graph().nodeParts(node)); }
+  // "children" of each hyperarc as "A|B" (smaller id first) -> weight.
+  static std::map<std::string, int> weights() {
+    std::map<std::string, int> w;
+    for (std::size_t h = 0; h < graph().hyperarcCount(); ++h) {
+      const auto kids = graph().arcChildren(h);
+      w[name(kids[0]) + "|" + name(kids[1])] = graph().arcWeight(h);
+    }
+    return w;
+  }
+};
+
+TEST_F(Simple, HasTwelveNodesAndFifteenBinaryHyperarcs) {
+  EXPECT_EQ(graph().nodeCount(), 12u);
+  EXPECT_EQ(graph().hyperarcCount(), 15u);
+  EXPECT_EQ(graph().maxArity(), 2);
+  EXPECT_EQ(name(0), "cap+stick+receptacle+handle");
+  EXPECT_EQ(graph().nodeDof(0), 1);
+  // The subassembly with cap and handle but no stick is never reached: the
+  // stick would be trapped.
+  EXPECT_LT(graph().findNode(parsePartSet(analysis().product(), "cap+stick+handle", "", "")), 0);
+  EXPECT_LT(graph().findNode(parsePartSet(analysis().product(), "cap+receptacle+handle", "", "")), 0);
+}
+
+TEST_F(Simple, NodesAreLayeredBySizeInProductOrder) {
+  std::vector<std::string> names;
+  for (std::size_t n = 0; n < graph().nodeCount(); ++n) names.push_back(name(n));
+  EXPECT_EQ(names, (std::vector<std::string>{"cap+stick+receptacle+handle", "cap+stick+receptacle",
+                                             "stick+receptacle+handle", "cap+stick", "cap+receptacle",
+                                             "stick+receptacle", "stick+handle", "receptacle+handle", "cap", "stick",
+                                             "receptacle", "handle"}));
+  for (std::size_t n = 0; n < graph().nodeCount(); ++n)
+    EXPECT_EQ(graph().findNode(graph().nodeParts(n)), static_cast<long long>(n));
+}
+
+TEST_F(Simple, HyperarcWeightsFollowReferenceSection7) {
+  auto w = weights();
+  EXPECT_EQ(w.size(), 15u);
+  EXPECT_EQ(w.at("cap+stick+receptacle|handle"), 5);
+  EXPECT_EQ(w.at("stick+receptacle+handle|cap"), 5);
+  EXPECT_EQ(w.at("cap+stick|receptacle+handle"), 7);
+  EXPECT_EQ(w.at("cap+receptacle|stick+handle"), 7);
+  EXPECT_EQ(w.at("stick+receptacle|cap"), 6);     // screw cap onto the tube with the stick in it
+  EXPECT_EQ(w.at("stick+receptacle|handle"), 6);
+  EXPECT_EQ(w.at("cap+stick|receptacle"), 7);      // cap+stick joined with the bare tube
+  EXPECT_EQ(w.at("stick+handle|receptacle"), 7);
+  EXPECT_EQ(w.at("cap+receptacle|stick"), 2);      // insert the stick into a one-ended tube
+  EXPECT_EQ(w.at("receptacle+handle|stick"), 2);
+  EXPECT_EQ(w.at("stick|receptacle"), 2);          // ... or into the bare tube
+  EXPECT_EQ(w.at("cap|stick"), 1);                 // seat the stick
+  EXPECT_EQ(w.at("stick|handle"), 1);
+  EXPECT_EQ(w.at("cap|receptacle"), 4);            // screw onto the bare tube
+  EXPECT_EQ(w.at("receptacle|handle"), 4);
+}
+
+TEST_F(Simple, EveryHyperarcRecordsItsSeparationDirection) {
+  const auto& g = graph();
+  for (std::size_t h = 0; h < g.hyperarcCount(); ++h) {
+    ASSERT_NE(g.arcDirection(h), kNoDirection);
+    const Eigen::Vector3d d = g.directions[g.arcDirection(h)];
+    EXPECT_NEAR(std::abs(d.z()), 1.0, 1e-12) << "everything leaves along the axis";
+    // The moving child leaves along d: the cap goes up, the handle down.
+    const std::string moving = name(g.arcChildren(h)[g.arcMovingChild(h)]);
+    if (moving == "cap") {
+      EXPECT_GT(d.z(), 0);
+    }
+    if (moving == "handle") {
+      EXPECT_LT(d.z(), 0);
+    }
+  }
+  const std::string op = g.operationNames[g.arcOperation(g.firstArc(0))];
+  EXPECT_EQ(op, "screw");
+}
+
+TEST_F(Simple, JsonFollowsTheContractAndIsDeterministic) {
+  const GraphCounts c = countAll(graph());
+  std::ostringstream a, b;
+  writeGraphJson(a, graph(), c, analysis().product());
+  const BuildResult again = analysis().buildGraph();
+  writeGraphJson(b, again.graph, countAll(again.graph), analysis().product());
+  EXPECT_EQ(a.str(), b.str());
+  const auto j = nlohmann::json::parse(a.str());
+  EXPECT_EQ(j["product"], "simple");
+  EXPECT_EQ(j["parts"], nlohmann::json({"cap", "stick", "receptacle", "handle"}));
+  ASSERT_EQ(j["nodes"].size(), 12u);
+  EXPECT_EQ(j["nodes"][0]["id"], 0);
+  EXPECT_EQ(j["nodes"][0]["parts"], nlohmann::json({"cap", "stick", "receptacle", "handle"}));
+  EXPECT_EQ(j["nodes"][0]["dof"], 1);
+  ASSERT_EQ(j["hyperarcs"].size(), 15u);
+  const auto& h0 = j["hyperarcs"][0];
+  EXPECT_EQ(h0["parent"], 0);
+  EXPECT_EQ(h0["operation"], "screw");
+  EXPECT_EQ(h0["weight"], 5);
+  EXPECT_TRUE(h0["direction"].is_array());
+  EXPECT_EQ(j["counts"], nlohmann::json::parse(R"({"nodes": 12, "hyperarcs": 15, "trees": "8",
+                                                   "sequences": "10", "states": "11"})"));
+}
+
+TEST(AndOrGraph, OverridesForbidAndAllowSplits) {
+  Product p = loadProduct(test::simpleProductDir().string());
+  // Forbid screwing the cap onto the bare tube; allow pulling the stick out
+  // of the closed tube (as if the cap had a hole).
+  SplitOverride forbid;
+  std::tie(forbid.first, forbid.second) = parseSplit(p, "cap|receptacle", "", "");
+  forbid.feasible = false;
+  forbid.reason = "the thread needs the stick as a guide";
+  SplitOverride allow;
+  std::tie(allow.first, allow.second) = parseSplit(p, "stick|cap+receptacle+handle", "", "");
+  allow.feasible = true;
+  allow.reason = "the cap has a hole";
+  allow.direction = Eigen::Vector3d::UnitZ();
+  p.splitOverrides = {forbid, allow};
+  ProductAnalysis a(std::move(p));
+  const BuildResult r = a.buildGraph();
+  const auto& g = r.graph;
+  const Product& q = a.product();
+  // cap+receptacle is still reached (from the root) but cannot be taken apart.
+  const long long cr = g.findNode(parsePartSet(q, "cap+receptacle", "", ""));
+  ASSERT_GE(cr, 0);
+  EXPECT_EQ(g.firstArc(cr), g.lastArc(cr));
+  const long long crh = g.findNode(parsePartSet(q, "cap+receptacle+handle", "", ""));
+  ASSERT_GE(crh, 0);
+  std::ostringstream os;
+  writeGraphJson(os, g, countAll(g), q);
+  EXPECT_NE(os.str().find("\"override\": \"the cap has a hole\""), std::string::npos);
+  EXPECT_NE(os.str().find("\"reason\": \"the thread needs the stick as a guide\""), std::string::npos);
+  // The stick leaves along the override's direction.
+  bool found = false;
+  for (std::uint32_t h = g.firstArc(0); h < g.lastArc(0); ++h) {
+    const auto kids = g.arcChildren(h);
+    if (g.nodeParts(kids[g.arcMovingChild(h)]) == parsePartSet(q, "stick", "", "")) {
+      found = true;
+      EXPECT_EQ(g.directions[g.arcDirection(h)], Eigen::Vector3d::UnitZ());
+    }
+  }
+  EXPECT_TRUE(found);
+}
+
+TEST(AndOrGraph, UnstableSubassembliesAreNotNodes) {
+  Product p = syntheticProduct("complete:4");
+  p.unstable.push_back(parsePartSet(p, "p1+p2", "", ""));
+  ProductAnalysis a(std::move(p));
+  const auto r = a.buildGraph();
+  EXPECT_EQ(r.graph.nodeCount(), 14u);
+  EXPECT_LT(r.graph.findNode(parsePartSet(a.product(), "p1+p2", "", "")), 0);
+}
+
+TEST(AndOrGraph, DisconnectedProductIsNotAssemblable) {
+  Product p = syntheticProduct("chain:4");
+  p.liaisons.erase(p.liaisons.begin() + 1);  // p2-p3
+  ProductAnalysis a(std::move(p));
+  const auto r = a.buildGraph();
+  EXPECT_EQ(r.status, BuildStatus::NotAssemblable);
+  EXPECT_EQ(r.graph.nodeCount(), 0u);
+}
+
+TEST(AndOrGraph, LimitsStopTheBuildWithAStatus) {
+  ProductAnalysis a(syntheticProduct("complete:10"));
+  BuildOptions o;
+  o.maxHyperarcs = 1000;
+  const auto r = a.buildGraph(o);
+  EXPECT_EQ(r.status, BuildStatus::LimitReached);
+  EXPECT_NE(r.message.find("1000 hyperarcs"), std::string::npos);
+}
+
+TEST(AndOrGraph, KConnectorsJoinThreeOrMoreChildren) {
+  ProductAnalysis a(syntheticProduct("complete:4"));
+  BuildOptions o;
+  o.maxArity = 4;
+  const auto r = a.buildGraph(o);
+  // Every partition of every subset into 2..4 blocks: subsets of size 2 have
+  // 1 (6 subsets), of size 3 have S(3,2)+S(3,3) = 4 (4 subsets), the whole
+  // has S(4,2)+S(4,3)+S(4,4) = 7+6+1 = 14.
+  EXPECT_EQ(r.graph.hyperarcCount(), 6u * 1 + 4u * 4 + 14u);
+  EXPECT_EQ(r.graph.maxArity(), 4);
+}
+
+TEST(AndOrGraph, WideProductsUseWiderBitsets) {
+  for (const char* spec : {"chain:70", "chain:130", "star:9", "chain:300"}) {
+    ProductAnalysis a(syntheticProduct(spec));
+    const auto r = a.buildGraph();
+    ASSERT_EQ(r.status, BuildStatus::Complete) << spec;
+    const int n = a.product().partCount();
+    if (std::string(spec).rfind("chain", 0) == 0) {
+      EXPECT_EQ(r.graph.nodeCount(), static_cast<std::size_t>(n) * (n + 1) / 2) << spec;
+    }
+    for (std::size_t v = 0; v < r.graph.nodeCount(); v += 97)
+      EXPECT_EQ(r.graph.findNode(r.graph.nodeParts(v)), static_cast<long long>(v));
+  }
+}
+
+}  // namespace
+}  // namespace asmplan

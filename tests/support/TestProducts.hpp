@@ -1,0 +1,32 @@
+// Shapes and small products built in memory, for the core tests.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/Mesh.hpp"
+#include "core/Product.hpp"
+
+namespace asmplan::test {
+
+// An axis-aligned box [lo, hi], outward normals.
+TriangleMesh box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
+// A closed solid of revolution about z from a counter-clockwise (r, z) profile.
+TriangleMesh lathe(const std::vector<std::pair<double, double>>& profile, int segments = 32);
+
+// A product of the given meshes (identity poses), no liaisons yet.
+Product meshProduct(const std::vector<std::pair<std::string, TriangleMesh>>& parts, double tolerance = 0.1);
+void addLiaison(Product& p, const std::string& a, const std::string& b, Joint joint = {},
+                const std::string& operation = "place");
+
+// The repository root, for assets and the shared data.
+std::filesystem::path sourceRoot();
+std::filesystem::path simpleProductDir();
+
+// A fresh temporary folder, removed at the end of the test process.
+std::filesystem::path tempDir();
+void writeFile(const std::filesystem::path& path, const std::string& text);
+std::string readFile(const std::filesystem::path& path);
+
+}  // namespace asmplan::test
