@@ -27,6 +27,13 @@ if(ASMPLAN_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Subassemblies are bitsets: a hardware popcount matters on the hot paths.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-mpopcnt ASMPLAN_HAS_POPCNT)
+if(ASMPLAN_HAS_POPCNT)
+  add_compile_options(-mpopcnt)
+endif()
+
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)

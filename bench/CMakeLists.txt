@@ -1,1 +1,8 @@
+find_package(benchmark REQUIRED)
 
+add_executable(asmplan_bench_graph GraphBench.cpp)
+target_link_libraries(asmplan_bench_graph PRIVATE asmplan::core benchmark::benchmark)
+
+add_executable(asmplan_bench_blocking BlockingBench.cpp)
+target_link_libraries(asmplan_bench_blocking PRIVATE asmplan::core benchmark::benchmark)
+target_compile_definitions(asmplan_bench_blocking PRIVATE ASMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

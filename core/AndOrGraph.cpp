@@ -57,6 +57,7 @@ std::uint32_t AndOrGraph::arcParent(std::size_t h) const {
 }
 
 int AndOrGraph::maxArity() const {
+  if (childBegin_.empty()) return hyperarcCount() ? 2 : 0;
   std::uint32_t m = 0;
   for (std::size_t h = 0; h < hyperarcCount(); ++h) m = std::max(m, childBegin_[h + 1] - childBegin_[h]);
   return static_cast<int>(m);

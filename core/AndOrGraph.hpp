@@ -45,6 +45,7 @@ class AndOrGraph {
   std::uint32_t lastArc(std::size_t n) const { return arcBegin_[n + 1]; }
   std::uint32_t arcParent(std::size_t h) const;
   std::span<const std::uint32_t> arcChildren(std::size_t h) const {
+    if (childBegin_.empty()) return {children_.data() + 2 * h, 2};  // binary graph
     return {children_.data() + childBegin_[h], childBegin_[h + 1] - childBegin_[h]};
   }
   int arcWeight(std::size_t h) const { return weight_[h]; }
@@ -65,7 +66,7 @@ class AndOrGraph {
   std::vector<std::uint64_t> masks_;     // words_ per node
   std::vector<std::int16_t> dof_;
   std::vector<std::uint32_t> arcBegin_;  // nodes + 1
-  std::vector<std::uint32_t> childBegin_;  // hyperarcs + 1
+  std::vector<std::uint32_t> childBegin_;  // hyperarcs + 1; empty when every hyperarc is binary
   std::vector<std::uint32_t> children_;
   std::vector<std::int32_t> weight_;
   std::vector<std::uint16_t> direction_;

@@ -6,6 +6,7 @@
 #include <unordered_set>
 
 #include "core/AndOrGraphAssembler.hpp"
+#include "core/HyperarcBuffer.hpp"
 #include "core/Mobility.hpp"
 #include "core/SubsetTable.hpp"
 
@@ -61,7 +62,7 @@ class Builder {
         for (std::uint32_t tmp : bucket) {
           finalOf_[tmp] = static_cast<std::uint32_t>(order_.size());
           order_.push_back(tmp);
-          arcBegin_.push_back(static_cast<std::uint32_t>(weight_.size()));
+          arcBegin_.push_back(static_cast<std::uint32_t>(arcs_.size()));
           if (size > 1) expand(masks_[tmp]);
         }
       }
@@ -70,7 +71,7 @@ class Builder {
       r.message = e.why;
       return r;
     }
-    arcBegin_.push_back(static_cast<std::uint32_t>(weight_.size()));
+    arcBegin_.push_back(static_cast<std::uint32_t>(arcs_.size()));
     assemble(r.graph);
     return r;
   }
@@ -126,16 +127,13 @@ class Builder {
     checkArcLimit();
     int w = op >= 0 ? costs_.complexity(op) : 0;
     for (std::uint32_t c : children) w += dof_[c];
-    children_.insert(children_.end(), children);
-    childBegin_.push_back(static_cast<std::uint32_t>(children_.size()));
-    weight_.push_back(w);
-    direction_.push_back(direction < 0 ? kNoDirection : static_cast<std::uint16_t>(direction));
-    operation_.push_back(static_cast<std::uint8_t>(op < 0 ? 0 : op));
-    moving_.push_back(static_cast<std::uint8_t>(moving));
+    arcs_.add(std::span<const std::uint32_t>(children.begin(), children.size()), w,
+              direction < 0 ? kNoDirection : static_cast<std::uint16_t>(direction),
+              static_cast<std::uint8_t>(op < 0 ? 0 : op), static_cast<std::uint8_t>(moving));
   }
 
   void checkArcLimit() const {
-    if (weight_.size() >= opt_.maxHyperarcs)
+    if (arcs_.size() >= opt_.maxHyperarcs)
       throw LimitHit{"the graph has more than " + std::to_string(opt_.maxHyperarcs) + " hyperarcs"};
   }
 
@@ -275,12 +273,8 @@ class Builder {
     for (auto id : ids) w += dof_[id];
     const int op = costs_.operation<W>(std::span<const Set>(blocks));
     if (op >= 0) w += costs_.complexity(op);
-    children_.insert(children_.end(), ids.begin(), ids.end());
-    childBegin_.push_back(static_cast<std::uint32_t>(children_.size()));
-    weight_.push_back(w);
-    direction_.push_back(movingDir < 0 ? kNoDirection : static_cast<std::uint16_t>(movingDir));
-    operation_.push_back(static_cast<std::uint8_t>(op < 0 ? 0 : op));
-    moving_.push_back(static_cast<std::uint8_t>(moving));
+    arcs_.add(ids, w, movingDir < 0 ? kNoDirection : static_cast<std::uint16_t>(movingDir),
+              static_cast<std::uint8_t>(op < 0 ? 0 : op), static_cast<std::uint8_t>(moving));
   }
 
   // Moves the arrays into the graph in final node order, children sorted by id.
@@ -295,22 +289,46 @@ class Builder {
       for (int k = 0; k < W; ++k) masks[f * W + k] = masks_[order_[f]].w[k];
       dof[f] = dof_[order_[f]];
     }
-    for (std::size_t h = 0; h + 1 < childBegin_.size(); ++h) {
-      const std::uint32_t b = childBegin_[h], e = childBegin_[h + 1];
-      const std::uint32_t movingTmp = children_[b + moving_[h]];
-      for (std::uint32_t k = b; k < e; ++k) children_[k] = finalOf_[children_[k]];
-      std::sort(children_.begin() + b, children_.begin() + e);
-      const std::uint32_t movingFinal = finalOf_[movingTmp];
-      moving_[h] = static_cast<std::uint8_t>(std::find(children_.begin() + b, children_.begin() + e, movingFinal) -
-                                             (children_.begin() + b));
+    // Children to final ids, ascending; the moving index follows its child.
+    const std::size_t arcs = arcs_.size();
+    std::size_t childCount = 0;
+    for (std::size_t h = 0; h < arcs; ++h) {
+      auto kids = arcs_.children(h);
+      HyperarcRecord& r = arcs_[h];
+      const std::uint8_t wide = r.moving & HyperarcRecord::kWide;
+      const std::uint32_t movingFinal = finalOf_[kids[r.moving & ~HyperarcRecord::kWide]];
+      for (auto& c : kids) c = finalOf_[c];
+      std::sort(kids.begin(), kids.end());
+      r.moving = static_cast<std::uint8_t>(std::find(kids.begin(), kids.end(), movingFinal) - kids.begin()) | wide;
+      childCount += kids.size();
     }
+    auto& childBegin = a.childBegin();
+    auto& children = a.children();
+    auto& weight = a.weight();
+    auto& direction = a.direction();
+    auto& operation = a.operation();
+    auto& moving = a.moving();
+    resizeLarge(children, childCount);
+    resizeLarge(weight, arcs);
+    resizeLarge(direction, arcs);
+    resizeLarge(operation, arcs);
+    resizeLarge(moving, arcs);
+    const bool binary = arcs_.allBinary();
+    if (!binary) childBegin.assign(arcs + 1, 0);
+    std::size_t at = 0;
+    for (std::size_t h = 0; h < arcs; ++h) {
+      const auto kids = arcs_.children(h);
+      const HyperarcRecord& r = arcs_[h];
+      std::copy(kids.begin(), kids.end(), children.begin() + static_cast<std::ptrdiff_t>(at));
+      at += kids.size();
+      if (!binary) childBegin[h + 1] = static_cast<std::uint32_t>(at);
+      weight[h] = r.weight;
+      direction[h] = r.direction;
+      operation[h] = r.operation;
+      moving[h] = r.moving & ~HyperarcRecord::kWide;
+    }
+    arcs_ = HyperarcBuffer{};
     a.arcBegin() = std::move(arcBegin_);
-    a.childBegin() = std::move(childBegin_);
-    a.children() = std::move(children_);
-    a.weight() = std::move(weight_);
-    a.direction() = std::move(direction_);
-    a.operation() = std::move(operation_);
-    a.moving() = std::move(moving_);
   }
 
   struct Scratch {
@@ -337,12 +355,7 @@ class Builder {
   std::vector<std::uint32_t> order_;  // final id -> temporary id
 
   std::vector<std::uint32_t> arcBegin_;
-  std::vector<std::uint32_t> childBegin_{0};
-  std::vector<std::uint32_t> children_;
-  std::vector<std::int32_t> weight_;
-  std::vector<std::uint16_t> direction_;
-  std::vector<std::uint8_t> operation_;
-  std::vector<std::uint8_t> moving_;
+  HyperarcBuffer arcs_;
   std::vector<Scratch> scratch_;
 };
 

@@ -22,14 +22,22 @@ class CostModel {
   // complexity first. -1 when no liaison joins them.
   template <int W>
   int operation(std::span<const BasicPartSet<W>> children) const {
+    // One operation type for every liaison (synthetic families, many real
+    // products): any join of connected children establishes it.
+    if (single_ >= 0) return single_;
     BasicPartSet<W> all;
     for (const auto& c : children) all |= c;
+    // Every liaison between two children has an end outside the last child,
+    // so the last child need not be scanned; of two, scan the smaller.
+    std::size_t skip = children.size() - 1;
+    if (children.size() == 2 && children[1].count() < children[0].count()) skip = 0;
     for (int o : byComplexity_) {
       const auto& adj = opAdjacency_[o];
-      for (const auto& c : children) {
-        const BasicPartSet<W> others = all.minus(c);
+      for (std::size_t k = 0; k < children.size(); ++k) {
+        if (k == skip) continue;
+        const BasicPartSet<W> others = all.minus(children[k]);
         bool found = false;
-        c.forEach([&](int i) { found = found || widen<W>(adj[i]).intersects(others); });
+        children[k].forEach([&](int i) { found = found || widen<W>(adj[i]).intersects(others); });
         if (found) return o;
       }
     }
@@ -44,6 +52,7 @@ class CostModel {
   std::vector<Operation> ops_;
   std::vector<std::vector<PartSet>> opAdjacency_;  // [operation][part]
   std::vector<int> byComplexity_;
+  int single_ = -1;  // the only operation type of the liaisons, or -1
 };
 
 }  // namespace asmplan

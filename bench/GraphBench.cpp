@@ -1,0 +1,78 @@
+// Graph generation and exact counting on the synthetic families.
+#include <benchmark/benchmark.h>
+
+#include "core/Counts.hpp"
+#include "core/ProductAnalysis.hpp"
+#include "core/Synthetic.hpp"
+
+namespace {
+
+using namespace asmplan;
+
+void reportGraph(benchmark::State& state, const AndOrGraph& g) {
+  state.counters["nodes"] = static_cast<double>(g.nodeCount());
+  state.counters["hyperarcs"] = static_cast<double>(g.hyperarcCount());
+  state.counters["bytes_per_hyperarc"] =
+      g.hyperarcCount() ? static_cast<double>(g.memoryBytes()) / static_cast<double>(g.hyperarcCount()) : 0.0;
+}
+
+void BM_BuildComplete(benchmark::State& state) {
+  ProductAnalysis a(syntheticProduct("complete:" + std::to_string(state.range(0))));
+  for (auto _ : state) {
+    BuildResult r = a.buildGraph();
+    benchmark::DoNotOptimize(r.graph.hyperarcCount());
+    state.PauseTiming();
+    reportGraph(state, r.graph);
+    r = BuildResult{};  // free outside the timing
+    state.ResumeTiming();
+  }
+}
+BENCHMARK(BM_BuildComplete)->DenseRange(12, 16)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_CountComplete(benchmark::State& state) {
+  ProductAnalysis a(syntheticProduct("complete:" + std::to_string(state.range(0))));
+  const BuildResult r = a.buildGraph();
+  for (auto _ : state) benchmark::DoNotOptimize(countAll(r.graph));
+  reportGraph(state, r.graph);
+}
+BENCHMARK(BM_CountComplete)->DenseRange(12, 16)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// Build and count together: the figure a user waits for.
+void BM_BuildAndCount(benchmark::State& state, const std::string& spec) {
+  ProductAnalysis a(syntheticProduct(spec));
+  for (auto _ : state) {
+    const BuildResult r = a.buildGraph();
+    benchmark::DoNotOptimize(countAll(r.graph));
+    reportGraph(state, r.graph);
+  }
+}
+BENCHMARK_CAPTURE(BM_BuildAndCount, complete15, std::string("complete:15"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_BuildAndCount, chain50, std::string("chain:50"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_BuildAndCount, chain100, std::string("chain:100"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_BuildAndCount, chain200, std::string("chain:200"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_BuildAndCount, chain400, std::string("chain:400"))->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_BuildChain(benchmark::State& state) {
+  ProductAnalysis a(syntheticProduct("chain:" + std::to_string(state.range(0))));
+  for (auto _ : state) {
+    const BuildResult r = a.buildGraph();
+    benchmark::DoNotOptimize(r.graph.hyperarcCount());
+    reportGraph(state, r.graph);
+  }
+}
+BENCHMARK(BM_BuildChain)->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Unit(benchmark::kMillisecond);
+
+void BM_CountChain(benchmark::State& state) {
+  ProductAnalysis a(syntheticProduct("chain:" + std::to_string(state.range(0))));
+  const BuildResult r = a.buildGraph();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(countTrees(r.graph));
+    benchmark::DoNotOptimize(countSequences(r.graph));
+    benchmark::DoNotOptimize(countStates(r.graph));
+  }
+}
+BENCHMARK(BM_CountChain)->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
