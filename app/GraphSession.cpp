@@ -11,17 +11,28 @@ void GraphSession::addTo(CLI::App* sub) {
   product.addTo(sub);
   sub->add_option("--max-arity", maxArity, "largest number of children of a hyperarc (2: binary; up to 8)")
       ->check(CLI::Range(2, 8));
+  sub->add_option("--max-nodes", limits.maxNodes, "stop when the graph has more nodes than this")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{4'000'000'000}))
+      ->capture_default_str();
+  sub->add_option("--max-hyperarcs", limits.maxHyperarcs, "stop when the graph has more hyperarcs than this")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{4'000'000'000}))
+      ->capture_default_str();
 }
 
 int GraphSession::build() {
   analysis = product.load();
-  BuildOptions options;
+  BuildOptions options = limits;
   options.maxArity = maxArity;
   built = analysis->buildGraph(options);
+  if (built.status == BuildStatus::LimitReached) {
+    std::cerr << "asmplan: " << analysis->product().name << ": " << built.message
+              << " (raise --max-nodes or --max-hyperarcs if memory allows: a hyperarc takes 16 bytes)\n";
+    return kBadInput;
+  }
   if (built.status != BuildStatus::Complete) {
     std::cerr << "asmplan: no assembly plan exists for " << analysis->product().name << ": "
               << noPlanReason(analysis->product(), built) << "\n";
-    return built.status == BuildStatus::NotAssemblable ? kNoPlan : kBadInput;
+    return kNoPlan;
   }
   return kOk;
 }

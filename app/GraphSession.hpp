@@ -15,6 +15,7 @@ namespace asmplan::app {
 struct GraphSession {
   ProductArgument product;
   int maxArity = 2;
+  BuildOptions limits;
 
   void addTo(CLI::App* sub);
 

@@ -14,8 +14,9 @@ namespace asmplan {
 
 struct BuildOptions {
   int maxArity = 2;  // 2: binary hyperarcs; K > 2 also allows k-connectors up to K children
-  std::uint64_t maxNodes = 100'000'000;
-  std::uint64_t maxHyperarcs = 2'000'000'000;
+  // Defaults sized for a 24 GiB machine: a hyperarc takes 16 bytes.
+  std::uint64_t maxNodes = 20'000'000;
+  std::uint64_t maxHyperarcs = 400'000'000;
 };
 
 enum class BuildStatus {

@@ -12,6 +12,7 @@ add_library(asmplan_core STATIC
   JsonReader.cpp
   MeshLoader.cpp
   Mobility.cpp
+  ModularCounts.cpp
   NoPlanReason.cpp
   PartSetSyntax.cpp
   Product.cpp

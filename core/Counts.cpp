@@ -1,5 +1,7 @@
 #include "core/Counts.hpp"
 
+#include "core/ModularCounts.hpp"
+
 #include <unordered_map>
 
 namespace asmplan {
@@ -143,7 +145,7 @@ class StateCounter {
 
 }  // namespace
 
-BigInt countTrees(const AndOrGraph& g) {
+BigInt countTreesBig(const AndOrGraph& g) {
   const std::size_t n = g.nodeCount();
   std::vector<BigInt> t(n);
   BigInt tmp;
@@ -164,8 +166,18 @@ BigInt countTrees(const AndOrGraph& g) {
   return n ? t[0] : BigInt(0);
 }
 
-BigInt countSequences(const AndOrGraph& g) {
+BigInt countSequencesBig(const AndOrGraph& g) {
   return g.maxArity() <= 2 ? sequencesBinary(g) : sequencesGeneral(g);
+}
+
+BigInt countTrees(const AndOrGraph& g) {
+  if (auto m = countTreesAndSequencesModular(g)) return std::move(m->trees);
+  return countTreesBig(g);
+}
+
+BigInt countSequences(const AndOrGraph& g) {
+  if (auto m = countTreesAndSequencesModular(g)) return std::move(m->sequences);
+  return countSequencesBig(g);
 }
 
 BigInt countStates(const AndOrGraph& g) {
@@ -178,8 +190,13 @@ GraphCounts countAll(const AndOrGraph& g) {
   GraphCounts c;
   c.nodes = g.nodeCount();
   c.hyperarcs = g.hyperarcCount();
-  c.trees = countTrees(g);
-  c.sequences = countSequences(g);
+  if (auto m = countTreesAndSequencesModular(g)) {
+    c.trees = std::move(m->trees);
+    c.sequences = std::move(m->sequences);
+  } else {
+    c.trees = countTreesBig(g);
+    c.sequences = countSequencesBig(g);
+  }
   c.states = countStates(g);
   return c;
 }

@@ -33,4 +33,10 @@ BigInt countStates(const AndOrGraph& g);
 
 GraphCounts countAll(const AndOrGraph& g);
 
+// The same recurrences in big-integer arithmetic throughout: the reference
+// for the multi-modular path (ModularCounts.hpp), and the path for
+// k-connectors.
+BigInt countTreesBig(const AndOrGraph& g);
+BigInt countSequencesBig(const AndOrGraph& g);
+
 }  // namespace asmplan

@@ -96,7 +96,11 @@ struct BasicPartSet {
     for (int k = 0; k < W; ++k) w[k] &= o.w[k];
     return *this;
   }
-  bool operator==(const BasicPartSet& o) const = default;
+  bool operator==(const BasicPartSet& o) const {
+    std::uint64_t diff = 0;  // word by word: the defaulted form calls memcmp
+    for (int k = 0; k < W; ++k) diff |= w[k] ^ o.w[k];
+    return diff == 0;
+  }
 
   // Calls f(i) for every part i in increasing order.
   template <typename F>

@@ -18,7 +18,7 @@ class SubsetTable {
 
   explicit SubsetTable(int parts) {
     if constexpr (Direct) state_.assign(std::size_t{1} << parts, kUnknown);
-    else rehash(1 << 12);
+    else index_.assign(std::size_t{1} << 12, Probe{});
   }
 
   // The slot of s (created as kUnknown when absent); z is s's Zobrist hash.
@@ -28,27 +28,41 @@ class SubsetTable {
       (void)z;
       return static_cast<std::size_t>(s.w[0]);
     } else {
-      std::size_t mask = index_.size() - 1;
+      const std::size_t mask = index_.size() - 1;
       for (std::size_t h = mix(z) & mask;; h = (h + 1) & mask) {
-        const std::uint32_t e = index_[h];
-        if (e == kEmpty) {
-          const auto id = static_cast<std::uint32_t>(keys_.size());
-          keys_.push_back(s);
-          hashes_.push_back(z);
-          state_.push_back(kUnknown);
-          index_[h] = id;
-          if (keys_.size() * 2 > index_.size()) rehash(index_.size() * 2);
+        Probe& p = index_[h];
+        if (p.entry == kEmpty) {
+          const auto id = static_cast<std::uint32_t>(entries_.size());
+          entries_.push_back({s, kUnknown});
+          p = {z, id};
+          if (entries_.size() * 2 > index_.size()) rehash(index_.size() * 2);
           return id;
         }
-        if (hashes_[e] == z && keys_[e] == s) return e;
+        if (p.hash == z && same(entries_[p.entry].key, s)) return p.entry;
       }
     }
   }
-  std::int32_t& state(std::size_t slot) { return state_[slot]; }
-  std::size_t size() const { return state_.size(); }
+  std::int32_t& state(std::size_t slot) {
+    if constexpr (Direct) return state_[slot];
+    else return entries_[slot].state;
+  }
 
  private:
   static constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
+  struct Probe {
+    std::uint64_t hash = 0;
+    std::uint32_t entry = kEmpty;
+  };
+  struct Entry {
+    BasicPartSet<W> key;
+    std::int32_t state;
+  };
+  // Word by word: the defaulted comparison calls memcmp, which is slower for 1-8 words.
+  static bool same(const BasicPartSet<W>& a, const BasicPartSet<W>& b) {
+    std::uint64_t diff = 0;
+    for (int k = 0; k < W; ++k) diff |= a.w[k] ^ b.w[k];
+    return diff == 0;
+  }
   static std::size_t mix(std::uint64_t z) {
     z ^= z >> 33;
     z *= 0xff51afd7ed558ccdull;
@@ -56,19 +70,20 @@ class SubsetTable {
     return static_cast<std::size_t>(z);
   }
   void rehash(std::size_t capacity) {
-    index_.assign(capacity, kEmpty);
+    std::vector<Probe> old = std::move(index_);
+    index_.assign(capacity, Probe{});
     const std::size_t mask = capacity - 1;
-    for (std::uint32_t e = 0; e < keys_.size(); ++e) {
-      std::size_t h = mix(hashes_[e]) & mask;
-      while (index_[h] != kEmpty) h = (h + 1) & mask;
-      index_[h] = e;
+    for (const Probe& p : old) {
+      if (p.entry == kEmpty) continue;
+      std::size_t h = mix(p.hash) & mask;
+      while (index_[h].entry != kEmpty) h = (h + 1) & mask;
+      index_[h] = p;
     }
   }
 
-  std::vector<std::int32_t> state_;
-  std::vector<BasicPartSet<W>> keys_;
-  std::vector<std::uint64_t> hashes_;
-  std::vector<std::uint32_t> index_;
+  std::vector<std::int32_t> state_;  // direct
+  std::vector<Entry> entries_;       // hashed
+  std::vector<Probe> index_;
 };
 
 // Deterministic 64-bit keys for Zobrist hashing (splitmix64).

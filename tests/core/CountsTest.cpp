@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/AndOrGraphBuilder.hpp"
+#include "core/ModularCounts.hpp"
 #include "core/PartSetSyntax.hpp"
 #include "core/ProductAnalysis.hpp"
 #include "core/StateGraph.hpp"
@@ -215,6 +216,47 @@ TEST(StateGraph, SimpleShapedChainHasPathsEqualToSequences) {
   ASSERT_TRUE(sg->final());
   EXPECT_EQ(sg->countPaths(), countSequences(r.graph));
   EXPECT_FALSE(buildStateGraph(r.graph, 51));
+}
+
+}  // namespace
+}  // namespace asmplan
+
+namespace asmplan {
+namespace {
+
+TEST(Counts, MultiModularPathAgreesWithBigIntegers) {
+  for (const char* spec : {"complete:1", "complete:2", "complete:9", "chain:2", "chain:60", "chain:150", "star:12",
+                           "random:12:3:1", "random:14:2.5:2", "random:16:2.2:3", "chain:30", "random:9:8:4"}) {
+    ProductAnalysis a(syntheticProduct(spec));
+    const auto r = a.buildGraph();
+    const auto m = countTreesAndSequencesModular(r.graph);
+    ASSERT_TRUE(m) << spec;
+    EXPECT_EQ(m->trees, countTreesBig(r.graph)) << spec;
+    EXPECT_EQ(m->sequences, countSequencesBig(r.graph)) << spec;
+  }
+}
+
+TEST(Counts, MultiModularPathHandlesDeadEndsAndNoPlan) {
+  Product p = syntheticProduct("chain:6");
+  SplitFeasibility none([](const PartSet&, const PartSet&) { return kInfeasible; });
+  const auto r = buildAndOrGraph(p, none, DirectionSet{});
+  const auto m = countTreesAndSequencesModular(r.graph);
+  ASSERT_TRUE(m);
+  EXPECT_EQ(m->trees, 0);
+  EXPECT_EQ(m->sequences, 0);
+  // p1 and p2 can never be separated, and every plan must separate them:
+  // the graph has nodes and hyperarcs but no plan.
+  SplitFeasibility keep([](const PartSet& moving, const PartSet& fixed) {
+    const PartSet both = moving | fixed;
+    return both.test(0) && both.test(1) && moving.test(0) != moving.test(1) ? kInfeasible : kFeasibleNoDirection;
+  });
+  const auto k = buildAndOrGraph(p, keep, DirectionSet{});
+  EXPECT_GT(k.graph.hyperarcCount(), 0u);
+  const auto mk = countTreesAndSequencesModular(k.graph);
+  ASSERT_TRUE(mk);
+  EXPECT_EQ(mk->trees, 0);
+  EXPECT_EQ(mk->sequences, 0);
+  EXPECT_EQ(countTreesBig(k.graph), 0);
 }
 
 }  // namespace

@@ -1,0 +1,24 @@
+// Exact tree and sequence counts of binary AND/OR graphs by multi-modular
+// arithmetic: the recurrences run modulo several primes below 2^62, and the
+// Chinese remainder theorem recovers the integer. A first pass in long double
+// bounds the result, which fixes how many primes are needed. Each hyperarc
+// then costs one 64x64-bit product per prime instead of a big-integer
+// multiplication.
+#pragma once
+
+#include <optional>
+
+#include "core/AndOrGraph.hpp"
+#include "core/Counts.hpp"
+
+namespace asmplan {
+
+struct TreeSequenceCounts {
+  BigInt trees, sequences;
+};
+
+// nullopt when the graph has k-connectors, or when the bound overflows long
+// double (callers then use the big-integer recurrences).
+std::optional<TreeSequenceCounts> countTreesAndSequencesModular(const AndOrGraph& g);
+
+}  // namespace asmplan
