@@ -12,7 +12,9 @@ namespace asmplan {
 
 namespace {
 
-using Model = fcl::BVHModel<fcl::OBBRSSd>;
+// AABB trees: much cheaper to build than OBB/RSS trees, and tight for sweeps
+// along the axis directions, which dominate the candidate set.
+using Model = fcl::BVHModel<fcl::AABBd>;
 
 // Signed volume of a closed mesh: negative when its normals point inwards.
 double signedVolume(const TriangleMesh& m) {

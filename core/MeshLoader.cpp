@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <cstring>
 #include <fstream>
+#include <unordered_map>
 
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
@@ -50,7 +52,47 @@ TriangleMesh loadMesh(const std::string& path) {
       out.triangles.push_back({base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
     }
   }
+  out = weldVertices(out);
   if (out.triangles.empty()) throw InputError(path, "", "the mesh has no triangles");
+  return out;
+}
+
+TriangleMesh weldVertices(const TriangleMesh& in) {
+  // Exact positions: CAD exports repeat each shared vertex bit for bit.
+  struct Key {
+    double x, y, z;
+    bool operator==(const Key& o) const { return x == o.x && y == o.y && z == o.z; }
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const {
+      std::uint64_t h = 0;
+      for (double d : {k.x, k.y, k.z}) {
+        std::uint64_t bits;
+        std::memcpy(&bits, &d, sizeof bits);
+        h = (h ^ bits) * 0x9E3779B97F4A7C15ull;
+      }
+      return static_cast<std::size_t>(h ^ (h >> 29));
+    }
+  };
+  TriangleMesh out;
+  std::unordered_map<Key, std::uint32_t, KeyHash> index;
+  index.reserve(in.vertices.size());
+  std::vector<std::uint32_t> remap(in.vertices.size());
+  for (std::size_t v = 0; v < in.vertices.size(); ++v) {
+    const auto& p = in.vertices[v];
+    const Key k{p.x() + 0.0, p.y() + 0.0, p.z() + 0.0};  // + 0.0 folds -0 into 0
+    auto [it, fresh] = index.emplace(k, static_cast<std::uint32_t>(out.vertices.size()));
+    if (fresh) out.vertices.push_back(p);
+    remap[v] = it->second;
+  }
+  out.triangles.reserve(in.triangles.size());
+  for (const auto& t : in.triangles) {
+    const std::array<std::uint32_t, 3> r{remap[t[0]], remap[t[1]], remap[t[2]]};
+    if (r[0] == r[1] || r[1] == r[2] || r[0] == r[2]) continue;
+    const auto& a = out.vertices[r[0]];
+    if ((out.vertices[r[1]] - a).cross(out.vertices[r[2]] - a).squaredNorm() == 0.0) continue;  // no area
+    out.triangles.push_back(r);
+  }
   return out;
 }
 

@@ -12,4 +12,9 @@ namespace asmplan {
 // not a mesh, has no triangles or has non-finite coordinates.
 TriangleMesh loadMesh(const std::string& path);
 
+// Merges vertices at exactly the same position and drops the triangles that
+// collapse or have no area. Formats like STL repeat every vertex per triangle; without
+// welding, no two triangles share an edge.
+TriangleMesh weldVertices(const TriangleMesh& mesh);
+
 }  // namespace asmplan

@@ -1,0 +1,58 @@
+#include "core/MeshLoader.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/InputError.hpp"
+#include "tests/support/TestProducts.hpp"
+
+namespace asmplan {
+namespace {
+
+// An ASCII STL of the unit cube: every triangle repeats its vertices.
+std::string cubeStl() {
+  const TriangleMesh m = test::box({0, 0, 0}, {1, 1, 1});
+  std::string s = "solid cube\n";
+  for (const auto& t : m.triangles) {
+    s += "facet normal 0 0 0\nouter loop\n";
+    for (auto i : t) {
+      const auto& v = m.vertices[i];
+      s += "vertex " + std::to_string(v.x()) + " " + std::to_string(v.y()) + " " + std::to_string(v.z()) + "\n";
+    }
+    s += "endloop\nendfacet\n";
+  }
+  return s + "endsolid cube\n";
+}
+
+TEST(MeshLoader, WeldsTheRepeatedVerticesOfStl) {
+  const auto d = test::tempDir();
+  test::writeFile(d / "cube.stl", cubeStl());
+  const TriangleMesh m = loadMesh((d / "cube.stl").string());
+  EXPECT_EQ(m.vertices.size(), 8u);
+  EXPECT_EQ(m.triangles.size(), 12u);
+}
+
+TEST(MeshLoader, WeldingDropsCollapsedTriangles) {
+  TriangleMesh m;
+  m.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 0, 0}, {-0.0, 0, 0}};
+  m.triangles = {{0, 1, 2}, {0, 3, 1}, {4, 0, 2}};
+  const TriangleMesh w = weldVertices(m);
+  EXPECT_EQ(w.vertices.size(), 3u);
+  ASSERT_EQ(w.triangles.size(), 1u);
+}
+
+TEST(MeshLoader, RejectsWhatIsNotAMesh) {
+  const auto d = test::tempDir();
+  test::writeFile(d / "notes.obj", "");
+  EXPECT_THROW(loadMesh((d / "notes.obj").string()), InputError);
+  EXPECT_THROW(loadMesh((d / "missing.stl").string()), InputError);
+  test::writeFile(d / "flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n");
+  try {
+    loadMesh((d / "flat.obj").string());
+    FAIL() << "a mesh of one degenerate triangle was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no triangles"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace asmplan
