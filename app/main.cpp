@@ -8,7 +8,7 @@
 
 int main(int argc, char** argv) {
   using namespace asmplan;
-  CLI::App cli{"asmplan: the AND/OR graph of a product's assembly plans, its counts and its searches"};
+  CLI::App cli{"asmplan: the AND/OR graph of a product's assembly plans and its exact counts"};
   cli.name("asmplan");
   cli.require_subcommand(1);
   std::vector<app::Command> commands{app::addGraphCommand(cli), app::addCountCommand(cli),

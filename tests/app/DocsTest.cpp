@@ -1,0 +1,60 @@
+// The documentation's examples are run, so that they cannot go stale.
+#include <regex>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include "core/ProductLoader.hpp"
+#include "tests/support/TestProducts.hpp"
+
+namespace asmplan {
+namespace {
+
+// The first ```json block of a Markdown file.
+std::string firstJsonBlock(const std::string& markdown) {
+  const auto start = markdown.find("```json\n");
+  if (start == std::string::npos) return "";
+  const auto end = markdown.find("```", start + 8);
+  return markdown.substr(start + 8, end - start - 8);
+}
+
+TEST(Docs, ProductFormatExampleLoads) {
+  const std::string doc = test::readFile(test::sourceRoot() / "docs/product-format.md");
+  const std::string json = firstJsonBlock(doc);
+  ASSERT_FALSE(json.empty());
+  const auto d = test::tempDir();
+  std::filesystem::copy(test::simpleProductDir() / "meshes", d / "meshes");
+  test::writeFile(d / "product.json", json);
+  const Product p = loadProduct(d.string());
+  EXPECT_EQ(p.partCount(), 4);
+  EXPECT_EQ(p.liaisons.size(), 5u);
+  EXPECT_EQ(p.splitOverrides.size(), 2u);
+  EXPECT_EQ(p.unstable.size(), 1u);
+  EXPECT_TRUE(p.hasDisassemblyWeights);
+}
+
+TEST(Docs, ReadmeCommandsRun) {
+  // Every line of the README's shell blocks that runs build/bin/asmplan.
+  std::istringstream readme(test::readFile(test::sourceRoot() / "README.md"));
+  std::string line;
+  bool inShell = false;
+  int ran = 0;
+  while (std::getline(readme, line)) {
+    if (line.rfind("```", 0) == 0) {
+      inShell = line == "```sh";
+      continue;
+    }
+    if (!inShell || line.rfind("build/bin/asmplan ", 0) != 0) continue;
+    std::string command = line.substr(0, line.find("  #"));  // drop the comment
+    command.replace(0, std::string("build/bin/asmplan").size(), ASMPLAN_BINARY);
+    const std::string full = "cd '" + test::sourceRoot().string() + "' && " + command + " > /dev/null 2>&1";
+    const int status = std::system(full.c_str());
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << line;
+    ++ran;
+  }
+  EXPECT_GE(ran, 5);
+}
+
+}  // namespace
+}  // namespace asmplan
