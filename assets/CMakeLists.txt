@@ -1,2 +1,3 @@
 # Generators of the committed example meshes (developer tools).
 add_executable(asmplan-make-simple generators/SimpleProduct.cpp)
+target_link_libraries(asmplan-make-simple PRIVATE asmplan::core)

@@ -6,6 +6,7 @@
 #include <unordered_set>
 
 #include "core/AndOrGraphAssembler.hpp"
+#include "core/Connectivity.hpp"
 #include "core/HyperarcBuffer.hpp"
 #include "core/Mobility.hpp"
 #include "core/SubsetTable.hpp"
@@ -83,19 +84,7 @@ class Builder {
     return z;
   }
 
-  bool connected(const Set& s) const {
-    const int start = s.lowest();
-    if (start < 0) return false;
-    Set reached = Set::single(start), frontier = reached;
-    while (frontier.any()) {
-      Set next;
-      frontier.forEach([&](int i) { next |= adj_[i]; });
-      next = (next & s).minus(reached);
-      reached |= next;
-      frontier = next;
-    }
-    return reached == s;
-  }
+  bool connected(const Set& s) const { return connectedSet(adj_, s); }
 
   // The csp state of s, computing it on first sight. `knownConnected` skips
   // the connectivity test for sets built connected.

@@ -1,5 +1,7 @@
 #include "core/Product.hpp"
 
+#include "core/Connectivity.hpp"
+
 namespace asmplan {
 
 int Product::partIndex(const std::string& name) const {
@@ -26,37 +28,15 @@ std::string Product::partSetName(const PartSet& s) const {
   return out;
 }
 
-bool isConnected(const std::vector<PartSet>& adjacency, const PartSet& s) {
-  const int start = s.lowest();
-  if (start < 0) return false;
-  PartSet reached = PartSet::single(start);
-  PartSet frontier = reached;
-  while (frontier.any()) {
-    PartSet next;
-    frontier.forEach([&](int i) { next |= adjacency[i]; });
-    next = (next & s).minus(reached);
-    reached |= next;
-    frontier = next;
-  }
-  return reached == s;
-}
+bool isConnected(const std::vector<PartSet>& adjacency, const PartSet& s) { return connectedSet(adjacency, s); }
 
 std::vector<PartSet> liaisonComponents(const Product& p) {
   const auto adj = p.adjacency();
   std::vector<PartSet> comps;
   PartSet left = p.allParts();
   while (left.any()) {
-    PartSet comp = PartSet::single(left.lowest());
-    PartSet frontier = comp;
-    while (frontier.any()) {
-      PartSet next;
-      frontier.forEach([&](int i) { next |= adj[i]; });
-      next = next.minus(comp);
-      comp |= next;
-      frontier = next;
-    }
-    comps.push_back(comp);
-    left = left.minus(comp);
+    comps.push_back(reachable(adj, left, left.lowest()));
+    left = left.minus(comps.back());
   }
   return comps;
 }

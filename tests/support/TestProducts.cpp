@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include "assets/generators/Lathe.hpp"
 #include "core/ProductLoader.hpp"
 
 namespace asmplan::test {
@@ -24,34 +25,7 @@ TriangleMesh box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
 }
 
 TriangleMesh lathe(const std::vector<std::pair<double, double>>& profile, int segments) {
-  TriangleMesh m;
-  const double pi = std::acos(-1.0);
-  std::vector<std::uint32_t> first(profile.size());
-  for (std::size_t i = 0; i < profile.size(); ++i) {
-    first[i] = static_cast<std::uint32_t>(m.vertices.size());
-    const auto [r, z] = profile[i];
-    if (r == 0.0) {
-      m.vertices.emplace_back(0, 0, z);
-    } else {
-      for (int k = 0; k < segments; ++k) {
-        const double a = 2 * pi * k / segments;
-        m.vertices.emplace_back(r * std::cos(a), r * std::sin(a), z);
-      }
-    }
-  }
-  auto at = [&](std::size_t i, int k) {
-    return profile[i].first == 0.0 ? first[i] : first[i] + static_cast<std::uint32_t>(k % segments);
-  };
-  for (std::size_t i = 0; i < profile.size(); ++i) {
-    const std::size_t j = (i + 1) % profile.size();
-    if (profile[i].first == 0.0 && profile[j].first == 0.0) continue;
-    for (int k = 0; k < segments; ++k) {
-      const auto p0 = at(i, k), p1 = at(i, k + 1), q0 = at(j, k), q1 = at(j, k + 1);
-      if (q0 != q1) m.triangles.push_back({p0, q1, q0});
-      if (p0 != p1) m.triangles.push_back({p0, p1, q1});
-    }
-  }
-  return m;
+  return generators::lathe(profile, segments);
 }
 
 Product meshProduct(const std::vector<std::pair<std::string, TriangleMesh>>& parts, double tolerance) {
