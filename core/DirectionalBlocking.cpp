@@ -12,9 +12,9 @@ namespace asmplan {
 
 namespace {
 
-// AABB trees: much cheaper to build than OBB/RSS trees, and tight for sweeps
-// along the axis directions, which dominate the candidate set.
-using Model = fcl::BVHModel<fcl::AABBd>;
+// Oriented bounding-volume trees: FCL collides them in place. (For AABB
+// trees it copies both models on every query.)
+using Model = fcl::BVHModel<fcl::OBBd>;
 
 // Signed volume of a closed mesh: negative when its normals point inwards.
 double signedVolume(const TriangleMesh& m) {
