@@ -54,8 +54,14 @@ void printText(const ProductAnalysis& a, const SplitExplanation& e) {
                   << p.parts[v.blocks[k].second].name;
       std::cout << "\n";
     }
-    if (freeCount == 0)
+    if (freeCount == 0) {
       std::cout << "  the two sides cannot be separated along any of the " << dirs.size() << " candidate directions\n";
+    } else {
+      std::cout << "  " << p.partSetName(e.first) << " can leave along:";
+      for (const auto& v : e.directions)
+        if (v.free) std::cout << " " << dirs.names[v.direction];
+      std::cout << " (or " << p.partSetName(e.second) << " along the opposite)\n";
+    }
   }
   if (e.override)
     std::cout << "  the model " << (e.override->feasible ? "allows" : "forbids") << " this split: " << e.override->reason
