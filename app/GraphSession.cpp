@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/ExitCodes.hpp"
+#include "app/ProgressLine.hpp"
 #include "core/NoPlanReason.hpp"
 
 namespace asmplan::app {
@@ -23,6 +24,13 @@ int GraphSession::build() {
   analysis = product.load();
   BuildOptions options = limits;
   options.maxArity = maxArity;
+  ProgressLine line("building the AND/OR graph");
+  if (line.enabled()) {
+    options.progress = [&line](std::uint64_t expanded, std::uint64_t found, std::uint64_t arcs) {
+      line.update(std::to_string(expanded) + " of " + std::to_string(found) + " nodes expanded, " +
+                  std::to_string(arcs) + " hyperarcs");
+    };
+  }
   built = analysis->buildGraph(options);
   if (built.status == BuildStatus::LimitReached) {
     std::cerr << "asmplan: " << analysis->product().name << ": " << built.message

@@ -65,13 +65,20 @@ BENCHMARK(BM_BuildChain)->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Unit(benchmark:
 void BM_CountChain(benchmark::State& state) {
   ProductAnalysis a(syntheticProduct("chain:" + std::to_string(state.range(0))));
   const BuildResult r = a.buildGraph();
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(countTrees(r.graph));
-    benchmark::DoNotOptimize(countSequences(r.graph));
-    benchmark::DoNotOptimize(countStates(r.graph));
-  }
+  for (auto _ : state) benchmark::DoNotOptimize(countAll(r.graph));
 }
 BENCHMARK(BM_CountChain)->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Unit(benchmark::kMillisecond);
+
+// The same counts with big integers throughout (the reference path).
+void BM_CountChainBig(benchmark::State& state) {
+  ProductAnalysis a(syntheticProduct("chain:" + std::to_string(state.range(0))));
+  const BuildResult r = a.buildGraph();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(countTreesBig(r.graph));
+    benchmark::DoNotOptimize(countSequencesBig(r.graph));
+  }
+}
+BENCHMARK(BM_CountChainBig)->Arg(100)->Arg(400)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 

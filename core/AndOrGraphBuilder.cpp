@@ -65,6 +65,7 @@ class Builder {
           order_.push_back(tmp);
           arcBegin_.push_back(static_cast<std::uint32_t>(arcs_.size()));
           if (size > 1) expand(masks_[tmp]);
+          if (opt_.progress && (order_.size() & 1023) == 0) opt_.progress(order_.size(), masks_.size(), arcs_.size());
         }
       }
     } catch (const LimitHit& e) {

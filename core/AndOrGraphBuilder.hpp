@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "core/AndOrGraph.hpp"
@@ -17,6 +18,10 @@ struct BuildOptions {
   // Defaults sized for a 24 GiB machine: a hyperarc takes 16 bytes.
   std::uint64_t maxNodes = 20'000'000;
   std::uint64_t maxHyperarcs = 400'000'000;
+  // Called now and then during long builds (at most every 1024 expanded
+  // nodes) with the nodes expanded so far, the nodes found and the
+  // hyperarcs made. Unset: no calls.
+  std::function<void(std::uint64_t expanded, std::uint64_t found, std::uint64_t hyperarcs)> progress;
 };
 
 enum class BuildStatus {
