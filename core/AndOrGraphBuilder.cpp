@@ -89,7 +89,7 @@ class Builder {
 
   // The csp state of s, computing it on first sight. `knownConnected` skips
   // the connectivity test for sets built connected.
-  std::int32_t& cspState(const Set& s, std::uint64_t z, bool knownConnected, std::size_t& slotOut) {
+  std::int32_t cspState(const Set& s, std::uint64_t z, bool knownConnected, std::size_t& slotOut) {
     slotOut = table_.slot(s, z);
     std::int32_t& st = table_.state(slotOut);
     if (st == SubsetTable<W, Direct>::kUnknown) {
