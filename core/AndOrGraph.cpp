@@ -64,9 +64,9 @@ int AndOrGraph::maxArity() const {
 }
 
 std::size_t AndOrGraph::memoryBytes() const {
-  return masks_.capacity() * 8 + dof_.capacity() * 2 + arcBegin_.capacity() * 4 + childBegin_.capacity() * 4 +
-         children_.capacity() * 4 + weight_.capacity() * 4 + direction_.capacity() * 2 +
-         operation_.capacity() + moving_.capacity();
+  return masks_.capacity() * 8 + dof_.capacity() * 2 + arcBegin_.capacity() * 4 + childBegin_.capacityBytes() +
+         children_.capacityBytes() + weight_.capacityBytes() + direction_.capacityBytes() +
+         operation_.capacityBytes() + moving_.capacityBytes();
 }
 
 }  // namespace asmplan

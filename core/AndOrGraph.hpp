@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 
+#include "core/LargeArray.hpp"
 #include "core/PartSet.hpp"
 
 namespace asmplan {
@@ -66,12 +67,12 @@ class AndOrGraph {
   std::vector<std::uint64_t> masks_;     // words_ per node
   std::vector<std::int16_t> dof_;
   std::vector<std::uint32_t> arcBegin_;  // nodes + 1
-  std::vector<std::uint32_t> childBegin_;  // hyperarcs + 1; empty when every hyperarc is binary
-  std::vector<std::uint32_t> children_;
-  std::vector<std::int32_t> weight_;
-  std::vector<std::uint16_t> direction_;
-  std::vector<std::uint8_t> operation_;
-  std::vector<std::uint8_t> moving_;
+  LargeArray<std::uint32_t> childBegin_;  // hyperarcs + 1; empty when every hyperarc is binary
+  LargeArray<std::uint32_t> children_;
+  LargeArray<std::int32_t> weight_;
+  LargeArray<std::uint16_t> direction_;
+  LargeArray<std::uint8_t> operation_;
+  LargeArray<std::uint8_t> moving_;
 };
 
 }  // namespace asmplan

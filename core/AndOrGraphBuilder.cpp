@@ -7,7 +7,6 @@
 
 #include "core/AndOrGraphAssembler.hpp"
 #include "core/Connectivity.hpp"
-#include "core/HyperarcBuffer.hpp"
 #include "core/Mobility.hpp"
 #include "core/SubsetTable.hpp"
 
@@ -63,9 +62,9 @@ class Builder {
         for (std::uint32_t tmp : bucket) {
           finalOf_[tmp] = static_cast<std::uint32_t>(order_.size());
           order_.push_back(tmp);
-          arcBegin_.push_back(static_cast<std::uint32_t>(arcs_.size()));
+          arcBegin_.push_back(static_cast<std::uint32_t>(weight_.size()));
           if (size > 1) expand(masks_[tmp]);
-          if (opt_.progress && (order_.size() & 1023) == 0) opt_.progress(order_.size(), masks_.size(), arcs_.size());
+          if (opt_.progress && (order_.size() & 1023) == 0) opt_.progress(order_.size(), masks_.size(), weight_.size());
         }
       }
     } catch (const LimitHit& e) {
@@ -73,7 +72,7 @@ class Builder {
       r.message = e.why;
       return r;
     }
-    arcBegin_.push_back(static_cast<std::uint32_t>(arcs_.size()));
+    arcBegin_.push_back(static_cast<std::uint32_t>(weight_.size()));
     assemble(r.graph);
     return r;
   }
@@ -117,13 +116,26 @@ class Builder {
     checkArcLimit();
     int w = op >= 0 ? costs_.complexity(op) : 0;
     for (std::uint32_t c : children) w += dof_[c];
-    arcs_.add(std::span<const std::uint32_t>(children.begin(), children.size()), w,
-              direction < 0 ? kNoDirection : static_cast<std::uint16_t>(direction),
-              static_cast<std::uint8_t>(op < 0 ? 0 : op), static_cast<std::uint8_t>(moving));
+    appendArc(std::span<const std::uint32_t>(children.begin(), children.size()), w, direction, op, moving);
+  }
+
+  // Children are temporary ids until assemble(). Child offsets are only kept
+  // once a hyperarc with more than two children appears.
+  void appendArc(std::span<const std::uint32_t> children, int weight, int direction, int op, int moving) {
+    if (children.size() != 2 && childBegin_.empty()) {
+      childBegin_.resize(weight_.size() + 1);
+      for (std::size_t h = 0; h <= weight_.size(); ++h) childBegin_[h] = static_cast<std::uint32_t>(2 * h);
+    }
+    for (std::uint32_t c : children) children_.push_back(c);
+    if (!childBegin_.empty()) childBegin_.push_back(static_cast<std::uint32_t>(children_.size()));
+    weight_.push_back(weight);
+    direction_.push_back(direction < 0 ? kNoDirection : static_cast<std::uint16_t>(direction));
+    operation_.push_back(static_cast<std::uint8_t>(op < 0 ? 0 : op));
+    moving_.push_back(static_cast<std::uint8_t>(moving));
   }
 
   void checkArcLimit() const {
-    if (arcs_.size() >= opt_.maxHyperarcs)
+    if (weight_.size() >= opt_.maxHyperarcs)
       throw LimitHit{"the graph has more than " + std::to_string(opt_.maxHyperarcs) + " hyperarcs"};
   }
 
@@ -263,8 +275,7 @@ class Builder {
     for (auto id : ids) w += dof_[id];
     const int op = costs_.operation<W>(std::span<const Set>(blocks));
     if (op >= 0) w += costs_.complexity(op);
-    arcs_.add(ids, w, movingDir < 0 ? kNoDirection : static_cast<std::uint16_t>(movingDir),
-              static_cast<std::uint8_t>(op < 0 ? 0 : op), static_cast<std::uint8_t>(moving));
+    appendArc(ids, w, movingDir, op, moving);
   }
 
   // Moves the arrays into the graph in final node order, children sorted by id.
@@ -280,45 +291,29 @@ class Builder {
       dof[f] = dof_[order_[f]];
     }
     // Children to final ids, ascending; the moving index follows its child.
-    const std::size_t arcs = arcs_.size();
-    std::size_t childCount = 0;
+    const std::size_t arcs = weight_.size();
+    const bool binary = childBegin_.empty();
     for (std::size_t h = 0; h < arcs; ++h) {
-      auto kids = arcs_.children(h);
-      HyperarcRecord& r = arcs_[h];
-      const std::uint8_t wide = r.moving & HyperarcRecord::kWide;
-      const std::uint32_t movingFinal = finalOf_[kids[r.moving & ~HyperarcRecord::kWide]];
-      for (auto& c : kids) c = finalOf_[c];
-      std::sort(kids.begin(), kids.end());
-      r.moving = static_cast<std::uint8_t>(std::find(kids.begin(), kids.end(), movingFinal) - kids.begin()) | wide;
-      childCount += kids.size();
+      std::uint32_t* b = children_.data() + (binary ? 2 * h : childBegin_[h]);
+      std::uint32_t* e = children_.data() + (binary ? 2 * h + 2 : childBegin_[h + 1]);
+      const std::uint32_t movingFinal = finalOf_[b[moving_[h]]];
+      for (std::uint32_t* c = b; c != e; ++c) *c = finalOf_[*c];
+      std::sort(b, e);
+      moving_[h] = static_cast<std::uint8_t>(std::find(b, e, movingFinal) - b);
     }
-    auto& childBegin = a.childBegin();
-    auto& children = a.children();
-    auto& weight = a.weight();
-    auto& direction = a.direction();
-    auto& operation = a.operation();
-    auto& moving = a.moving();
-    resizeLarge(children, childCount);
-    resizeLarge(weight, arcs);
-    resizeLarge(direction, arcs);
-    resizeLarge(operation, arcs);
-    resizeLarge(moving, arcs);
-    const bool binary = arcs_.allBinary();
-    if (!binary) childBegin.assign(arcs + 1, 0);
-    std::size_t at = 0;
-    for (std::size_t h = 0; h < arcs; ++h) {
-      const auto kids = arcs_.children(h);
-      const HyperarcRecord& r = arcs_[h];
-      std::copy(kids.begin(), kids.end(), children.begin() + static_cast<std::ptrdiff_t>(at));
-      at += kids.size();
-      if (!binary) childBegin[h + 1] = static_cast<std::uint32_t>(at);
-      weight[h] = r.weight;
-      direction[h] = r.direction;
-      operation[h] = r.operation;
-      moving[h] = r.moving & ~HyperarcRecord::kWide;
-    }
-    arcs_ = HyperarcBuffer{};
+    childBegin_.shrinkToFit();
+    children_.shrinkToFit();
+    weight_.shrinkToFit();
+    direction_.shrinkToFit();
+    operation_.shrinkToFit();
+    moving_.shrinkToFit();
     a.arcBegin() = std::move(arcBegin_);
+    a.childBegin() = std::move(childBegin_);
+    a.children() = std::move(children_);
+    a.weight() = std::move(weight_);
+    a.direction() = std::move(direction_);
+    a.operation() = std::move(operation_);
+    a.moving() = std::move(moving_);
   }
 
   struct Scratch {
@@ -345,7 +340,12 @@ class Builder {
   std::vector<std::uint32_t> order_;  // final id -> temporary id
 
   std::vector<std::uint32_t> arcBegin_;
-  HyperarcBuffer arcs_;
+  LargeArray<std::uint32_t> childBegin_;
+  LargeArray<std::uint32_t> children_;
+  LargeArray<std::int32_t> weight_;
+  LargeArray<std::uint16_t> direction_;
+  LargeArray<std::uint8_t> operation_;
+  LargeArray<std::uint8_t> moving_;
   std::vector<Scratch> scratch_;
 };
 

@@ -6,7 +6,6 @@ add_library(asmplan_core STATIC
   Counts.cpp
   DirectionalBlocking.cpp
   GraphJson.cpp
-  HyperarcBuffer.cpp
   Directions.cpp
   Joint.cpp
   JsonReader.cpp
