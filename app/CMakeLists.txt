@@ -3,6 +3,7 @@ add_library(asmplan_app STATIC
   ExplainCommand.cpp
   GraphCommand.cpp
   GraphSession.cpp
+  PlanCommand.cpp
   ProductArgument.cpp
 )
 target_include_directories(asmplan_app PUBLIC ${PROJECT_SOURCE_DIR})

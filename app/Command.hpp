@@ -16,5 +16,6 @@ struct Command {
 Command addGraphCommand(CLI::App& app);
 Command addCountCommand(CLI::App& app);
 Command addExplainCommand(CLI::App& app);
+Command addPlanCommand(CLI::App& app);
 
 }  // namespace asmplan::app

@@ -8,11 +8,11 @@
 
 int main(int argc, char** argv) {
   using namespace asmplan;
-  CLI::App cli{"asmplan: the AND/OR graph of a product's assembly plans and its exact counts"};
+  CLI::App cli{"asmplan: the AND/OR graph of a product's assembly plans and its exact counts and searches"};
   cli.name("asmplan");
   cli.require_subcommand(1);
   std::vector<app::Command> commands{app::addGraphCommand(cli), app::addCountCommand(cli),
-                                     app::addExplainCommand(cli)};
+                                     app::addExplainCommand(cli), app::addPlanCommand(cli)};
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,19 +1,25 @@
 add_library(asmplan_core STATIC
   AndOrGraph.cpp
   AndOrGraphBuilder.cpp
+  AoStarSearch.cpp
   AtomicFile.cpp
   CostModel.cpp
   Counts.cpp
   DirectionalBlocking.cpp
+  ExhaustiveSearch.cpp
   GraphJson.cpp
   Directions.cpp
   Joint.cpp
   JsonReader.cpp
+  KBestTrees.cpp
   MeshLoader.cpp
   Mobility.cpp
   ModularCounts.cpp
   NoPlanReason.cpp
   PartSetSyntax.cpp
+  Plan.cpp
+  PlanCosts.cpp
+  PlanSearch.cpp
   Product.cpp
   ProductAnalysis.cpp
   ProductLoader.cpp

@@ -35,4 +35,28 @@ std::pair<PartSet, PartSet> parseSplit(const Product& p, const std::string& text
   return {a, b};
 }
 
+std::vector<PartSet> parseConfiguration(const Product& p, const std::string& text, const std::string& source,
+                                        const std::string& place) {
+  std::vector<PartSet> blocks;
+  PartSet seen;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = text.find(',', start);
+    const std::string block = text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    if (block.empty()) throw InputError(source, place, "empty block in \"" + text + "\"");
+    const PartSet b = parsePartSet(p, block, source, place);
+    if (b.intersects(seen))
+      throw InputError(source, place, p.partSetName(b & seen) + " appears in more than one block of \"" + text + "\"");
+    seen |= b;
+    blocks.push_back(b);
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  const PartSet missing = p.allParts().minus(seen);
+  if (missing.any())
+    throw InputError(source, place, "the configuration leaves out " + p.partSetName(missing) +
+                                        " (every part must be in exactly one block)");
+  return blocks;
+}
+
 }  // namespace asmplan

@@ -4,6 +4,7 @@
 
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "core/PartSet.hpp"
 #include "core/Product.hpp"
@@ -18,5 +19,10 @@ PartSet parsePartSet(const Product& p, const std::string& text, const std::strin
 // Parses "A|B" with both sides non-empty and disjoint.
 std::pair<PartSet, PartSet> parseSplit(const Product& p, const std::string& text,
                                        const std::string& source, const std::string& place);
+
+// Parses a configuration "a+b,c,d": blocks separated by ',' that hold every
+// part of the product exactly once. Errors name the parts missing or repeated.
+std::vector<PartSet> parseConfiguration(const Product& p, const std::string& text, const std::string& source,
+                                        const std::string& place);
 
 }  // namespace asmplan

@@ -1,0 +1,192 @@
+// asmplan plan PRODUCT [--release P | --from CONFIG] [--all] [--k N] [--json]
+#include <iostream>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "app/Command.hpp"
+#include "app/ExitCodes.hpp"
+#include "app/GraphSession.hpp"
+#include "core/InputError.hpp"
+#include "core/PartSetSyntax.hpp"
+#include "core/PlanSearch.hpp"
+
+namespace asmplan::app {
+
+namespace {
+
+struct PlanCommandOptions {
+  GraphSession session;
+  std::string release, from;
+  bool all = false, json = false, sequences = false;
+  std::size_t k = 0, maxSequences = 100;
+};
+
+nlohmann::ordered_json partsJson(const AndOrGraph& g, std::size_t node) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  g.nodeParts(node).forEach([&](int i) { a.push_back(g.partNames[i]); });
+  return a;
+}
+
+std::string name(const AndOrGraph& g, std::size_t node) {
+  std::string s;
+  g.nodeParts(node).forEach([&](int i) { s += (s.empty() ? "" : "+") + g.partNames[i]; });
+  return s;
+}
+
+void printTree(std::ostream& os, const AndOrGraph& g, const std::map<std::uint32_t, std::uint32_t>& split,
+               const std::vector<Cost>& costs, std::uint32_t node, int depth) {
+  os << std::string(2 * depth + 4, ' ') << name(g, node);
+  auto it = split.find(node);
+  if (it == split.end()) {
+    os << "\n";
+    return;
+  }
+  const std::uint32_t h = it->second;
+  os << "   [h" << h << " " << g.operationNames[g.arcOperation(h)] << ", weight " << costs[h] << "]\n";
+  for (std::uint32_t c : g.arcChildren(h)) printTree(os, g, split, costs, c, depth + 1);
+}
+
+std::string stepText(const AndOrGraph& g, std::uint32_t h, PlanDirection dir) {
+  std::string kids;
+  for (std::uint32_t c : g.arcChildren(h)) kids += (kids.empty() ? "" : dir == PlanDirection::Assembly ? " + " : " | ") + name(g, c);
+  const std::string parent = name(g, g.arcParent(h));
+  return dir == PlanDirection::Assembly ? "join " + kids + " -> " + parent : "split " + parent + " -> " + kids;
+}
+
+}  // namespace
+
+Command addPlanCommand(CLI::App& app) {
+  auto opts = std::make_shared<PlanCommandOptions>();
+  CLI::App* sub = app.add_subcommand("plan", "find the best assembly plan, a repair disassembly, or a recovery");
+  opts->session.addTo(sub);
+  auto* rel = sub->add_option("--release", opts->release, "free these parts (a+b) by the cheapest disassembly");
+  auto* from = sub->add_option("--from", opts->from,
+                               "finish the product from this configuration (blocks a+b,c,d) after an error");
+  rel->excludes(from);
+  sub->add_flag("--all", opts->all, "list every optimal plan (ties)");
+  sub->add_option("--k", opts->k, "list the k cheapest plans in cost order")->check(CLI::Range(1, 100000));
+  sub->add_flag("--sequences", opts->sequences, "list every executable order of each plan's steps");
+  sub->add_option("--max-sequences", opts->maxSequences, "at most this many orders per plan")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  sub->add_flag("--json", opts->json, "print the result as JSON");
+  return {sub, [opts]() -> int {
+            GraphSession& s = opts->session;
+            if (int rc = s.build(); rc != kOk) return rc;
+            const AndOrGraph& g = s.built.graph;
+            const Product& p = s.analysis->product();
+            PlanOptions po;
+            po.all = opts->all;
+            po.k = opts->k;
+            PlanResult r;
+            std::string what = "best assembly plan";
+            if (!opts->release.empty()) {
+              const PartSet parts = parsePartSet(p, opts->release, "--release", "\"" + opts->release + "\"");
+              r = releasePlans(g, p, parts, po);
+              what = "cheapest disassembly releasing " + p.partSetName(parts);
+            } else if (!opts->from.empty()) {
+              const auto blocks = parseConfiguration(p, opts->from, "--from", "\"" + opts->from + "\"");
+              std::vector<std::uint32_t> ids;
+              std::string bad;
+              for (const auto& b : blocks) {
+                const long long id = g.findNode(b);
+                if (id < 0) bad += (bad.empty() ? "" : ", ") + p.partSetName(b);
+                else ids.push_back(static_cast<std::uint32_t>(id));
+              }
+              if (!bad.empty())
+                throw InputError("--from", "\"" + opts->from + "\"",
+                                 "not a node of the AND/OR graph (not connected, unstable, or never reached by "
+                                 "feasible splits): " + bad);
+              r = recoveryPlans(g, p, ids, po);
+              what = "cheapest completion from " + opts->from;
+            } else {
+              r = bestAssemblyPlans(g, p, po);
+            }
+            const auto costs = hyperarcCosts(g, p, opts->release.empty() ? CostKind::Assembly : CostKind::Disassembly);
+            if (opts->json) {
+              nlohmann::ordered_json j;
+              j["status"] = r.status == PlanStatus::Solved ? "solved" : "no-plan";
+              if (r.status != PlanStatus::Solved) {
+                j["reason"] = r.reason;
+              } else {
+                j["cost"] = r.cost;
+                nlohmann::ordered_json plans = nlohmann::ordered_json::array();
+                for (const auto& plan : r.plans) {
+                  nlohmann::ordered_json pj;
+                  pj["cost"] = plan.cost;
+                  pj["hyperarcs"] = plan.hyperarcs;
+                  nlohmann::ordered_json steps = nlohmann::ordered_json::array();
+                  for (const auto& st : plan.steps) {
+                    nlohmann::ordered_json sj;
+                    sj["hyperarc"] = st.hyperarc;
+                    sj["parent"] = partsJson(g, g.arcParent(st.hyperarc));
+                    nlohmann::ordered_json kids = nlohmann::ordered_json::array();
+                    for (std::uint32_t c : g.arcChildren(st.hyperarc)) kids.push_back(partsJson(g, c));
+                    sj["children"] = kids;
+                    sj["operation"] = g.operationNames[g.arcOperation(st.hyperarc)];
+                    sj["weight"] = st.weight;
+                    sj["level"] = st.level;
+                    steps.push_back(sj);
+                  }
+                  pj["steps"] = steps;
+                  if (opts->sequences) {
+                    const auto seqs = planSequences(g, plan, r.direction, opts->maxSequences);
+                    pj["sequences"] = seqs.sequences;
+                    pj["sequences_complete"] = seqs.complete;
+                  }
+                  plans.push_back(pj);
+                }
+                j["plans"] = plans;
+                if (opts->all) {
+                  j["optimal_trees"] = r.optimalTrees.str();
+                  j["listed_all"] = r.listedAll;
+                }
+              }
+              j["search"] = {{"method", r.method}, {"expanded", r.expanded}, {"nodes", g.nodeCount()}};
+              std::cout << j.dump(2) << "\n";
+            } else if (r.status != PlanStatus::Solved) {
+              std::cout << p.name << ": no " << what << ": " << r.reason << "\n";
+            } else {
+              std::cout << p.name << ": " << what << ": cost " << r.cost << "  (" << r.method << ", " << r.expanded
+                        << " of " << g.nodeCount() << " nodes expanded)\n";
+              if (opts->all)
+                std::cout << "optimal plans: " << r.optimalTrees << (r.listedAll ? "" : " (listing the first ones)")
+                          << "\n";
+              for (std::size_t k = 0; k < r.plans.size(); ++k) {
+                const Plan& plan = r.plans[k];
+                std::cout << "plan " << k + 1 << ", cost " << plan.cost << ":\n";
+                std::map<std::uint32_t, std::uint32_t> split;
+                for (std::uint32_t h : plan.hyperarcs) split[g.arcParent(h)] = h;
+                if (plan.hyperarcs.empty()) std::cout << "    (nothing to do)\n";
+                else printTree(std::cout, g, split, costs, 0, 0);
+                Cost sofar = 0;
+                for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+                  const auto& st = plan.steps[i];
+                  sofar += st.weight;
+                  std::cout << "  " << i + 1 << ". level " << st.level << ": " << stepText(g, st.hyperarc, r.direction)
+                            << "  (" << g.operationNames[g.arcOperation(st.hyperarc)] << ", weight " << st.weight
+                            << ", total " << sofar << ")\n";
+                }
+                if (opts->sequences) {
+                  const auto seqs = planSequences(g, plan, r.direction, opts->maxSequences);
+                  std::cout << "  " << seqs.sequences.size() << (seqs.complete ? "" : "+") << " orders:\n";
+                  for (const auto& seq : seqs.sequences) {
+                    std::cout << "   ";
+                    for (std::uint32_t h : seq) std::cout << " h" << h;
+                    std::cout << "\n";
+                  }
+                }
+              }
+              if (!opts->all && opts->k == 0) std::cout << "(--all lists every optimal plan, --k N the N cheapest)\n";
+            }
+            std::cout.flush();
+            if (r.status != PlanStatus::Solved) {
+              std::cerr << "asmplan: no " << what << " for " << p.name << ": " << r.reason << "\n";
+              return kNoPlan;
+            }
+            return kOk;
+          }};
+}
+
+}  // namespace asmplan::app

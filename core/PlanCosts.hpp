@@ -1,0 +1,44 @@
+// What a search pays per hyperarc and how it bounds the rest: hyperarc costs
+// for assembly or disassembly (reference §4, §5), goal nodes, and an
+// admissible heuristic for AO*.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "core/AndOrGraph.hpp"
+#include "core/CostModel.hpp"
+#include "core/Product.hpp"
+
+namespace asmplan {
+
+using Cost = std::int64_t;
+inline constexpr Cost kNoCost = std::numeric_limits<Cost>::max() / 4;  // "infinite", safe to add a few
+
+// Assembly: the graph's weights. Disassembly: the product's disassembly
+// complexity of each hyperarc's operation plus the children's DOF.
+std::vector<Cost> hyperarcCosts(const AndOrGraph& g, const Product& p, CostKind kind);
+
+// A lower bound on the cost of decomposing each node down to goal nodes,
+// never above the true cost (so AO* stays exact).
+//  - Assembly (goals: single parts): every tree below v cuts each liaison
+//    inside v exactly once, in at least m = ceil((|v|-1)/(K-1)) operations,
+//    and an operation costs at least the largest complexity it cuts. So the
+//    cost is at least c1 + the m-1 smallest complexities.
+//  - Any other goal set: a non-goal node needs one operation, which costs at
+//    least the smallest complexity among its liaisons.
+class PlanHeuristic {
+ public:
+  PlanHeuristic(const AndOrGraph& g, const Product& p, CostKind kind, bool goalsAreSingletons);
+  Cost operator()(std::size_t node) const;
+
+ private:
+  const AndOrGraph& g_;
+  std::vector<std::pair<int, int>> liaisons_;  // part pairs
+  std::vector<int> complexity_;                // of each liaison, for this kind of cost
+  bool singletons_;
+  int arity_;
+};
+
+}  // namespace asmplan

@@ -1,0 +1,157 @@
+#include "core/PlanSearch.hpp"
+
+#include <functional>
+
+#include "core/AoStarSearch.hpp"
+#include "core/ExhaustiveSearch.hpp"
+#include "core/KBestTrees.hpp"
+
+namespace asmplan {
+
+namespace {
+
+// Every optimal tree below v from its optimal hyperarcs, at most `limit`.
+void optimalTrees(const AndOrGraph& g, std::size_t v, const std::function<std::vector<std::uint32_t>(std::size_t)>& tight,
+                  std::size_t limit, std::vector<std::vector<std::uint32_t>>& out, bool& cut) {
+  std::function<std::vector<std::vector<std::uint32_t>>(std::size_t)> below = [&](std::size_t n) {
+    std::vector<std::vector<std::uint32_t>> trees;
+    const auto arcs = tight(n);
+    if (arcs.empty()) return std::vector<std::vector<std::uint32_t>>{{}};  // a goal node
+    for (std::uint32_t h : arcs) {
+      std::vector<std::vector<std::uint32_t>> partial{{h}};
+      for (std::uint32_t c : g.arcChildren(h)) {
+        const auto sub = below(c);
+        std::vector<std::vector<std::uint32_t>> next;
+        for (const auto& a : partial)
+          for (const auto& b : sub) {
+            if (next.size() >= limit) {
+              cut = true;
+              break;
+            }
+            auto t = a;
+            t.insert(t.end(), b.begin(), b.end());
+            next.push_back(std::move(t));
+          }
+        partial = std::move(next);
+      }
+      for (auto& t : partial) {
+        if (trees.size() >= limit) {
+          cut = true;
+          break;
+        }
+        trees.push_back(std::move(t));
+      }
+    }
+    return trees;
+  };
+  out = below(v);
+}
+
+// How many optimal trees: the product-sum recurrence over optimal hyperarcs.
+BigInt countOptimal(const AndOrGraph& g, std::size_t v, const std::function<std::vector<std::uint32_t>(std::size_t)>& tight,
+                    std::vector<BigInt>& memo, std::vector<char>& known) {
+  if (known[v]) return memo[v];
+  const auto arcs = tight(v);
+  BigInt total = arcs.empty() ? BigInt(1) : BigInt(0);
+  for (std::uint32_t h : arcs) {
+    BigInt prod = 1;
+    for (std::uint32_t c : g.arcChildren(h)) prod *= countOptimal(g, c, tight, memo, known);
+    total += prod;
+  }
+  known[v] = 1;
+  return memo[v] = total;
+}
+
+PlanResult search(const AndOrGraph& g, const std::vector<Cost>& arcCost, const std::vector<char>& goal,
+                  const AoStarSearch::Heuristic* heuristic, PlanDirection direction, const PlanOptions& o,
+                  const std::string& noPlanReason) {
+  PlanResult r;
+  r.direction = direction;
+  if (g.nodeCount() == 0) {
+    r.reason = noPlanReason;
+    return r;
+  }
+  std::function<std::vector<std::uint32_t>(std::size_t)> tight;
+  std::unique_ptr<AoStarSearch> aostar;
+  NodeCosts exact;
+  Cost best;
+  if (heuristic && o.k == 0) {
+    aostar = std::make_unique<AoStarSearch>(g, arcCost, goal, *heuristic);
+    best = aostar->solve(0);
+    tight = [&](std::size_t v) { return aostar->optimalArcs(v); };
+    r.method = "ao*";
+  } else {
+    exact = exhaustiveCosts(g, arcCost, goal);
+    best = exact.cost[0];
+    tight = [&](std::size_t v) {
+      std::vector<std::uint32_t> out;
+      if (goal[v] || exact.cost[v] >= kNoCost) return out;
+      for (std::uint32_t h = g.firstArc(v); h < g.lastArc(v); ++h)
+        if (arcTotal(g, arcCost, exact.cost, h) == exact.cost[v]) out.push_back(h);
+      return out;
+    };
+    r.method = "exhaustive";
+  }
+  if (best >= kNoCost) {
+    r.expanded = aostar ? aostar->expanded() : exact.expanded;
+    r.reason = noPlanReason;
+    return r;
+  }
+  r.status = PlanStatus::Solved;
+  r.cost = best;
+  std::vector<std::vector<std::uint32_t>> trees;
+  if (o.k > 0) {
+    for (auto& t : kBestTrees(g, arcCost, goal, exact.cost, 0, o.k)) trees.push_back(std::move(t.hyperarcs));
+  } else {
+    bool cut = false;
+    optimalTrees(g, 0, tight, o.all ? std::max<std::size_t>(o.maxListed, 1) : 1, trees, cut);
+    r.listedAll = !cut;
+  }
+  if (o.all) {
+    // Counting the ties explores every optimal hyperarc: only when asked.
+    std::vector<BigInt> memo(g.nodeCount());
+    std::vector<char> known(g.nodeCount(), 0);
+    r.optimalTrees = countOptimal(g, 0, tight, memo, known);
+  }
+  for (auto& t : trees) r.plans.push_back(makePlan(g, arcCost, std::move(t), direction));
+  r.expanded = aostar ? aostar->expanded() : exact.expanded;
+  return r;
+}
+
+}  // namespace
+
+PlanResult bestAssemblyPlans(const AndOrGraph& g, const Product& p, const PlanOptions& o) {
+  const auto costs = hyperarcCosts(g, p, CostKind::Assembly);
+  std::vector<char> goal(g.nodeCount());
+  for (std::size_t v = 0; v < g.nodeCount(); ++v) goal[v] = g.nodeSize(v) == 1;
+  const PlanHeuristic bound(g, p, CostKind::Assembly, true);
+  const AoStarSearch::Heuristic h = [&bound](std::size_t v) { return bound(v); };
+  return search(g, costs, goal, &h, PlanDirection::Assembly, o,
+                "no tree of feasible operations takes the product down to single parts");
+}
+
+PlanResult releasePlans(const AndOrGraph& g, const Product& p, const PartSet& release, const PlanOptions& o) {
+  const auto costs = hyperarcCosts(g, p, CostKind::Disassembly);
+  std::vector<char> goal(g.nodeCount());
+  for (std::size_t v = 0; v < g.nodeCount(); ++v) {
+    const PartSet s = g.nodeParts(v);
+    goal[v] = s.count() == 1 || !s.intersects(release);
+  }
+  const PlanHeuristic bound(g, p, CostKind::Disassembly, false);
+  const AoStarSearch::Heuristic h = [&bound](std::size_t v) { return bound(v); };
+  return search(g, costs, goal, &h, PlanDirection::Disassembly, o,
+                "no sequence of feasible splits frees " + p.partSetName(release));
+}
+
+PlanResult recoveryPlans(const AndOrGraph& g, const Product& p, const std::vector<std::uint32_t>& blocks,
+                         const PlanOptions& o) {
+  const auto costs = hyperarcCosts(g, p, CostKind::Assembly);
+  std::vector<char> goal(g.nodeCount(), 0);
+  for (std::uint32_t b : blocks) goal[b] = 1;
+  // Bottom-up: the exhaustive programme over the graph, with the blocks as
+  // leaves; a node that is no union of blocks cannot be reached.
+  return search(g, costs, goal, nullptr, PlanDirection::Assembly, o,
+                "no sequence of feasible joins completes the product from this configuration");
+}
+
+}  // namespace asmplan
