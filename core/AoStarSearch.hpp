@@ -28,6 +28,11 @@ class AoStarSearch {
   // costs == solve(v)), in id order. Solves what it needs to.
   std::vector<std::uint32_t> optimalArcs(std::size_t v);
 
+  // After solve(v): the hyperarc of v's optimal tree that the search chose
+  // (-1 for goals and dead ends). Following it from a solved node gives one
+  // optimal tree without further search.
+  std::int64_t chosenArc(std::size_t v) const { return marked_[v]; }
+
   std::size_t expanded() const { return expanded_; }
 
  private:

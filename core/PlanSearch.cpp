@@ -10,45 +10,62 @@ namespace asmplan {
 
 namespace {
 
-// Every optimal tree below v from its optimal hyperarcs, at most `limit`.
-void optimalTrees(const AndOrGraph& g, std::size_t v, const std::function<std::vector<std::uint32_t>(std::size_t)>& tight,
-                  std::size_t limit, std::vector<std::vector<std::uint32_t>>& out, bool& cut) {
-  std::function<std::vector<std::vector<std::uint32_t>>(std::size_t)> below = [&](std::size_t n) {
-    std::vector<std::vector<std::uint32_t>> trees;
-    const auto arcs = tight(n);
-    if (arcs.empty()) return std::vector<std::vector<std::uint32_t>>{{}};  // a goal node
-    for (std::uint32_t h : arcs) {
-      std::vector<std::vector<std::uint32_t>> partial{{h}};
-      for (std::uint32_t c : g.arcChildren(h)) {
-        const auto sub = below(c);
-        std::vector<std::vector<std::uint32_t>> next;
-        for (const auto& a : partial)
-          for (const auto& b : sub) {
-            if (next.size() >= limit) {
-              cut = true;
-              break;
-            }
-            auto t = a;
-            t.insert(t.end(), b.begin(), b.end());
-            next.push_back(std::move(t));
-          }
-        partial = std::move(next);
-      }
-      for (auto& t : partial) {
-        if (trees.size() >= limit) {
-          cut = true;
-          break;
+using TightArcs = std::function<std::vector<std::uint32_t>(std::size_t)>;
+using Trees = std::vector<std::vector<std::uint32_t>>;
+
+// Optimal trees below v from its optimal hyperarcs, at most `limit` per
+// node (memoised, so shared subassemblies are listed once).
+const Trees& optimalTrees(const AndOrGraph& g, std::size_t v, const TightArcs& tight, std::size_t limit,
+                          std::vector<std::unique_ptr<Trees>>& memo, bool& cut) {
+  if (memo[v]) return *memo[v];
+  Trees trees;
+  const auto arcs = tight(v);
+  if (arcs.empty()) trees.push_back({});  // a goal node
+  for (std::uint32_t h : arcs) {
+    Trees partial{{h}};
+    for (std::uint32_t c : g.arcChildren(h)) {
+      const Trees& sub = optimalTrees(g, c, tight, limit, memo, cut);
+      Trees next;
+      for (const auto& a : partial)
+        for (const auto& b : sub) {
+          if (next.size() >= limit) break;
+          auto t = a;
+          t.insert(t.end(), b.begin(), b.end());
+          next.push_back(std::move(t));
         }
-        trees.push_back(std::move(t));
-      }
+      if (next.size() >= limit && partial.size() * sub.size() > limit) cut = true;
+      partial = std::move(next);
     }
-    return trees;
-  };
-  out = below(v);
+    for (auto& t : partial) {
+      if (trees.size() >= limit) {
+        cut = true;
+        break;
+      }
+      trees.push_back(std::move(t));
+    }
+  }
+  memo[v] = std::make_unique<Trees>(std::move(trees));
+  return *memo[v];
+}
+
+// One optimal tree, following a single chosen hyperarc per node.
+std::vector<std::uint32_t> oneOptimalTree(const AndOrGraph& g, std::size_t root,
+                                          const std::function<std::int64_t(std::size_t)>& choose) {
+  std::vector<std::uint32_t> tree;
+  std::vector<std::size_t> stack{root};
+  while (!stack.empty()) {
+    const std::size_t v = stack.back();
+    stack.pop_back();
+    const std::int64_t h = choose(v);
+    if (h < 0) continue;
+    tree.push_back(static_cast<std::uint32_t>(h));
+    for (std::uint32_t c : g.arcChildren(static_cast<std::size_t>(h))) stack.push_back(c);
+  }
+  return tree;
 }
 
 // How many optimal trees: the product-sum recurrence over optimal hyperarcs.
-BigInt countOptimal(const AndOrGraph& g, std::size_t v, const std::function<std::vector<std::uint32_t>(std::size_t)>& tight,
+BigInt countOptimal(const AndOrGraph& g, std::size_t v, const TightArcs& tight,
                     std::vector<BigInt>& memo, std::vector<char>& known) {
   if (known[v]) return memo[v];
   const auto arcs = tight(v);
@@ -71,7 +88,8 @@ PlanResult search(const AndOrGraph& g, const std::vector<Cost>& arcCost, const s
     r.reason = noPlanReason;
     return r;
   }
-  std::function<std::vector<std::uint32_t>(std::size_t)> tight;
+  TightArcs tight;
+  std::function<std::int64_t(std::size_t)> choose;
   std::unique_ptr<AoStarSearch> aostar;
   NodeCosts exact;
   Cost best;
@@ -79,6 +97,7 @@ PlanResult search(const AndOrGraph& g, const std::vector<Cost>& arcCost, const s
     aostar = std::make_unique<AoStarSearch>(g, arcCost, goal, *heuristic);
     best = aostar->solve(0);
     tight = [&](std::size_t v) { return aostar->optimalArcs(v); };
+    choose = [&](std::size_t v) { return goal[v] ? std::int64_t{-1} : aostar->chosenArc(v); };
     r.method = "ao*";
   } else {
     exact = exhaustiveCosts(g, arcCost, goal);
@@ -89,6 +108,12 @@ PlanResult search(const AndOrGraph& g, const std::vector<Cost>& arcCost, const s
       for (std::uint32_t h = g.firstArc(v); h < g.lastArc(v); ++h)
         if (arcTotal(g, arcCost, exact.cost, h) == exact.cost[v]) out.push_back(h);
       return out;
+    };
+    choose = [&](std::size_t v) -> std::int64_t {
+      if (goal[v] || exact.cost[v] >= kNoCost) return -1;
+      for (std::uint32_t h = g.firstArc(v); h < g.lastArc(v); ++h)
+        if (arcTotal(g, arcCost, exact.cost, h) == exact.cost[v]) return h;
+      return -1;
     };
     r.method = "exhaustive";
   }
@@ -102,10 +127,13 @@ PlanResult search(const AndOrGraph& g, const std::vector<Cost>& arcCost, const s
   std::vector<std::vector<std::uint32_t>> trees;
   if (o.k > 0) {
     for (auto& t : kBestTrees(g, arcCost, goal, exact.cost, 0, o.k)) trees.push_back(std::move(t.hyperarcs));
-  } else {
+  } else if (o.all) {
     bool cut = false;
-    optimalTrees(g, 0, tight, o.all ? std::max<std::size_t>(o.maxListed, 1) : 1, trees, cut);
+    std::vector<std::unique_ptr<Trees>> memo(g.nodeCount());
+    trees = optimalTrees(g, 0, tight, std::max<std::size_t>(o.maxListed, 1), memo, cut);
     r.listedAll = !cut;
+  } else {
+    trees.push_back(oneOptimalTree(g, 0, choose));
   }
   if (o.all) {
     // Counting the ties explores every optimal hyperarc: only when asked.

@@ -14,6 +14,7 @@ add_executable(asmplan_core_tests
   core/MeshLoaderTest.cpp
   core/MobilityTest.cpp
   core/PartSetTest.cpp
+  core/PlanSearchTest.cpp
   core/ProductLoaderTest.cpp
   core/SyntheticTest.cpp
 )
