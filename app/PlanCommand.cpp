@@ -35,7 +35,7 @@ std::string name(const AndOrGraph& g, std::size_t node) {
 }
 
 void printTree(std::ostream& os, const AndOrGraph& g, const std::map<std::uint32_t, std::uint32_t>& split,
-               const std::vector<Cost>& costs, std::uint32_t node, int depth) {
+               const ArcCosts& costs, std::uint32_t node, int depth) {
   os << std::string(2 * depth + 4, ' ') << name(g, node);
   auto it = split.find(node);
   if (it == split.end()) {

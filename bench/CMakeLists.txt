@@ -6,3 +6,7 @@ target_link_libraries(asmplan_bench_graph PRIVATE asmplan::core benchmark::bench
 add_executable(asmplan_bench_blocking BlockingBench.cpp)
 target_link_libraries(asmplan_bench_blocking PRIVATE asmplan::core benchmark::benchmark)
 target_compile_definitions(asmplan_bench_blocking PRIVATE ASMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(asmplan_bench_search SearchBench.cpp)
+target_link_libraries(asmplan_bench_search PRIVATE asmplan::core benchmark::benchmark)
+target_compile_definitions(asmplan_bench_search PRIVATE ASMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -8,7 +8,7 @@
 
 namespace asmplan {
 
-AoStarSearch::AoStarSearch(const AndOrGraph& g, const std::vector<Cost>& arcCost, const std::vector<char>& goal,
+AoStarSearch::AoStarSearch(const AndOrGraph& g, const ArcCosts& arcCost, const std::vector<char>& goal,
                            Heuristic heuristic)
     : g_(g), arcCost_(arcCost), goal_(goal), h_(std::move(heuristic)) {
   const std::size_t n = g.nodeCount();
@@ -44,10 +44,12 @@ void AoStarSearch::expand(std::size_t v) {
 }
 
 // Recomputes v's cost from its hyperarcs, then its ancestors' while anything
-// changes. Children have larger ids, so the largest pending id goes first.
+// changes. Costs never decrease (pathmax: a revised cost below the old lower
+// bound keeps the old one), so a change only matters to parents whose chosen
+// hyperarc holds the node. Children have larger ids: the largest pending id
+// goes first, so every node is revised after its children.
 void AoStarSearch::revise(std::size_t start) {
   std::priority_queue<std::size_t> pending;
-  std::vector<std::size_t> queued;
   pending.push(start);
   while (!pending.empty()) {
     const std::size_t v = pending.top();
@@ -58,22 +60,27 @@ void AoStarSearch::revise(std::size_t start) {
     bool bestSolved = false;
     for (std::uint32_t h = g_.firstArc(v); h < g_.lastArc(v); ++h) {
       const Cost c = arcTotal(g_, arcCost_, f_, h);
+      if (c > best) continue;
       bool allSolved = true;
       for (std::uint32_t k : g_.arcChildren(h)) allSolved = allSolved && solved_[k];
       // Among equal costs prefer a hyperarc already solved: it ends the search sooner.
-      if (c < best || (c == best && allSolved && !bestSolved && c < kNoCost)) {
+      if (c < best || (allSolved && !bestSolved && c < kNoCost)) {
         best = c;
         bestArc = h;
         bestSolved = allSolved;
       }
     }
     const bool nowSolved = best >= kNoCost || bestSolved;
-    if (best == f_[v] && nowSolved == static_cast<bool>(solved_[v]) && bestArc == marked_[v]) continue;
-    f_[v] = best;
+    const Cost revised = std::max(best, f_[v]);
+    if (revised == f_[v] && nowSolved == static_cast<bool>(solved_[v]) && bestArc == marked_[v]) continue;
+    f_[v] = revised;
     marked_[v] = bestArc;
     solved_[v] = nowSolved;
-    for (std::uint32_t p : parents_[v])
-      if (state_[p] == 2 && !solved_[p]) pending.push(p);
+    for (std::uint32_t p : parents_[v]) {
+      if (state_[p] != 2 || solved_[p] || marked_[p] < 0) continue;
+      const auto kids = g_.arcChildren(static_cast<std::size_t>(marked_[p]));
+      if (std::find(kids.begin(), kids.end(), static_cast<std::uint32_t>(v)) != kids.end()) pending.push(p);
+    }
   }
 }
 

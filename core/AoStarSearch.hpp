@@ -18,7 +18,7 @@ class AoStarSearch {
   using Heuristic = std::function<Cost(std::size_t node)>;
 
   // goal[v]: v needs no operation. heuristic(v) must not exceed v's true cost.
-  AoStarSearch(const AndOrGraph& g, const std::vector<Cost>& arcCost, const std::vector<char>& goal,
+  AoStarSearch(const AndOrGraph& g, const ArcCosts& arcCost, const std::vector<char>& goal,
                Heuristic heuristic);
 
   // The exact cost of the cheapest tree below v (kNoCost if none). Later
@@ -42,7 +42,7 @@ class AoStarSearch {
   long long findTip(std::size_t root);
 
   const AndOrGraph& g_;
-  const std::vector<Cost>& arcCost_;
+  const ArcCosts& arcCost_;
   const std::vector<char>& goal_;
   Heuristic h_;
   std::vector<Cost> f_;             // exact once solved, else a lower bound

@@ -4,7 +4,7 @@
 
 namespace asmplan {
 
-Cost arcTotal(const AndOrGraph& g, const std::vector<Cost>& arcCost, const std::vector<Cost>& nodeCost,
+Cost arcTotal(const AndOrGraph& g, const ArcCosts& arcCost, const std::vector<Cost>& nodeCost,
               std::size_t h) {
   Cost total = arcCost[h];
   for (std::uint32_t c : g.arcChildren(h)) {
@@ -14,7 +14,7 @@ Cost arcTotal(const AndOrGraph& g, const std::vector<Cost>& arcCost, const std::
   return std::min(total, kNoCost);
 }
 
-NodeCosts exhaustiveCosts(const AndOrGraph& g, const std::vector<Cost>& arcCost, const std::vector<char>& goal) {
+NodeCosts exhaustiveCosts(const AndOrGraph& g, const ArcCosts& arcCost, const std::vector<char>& goal) {
   NodeCosts r;
   r.cost.assign(g.nodeCount(), kNoCost);
   // Children have larger ids than their parents: a reverse sweep is bottom-up.

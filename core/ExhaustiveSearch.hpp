@@ -15,9 +15,9 @@ struct NodeCosts {
 };
 
 // goal[v]: node v needs no further operation (cost 0).
-NodeCosts exhaustiveCosts(const AndOrGraph& g, const std::vector<Cost>& arcCost, const std::vector<char>& goal);
+NodeCosts exhaustiveCosts(const AndOrGraph& g, const ArcCosts& arcCost, const std::vector<char>& goal);
 
 // The cheapest hyperarc cost of h given its children's costs.
-Cost arcTotal(const AndOrGraph& g, const std::vector<Cost>& arcCost, const std::vector<Cost>& nodeCost, std::size_t h);
+Cost arcTotal(const AndOrGraph& g, const ArcCosts& arcCost, const std::vector<Cost>& nodeCost, std::size_t h);
 
 }  // namespace asmplan

@@ -29,7 +29,7 @@ struct Candidate {
 
 class Enumerator {
  public:
-  Enumerator(const AndOrGraph& g, const std::vector<Cost>& arcCost, const std::vector<char>& goal,
+  Enumerator(const AndOrGraph& g, const ArcCosts& arcCost, const std::vector<char>& goal,
              const std::vector<Cost>& nodeCost)
       : g_(g), arcCost_(arcCost), goal_(goal), nodeCost_(nodeCost), nodes_(g.nodeCount()) {}
 
@@ -98,7 +98,7 @@ class Enumerator {
   }
 
   const AndOrGraph& g_;
-  const std::vector<Cost>& arcCost_;
+  const ArcCosts& arcCost_;
   const std::vector<char>& goal_;
   const std::vector<Cost>& nodeCost_;
   std::vector<Node> nodes_;
@@ -106,7 +106,7 @@ class Enumerator {
 
 }  // namespace
 
-std::vector<RankedTree> kBestTrees(const AndOrGraph& g, const std::vector<Cost>& arcCost, const std::vector<char>& goal,
+std::vector<RankedTree> kBestTrees(const AndOrGraph& g, const ArcCosts& arcCost, const std::vector<char>& goal,
                                    const std::vector<Cost>& nodeCost, std::size_t root, std::size_t k) {
   Enumerator e(g, arcCost, goal, nodeCost);
   std::vector<RankedTree> out;

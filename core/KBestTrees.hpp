@@ -18,7 +18,7 @@ struct RankedTree {
 
 // nodeCost: exact costs of every node (exhaustiveCosts). Ties come in a
 // fixed order (hyperarc id, then child ranks), so the output is deterministic.
-std::vector<RankedTree> kBestTrees(const AndOrGraph& g, const std::vector<Cost>& arcCost, const std::vector<char>& goal,
+std::vector<RankedTree> kBestTrees(const AndOrGraph& g, const ArcCosts& arcCost, const std::vector<char>& goal,
                                    const std::vector<Cost>& nodeCost, std::size_t root, std::size_t k);
 
 }  // namespace asmplan

@@ -26,7 +26,7 @@ std::map<std::uint32_t, std::vector<std::uint32_t>> below(const AndOrGraph& g, c
 
 }  // namespace
 
-Plan makePlan(const AndOrGraph& g, const std::vector<Cost>& arcCost, std::vector<std::uint32_t> arcs,
+Plan makePlan(const AndOrGraph& g, const ArcCosts& arcCost, std::vector<std::uint32_t> arcs,
               PlanDirection direction) {
   std::sort(arcs.begin(), arcs.end());
   Plan plan;

@@ -30,7 +30,7 @@ struct Plan {
 };
 
 // Builds the plan of the given tree. `arcs` holds each tree hyperarc once.
-Plan makePlan(const AndOrGraph& g, const std::vector<Cost>& arcCost, std::vector<std::uint32_t> arcs,
+Plan makePlan(const AndOrGraph& g, const ArcCosts& arcCost, std::vector<std::uint32_t> arcs,
               PlanDirection direction);
 
 // Every executable order of the plan's steps (linear extensions of the

@@ -4,26 +4,25 @@
 
 namespace asmplan {
 
-std::vector<Cost> hyperarcCosts(const AndOrGraph& g, const Product& p, CostKind kind) {
-  std::vector<Cost> c(g.hyperarcCount());
-  for (std::size_t h = 0; h < c.size(); ++h) {
-    if (kind == CostKind::Assembly) {
-      c[h] = g.arcWeight(h);
-      continue;
-    }
-    Cost w = p.operations[g.arcOperation(h)].disassemblyComplexity;
+ArcCosts::ArcCosts(const AndOrGraph& g, const Product& p, CostKind kind) : g_(&g) {
+  if (kind == CostKind::Assembly) return;
+  own_.resize(g.hyperarcCount());
+  for (std::size_t h = 0; h < own_.size(); ++h) {
+    std::int32_t w = p.operations[g.arcOperation(h)].disassemblyComplexity;
     for (std::uint32_t child : g.arcChildren(h)) w += g.nodeDof(child);
-    c[h] = w;
+    own_[h] = w;
   }
-  return c;
 }
+
+ArcCosts hyperarcCosts(const AndOrGraph& g, const Product& p, CostKind kind) { return ArcCosts(g, p, kind); }
 
 PlanHeuristic::PlanHeuristic(const AndOrGraph& g, const Product& p, CostKind kind, bool goalsAreSingletons)
     : g_(g), singletons_(goalsAreSingletons), arity_(std::max(2, g.maxArity())) {
+  upward_.resize(p.parts.size());
   for (const auto& l : p.liaisons) {
-    liaisons_.push_back({l.a, l.b});
     const auto& op = p.operations[l.operation];
-    complexity_.push_back(kind == CostKind::Assembly ? op.complexity : op.disassemblyComplexity);
+    const int c = kind == CostKind::Assembly ? op.complexity : op.disassemblyComplexity;
+    upward_[std::min(l.a, l.b)].push_back({std::max(l.a, l.b), c});
   }
   // Disassembly weights use the operation of the most complex liaison by
   // assembly complexity, so per-liaison disassembly values only bound it
@@ -36,8 +35,10 @@ Cost PlanHeuristic::operator()(std::size_t node) const {
   const int size = s.count();
   if (size <= 1) return 0;
   std::vector<int> inside;
-  for (std::size_t k = 0; k < liaisons_.size(); ++k)
-    if (s.test(liaisons_[k].first) && s.test(liaisons_[k].second)) inside.push_back(complexity_[k]);
+  s.forEach([&](int i) {
+    for (auto [j, c] : upward_[i])
+      if (s.test(j)) inside.push_back(c);
+  });
   if (inside.empty()) return 0;
   std::sort(inside.begin(), inside.end());
   if (!singletons_) return inside.front();

@@ -16,9 +16,22 @@ namespace asmplan {
 using Cost = std::int64_t;
 inline constexpr Cost kNoCost = std::numeric_limits<Cost>::max() / 4;  // "infinite", safe to add a few
 
-// Assembly: the graph's weights. Disassembly: the product's disassembly
-// complexity of each hyperarc's operation plus the children's DOF.
-std::vector<Cost> hyperarcCosts(const AndOrGraph& g, const Product& p, CostKind kind);
+// What each hyperarc costs. Assembly: the graph's own weights (no copy: a
+// graph can have tens of millions of hyperarcs). Disassembly: the product's
+// disassembly complexity of each hyperarc's operation plus the children's DOF.
+class ArcCosts {
+ public:
+  ArcCosts(const AndOrGraph& g, const Product& p, CostKind kind);
+  // Explicit costs, one per hyperarc (tests, custom cost models).
+  ArcCosts(const AndOrGraph& g, std::vector<std::int32_t> costs) : g_(&g), own_(std::move(costs)) {}
+  Cost operator[](std::size_t h) const { return own_.empty() ? g_->arcWeight(h) : own_[h]; }
+
+ private:
+  const AndOrGraph* g_;
+  std::vector<std::int32_t> own_;  // empty: the graph's weights
+};
+
+ArcCosts hyperarcCosts(const AndOrGraph& g, const Product& p, CostKind kind);
 
 // A lower bound on the cost of decomposing each node down to goal nodes,
 // never above the true cost (so AO* stays exact).
@@ -35,8 +48,8 @@ class PlanHeuristic {
 
  private:
   const AndOrGraph& g_;
-  std::vector<std::pair<int, int>> liaisons_;  // part pairs
-  std::vector<int> complexity_;                // of each liaison, for this kind of cost
+  // Per part, its liaisons to parts of larger index: (other part, complexity).
+  std::vector<std::vector<std::pair<int, int>>> upward_;
   bool singletons_;
   int arity_;
 };

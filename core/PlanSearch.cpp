@@ -79,7 +79,7 @@ BigInt countOptimal(const AndOrGraph& g, std::size_t v, const TightArcs& tight,
   return memo[v] = total;
 }
 
-PlanResult search(const AndOrGraph& g, const std::vector<Cost>& arcCost, const std::vector<char>& goal,
+PlanResult search(const AndOrGraph& g, const ArcCosts& arcCost, const std::vector<char>& goal,
                   const AoStarSearch::Heuristic* heuristic, PlanDirection direction, const PlanOptions& o,
                   const std::string& noPlanReason) {
   PlanResult r;

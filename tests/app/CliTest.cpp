@@ -153,3 +153,91 @@ TEST(Cli, HelpExitsZero) {
 
 }  // namespace
 }  // namespace asmplan
+
+namespace asmplan {
+namespace {
+
+TEST(CliPlan, BestPlanJsonFollowsTheContract) {
+  const Outcome r = run("plan " + simple() + " --all --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "solved");
+  EXPECT_EQ(j["cost"], 11);
+  ASSERT_EQ(j["plans"].size(), 2u);
+  for (const auto& p : j["plans"]) {
+    EXPECT_EQ(p["cost"], 11);
+    EXPECT_EQ(p["hyperarcs"].size(), 3u);
+    ASSERT_EQ(p["steps"].size(), 3u);
+    const auto& first = p["steps"][0];
+    EXPECT_EQ(first["level"], 0);
+    EXPECT_EQ(first["operation"], "screw");
+    EXPECT_EQ(first["weight"], 4);
+    EXPECT_EQ(first["children"].size(), 2u);
+    EXPECT_EQ(first["parent"].size(), 2u);
+  }
+  EXPECT_EQ(j["optimal_trees"], "2");
+  EXPECT_EQ(j["search"]["method"], "ao*");
+}
+
+TEST(CliPlan, PlainOutputShowsTreeAndSteps) {
+  const Outcome r = run("plan " + simple());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("best assembly plan: cost 11"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1. level 0: join"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("3. level 2: join"), std::string::npos) << r.out;
+}
+
+TEST(CliPlan, ReleaseAndRecovery) {
+  const Outcome rel = run("plan " + simple() + " --release stick --json");
+  ASSERT_EQ(rel.code, 0) << rel.err;
+  const auto j = nlohmann::json::parse(rel.out);
+  EXPECT_EQ(j["cost"], 7);
+  // Splits from the root down.
+  EXPECT_EQ(j["plans"][0]["steps"][0]["parent"].size(), 4u);
+  const Outcome rec = run("plan " + simple() + " --from 'cap+stick,receptacle,handle' --json");
+  ASSERT_EQ(rec.code, 0) << rec.err;
+  EXPECT_EQ(nlohmann::json::parse(rec.out)["cost"], 11);
+  const Outcome k = run("plan " + simple() + " --k 3 --json");
+  ASSERT_EQ(k.code, 0) << k.err;
+  const auto kj = nlohmann::json::parse(k.out);
+  ASSERT_EQ(kj["plans"].size(), 3u);
+  EXPECT_EQ(kj["plans"][2]["cost"], 12);
+  const Outcome seq = run("plan " + simple() + " --sequences --json");
+  ASSERT_EQ(seq.code, 0) << seq.err;
+  EXPECT_EQ(nlohmann::json::parse(seq.out)["plans"][0]["sequences"].size(), 1u);
+}
+
+TEST(CliPlan, BadConfigurationsAndPartsExitTwo) {
+  const Outcome notNode = run("plan " + simple() + " --from 'cap+handle,stick,receptacle'");
+  EXPECT_EQ(notNode.code, 2);
+  EXPECT_NE(notNode.err.find("not a node of the AND/OR graph"), std::string::npos) << notNode.err;
+  EXPECT_NE(notNode.err.find("cap+handle"), std::string::npos) << notNode.err;
+  const Outcome missing = run("plan " + simple() + " --from 'cap,stick,receptacle'");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.err.find("leaves out handle"), std::string::npos) << missing.err;
+  const Outcome part = run("plan " + simple() + " --release knob");
+  EXPECT_EQ(part.code, 2);
+  EXPECT_NE(part.err.find("unknown part \"knob\""), std::string::npos) << part.err;
+  const Outcome both = run("plan " + simple() + " --release cap --from cap,stick,receptacle,handle");
+  EXPECT_EQ(both.code, 2);
+}
+
+TEST(CliPlan, NoPlanExitsThreeWithAReason) {
+  const auto d = test::tempDir();
+  std::filesystem::copy(test::simpleProductDir() / "meshes", d / "meshes");
+  std::string json = test::readFile(test::simpleProductDir() / "product.json");
+  json.insert(json.rfind('}'), R"(, "splits": [
+      {"split": "cap|stick+receptacle+handle", "feasible": false, "reason": "test"},
+      {"split": "handle|cap+stick+receptacle", "feasible": false, "reason": "test"},
+      {"split": "cap+stick|receptacle+handle", "feasible": false, "reason": "test"},
+      {"split": "cap+receptacle|stick+handle", "feasible": false, "reason": "test"}])");
+  test::writeFile(d / "product.json", json);
+  const Outcome r = run("plan " + d.string() + " --json");
+  EXPECT_EQ(r.code, 3) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "no-plan");
+  EXPECT_FALSE(j["reason"].get<std::string>().empty());
+}
+
+}  // namespace
+}  // namespace asmplan

@@ -21,7 +21,7 @@ namespace asmplan {
 namespace {
 
 // Every tree below v down to goal nodes, with its cost: plain recursion.
-std::vector<std::pair<Cost, std::vector<std::uint32_t>>> allTrees(const AndOrGraph& g, const std::vector<Cost>& cost,
+std::vector<std::pair<Cost, std::vector<std::uint32_t>>> allTrees(const AndOrGraph& g, const ArcCosts& cost,
                                                                    const std::vector<char>& goal, std::size_t v) {
   if (goal[v]) return {{0, {}}};
   std::vector<std::pair<Cost, std::vector<std::uint32_t>>> out;
