@@ -110,10 +110,8 @@ PlanResult search(const AndOrGraph& g, const ArcCosts& arcCost, const std::vecto
       return out;
     };
     choose = [&](std::size_t v) -> std::int64_t {
-      if (goal[v] || exact.cost[v] >= kNoCost) return -1;
-      for (std::uint32_t h = g.firstArc(v); h < g.lastArc(v); ++h)
-        if (arcTotal(g, arcCost, exact.cost, h) == exact.cost[v]) return h;
-      return -1;
+      const auto arcs = tight(v);
+      return arcs.empty() ? std::int64_t{-1} : std::int64_t{arcs.front()};
     };
     r.method = "exhaustive";
   }
