@@ -11,20 +11,15 @@
 #include "core/ProductAnalysis.hpp"
 #include "core/ProductLoader.hpp"
 #include "core/Synthetic.hpp"
+#include "tests/support/SimpleProduct.hpp"
 #include "tests/support/TestProducts.hpp"
 
 namespace asmplan {
 namespace {
 
 struct Simple : ::testing::Test {
-  static ProductAnalysis& analysis() {
-    static ProductAnalysis a(loadProduct(test::simpleProductDir().string()));
-    return a;
-  }
-  static const AndOrGraph& graph() {
-    static BuildResult r = analysis().buildGraph();
-    return r.graph;
-  }
+  static ProductAnalysis& analysis() { return test::simpleAnalysis(); }
+  static const AndOrGraph& graph() { return test::simpleGraph(); }
   static std::string name(std::size_t node) { return analysis().product().partSetName(graph().nodeParts(node)); }
   // "children" of each hyperarc as "A|B" (smaller id first) -> weight.
   static std::map<std::string, int> weights() {

@@ -15,6 +15,7 @@
 #include "core/ProductLoader.hpp"
 #include "core/StateGraph.hpp"
 #include "core/Synthetic.hpp"
+#include "tests/support/SimpleProduct.hpp"
 #include "tests/support/TestProducts.hpp"
 
 namespace asmplan {
@@ -58,14 +59,8 @@ std::set<std::vector<std::uint32_t>> optimalSet(std::vector<std::pair<Cost, std:
 }
 
 struct SimplePlans : ::testing::Test {
-  static ProductAnalysis& analysis() {
-    static ProductAnalysis a(loadProduct(test::simpleProductDir().string()));
-    return a;
-  }
-  static const AndOrGraph& graph() {
-    static BuildResult r = analysis().buildGraph();
-    return r.graph;
-  }
+  static ProductAnalysis& analysis() { return test::simpleAnalysis(); }
+  static const AndOrGraph& graph() { return test::simpleGraph(); }
   static const Product& product() { return analysis().product(); }
   // A plan as its joins "A+B" in step order, to read without hyperarc ids.
   static std::vector<std::string> joins(const Plan& plan) {
