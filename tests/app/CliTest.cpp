@@ -31,6 +31,19 @@ Outcome run(const std::string& args) {
 
 std::string simple() { return test::simpleProductDir().string(); }
 
+// A copy of the simple product in a fresh folder, with these splits forbidden.
+std::string simpleForbidding(const std::vector<std::string>& splits) {
+  const auto d = test::tempDir();
+  std::filesystem::copy(test::simpleProductDir() / "meshes", d / "meshes");
+  std::string json = test::readFile(test::simpleProductDir() / "product.json");
+  std::string list;
+  for (const auto& sp : splits)
+    list += (list.empty() ? "" : ", ") + std::string(R"({"split": ")") + sp + R"(", "feasible": false, "reason": "test"})";
+  json.insert(json.rfind('}'), ", \"splits\": [" + list + "]");
+  test::writeFile(d / "product.json", json);
+  return d.string();
+}
+
 TEST(Cli, GraphSummaryOfTheSimpleProduct) {
   const Outcome r = run("graph " + simple());
   EXPECT_EQ(r.code, 0) << r.err;
@@ -125,19 +138,10 @@ TEST(Cli, DisconnectedProductHasNoPlan) {
 TEST(Cli, TrappedPartMeansNoPlan) {
   // Forbid every split that separates the stick from the parts it touches:
   // every subassembly with the stick becomes a dead end.
-  const auto d = test::tempDir();
-  std::filesystem::copy(test::simpleProductDir() / "meshes", d / "meshes");
-  std::string json = test::readFile(test::simpleProductDir() / "product.json");
-  json.insert(json.rfind('}'), R"(, "splits": [
-      {"split": "stick|receptacle", "feasible": false, "reason": "test"},
-      {"split": "stick|cap+receptacle", "feasible": false, "reason": "test"},
-      {"split": "stick|receptacle+handle", "feasible": false, "reason": "test"},
-      {"split": "stick+handle|receptacle", "feasible": false, "reason": "test"},
-      {"split": "cap+stick|receptacle", "feasible": false, "reason": "test"},
-      {"split": "cap|stick", "feasible": false, "reason": "test"},
-      {"split": "stick|handle", "feasible": false, "reason": "test"}])");
-  test::writeFile(d / "product.json", json);
-  const Outcome r = run("count " + d.string());
+  const std::string d = simpleForbidding({"stick|receptacle", "stick|cap+receptacle", "stick|receptacle+handle",
+                                          "stick+handle|receptacle", "cap+stick|receptacle", "cap|stick",
+                                          "stick|handle"});
+  const Outcome r = run("count " + d);
   EXPECT_EQ(r.code, 3) << r.out << r.err;
   EXPECT_NE(r.err.find("no assembly plan exists for simple: every split of the whole product leads to a "
                        "subassembly that cannot be taken apart"),
@@ -223,16 +227,9 @@ TEST(CliPlan, BadConfigurationsAndPartsExitTwo) {
 }
 
 TEST(CliPlan, NoPlanExitsThreeWithAReason) {
-  const auto d = test::tempDir();
-  std::filesystem::copy(test::simpleProductDir() / "meshes", d / "meshes");
-  std::string json = test::readFile(test::simpleProductDir() / "product.json");
-  json.insert(json.rfind('}'), R"(, "splits": [
-      {"split": "cap|stick+receptacle+handle", "feasible": false, "reason": "test"},
-      {"split": "handle|cap+stick+receptacle", "feasible": false, "reason": "test"},
-      {"split": "cap+stick|receptacle+handle", "feasible": false, "reason": "test"},
-      {"split": "cap+receptacle|stick+handle", "feasible": false, "reason": "test"}])");
-  test::writeFile(d / "product.json", json);
-  const Outcome r = run("plan " + d.string() + " --json");
+  const std::string d = simpleForbidding({"cap|stick+receptacle+handle", "handle|cap+stick+receptacle",
+                                          "cap+stick|receptacle+handle", "cap+receptacle|stick+handle"});
+  const Outcome r = run("plan " + d + " --json");
   EXPECT_EQ(r.code, 3) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "no-plan");
