@@ -171,12 +171,12 @@ BigInt countSequencesBig(const AndOrGraph& g) {
 }
 
 BigInt countTrees(const AndOrGraph& g) {
-  if (auto m = countTreesAndSequencesModular(g)) return std::move(m->trees);
+  if (auto m = countTreesAndSequencesModular(g, true, false)) return std::move(m->trees);
   return countTreesBig(g);
 }
 
 BigInt countSequences(const AndOrGraph& g) {
-  if (auto m = countTreesAndSequencesModular(g)) return std::move(m->sequences);
+  if (auto m = countTreesAndSequencesModular(g, false, true)) return std::move(m->sequences);
   return countSequencesBig(g);
 }
 

@@ -75,7 +75,7 @@ BigInt crt(const std::vector<u64>& residues, const std::vector<u64>& ps) {
 
 }  // namespace
 
-std::optional<TreeSequenceCounts> countTreesAndSequencesModular(const AndOrGraph& g) {
+std::optional<TreeSequenceCounts> countTreesAndSequencesModular(const AndOrGraph& g, bool trees, bool sequences) {
   const std::size_t n = g.nodeCount();
   if (n == 0) return TreeSequenceCounts{0, 0};
   if (g.maxArity() > 2) return std::nullopt;
@@ -104,8 +104,8 @@ std::optional<TreeSequenceCounts> countTreesAndSequencesModular(const AndOrGraph
   for (int i = 2; i < parts; ++i) fact *= i;
   const long double treeBound = bt[0], seqBound = be[0] * fact;
   if (!std::isfinite(treeBound) || !std::isfinite(seqBound)) return std::nullopt;
-  const std::size_t pt = (boundBits(treeBound) + 61) / 62;
-  const std::size_t pe = (boundBits(seqBound) + 61) / 62;
+  const std::size_t pt = trees ? (boundBits(treeBound) + 61) / 62 : 0;
+  const std::size_t pe = sequences ? (boundBits(seqBound) + 61) / 62 : 0;
   const std::size_t total = std::max(pt, pe);
   const std::vector<u64> ps = primes(total);
 
@@ -169,7 +169,7 @@ std::optional<TreeSequenceCounts> countTreesAndSequencesModular(const AndOrGraph
   seqRes.resize(pe);
   std::vector<u64> ptPrimes(ps.begin(), ps.begin() + static_cast<std::ptrdiff_t>(pt));
   std::vector<u64> pePrimes(ps.begin(), ps.begin() + static_cast<std::ptrdiff_t>(pe));
-  return TreeSequenceCounts{crt(treeRes, ptPrimes), crt(seqRes, pePrimes)};
+  return TreeSequenceCounts{pt ? crt(treeRes, ptPrimes) : BigInt(0), pe ? crt(seqRes, pePrimes) : BigInt(0)};
 }
 
 }  // namespace asmplan

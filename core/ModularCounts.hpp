@@ -18,7 +18,9 @@ struct TreeSequenceCounts {
 };
 
 // nullopt when the graph has k-connectors, or when the bound overflows long
-// double (callers then use the big-integer recurrences).
-std::optional<TreeSequenceCounts> countTreesAndSequencesModular(const AndOrGraph& g);
+// double (callers then use the big-integer recurrences). A count not asked
+// for is not computed and comes back as 0.
+std::optional<TreeSequenceCounts> countTreesAndSequencesModular(const AndOrGraph& g, bool trees = true,
+                                                                bool sequences = true);
 
 }  // namespace asmplan

@@ -233,6 +233,8 @@ TEST(Counts, MultiModularPathAgreesWithBigIntegers) {
     ASSERT_TRUE(m) << spec;
     EXPECT_EQ(m->trees, countTreesBig(r.graph)) << spec;
     EXPECT_EQ(m->sequences, countSequencesBig(r.graph)) << spec;
+    EXPECT_EQ(countTrees(r.graph), m->trees) << spec;  // each alone, through the modular path
+    EXPECT_EQ(countSequences(r.graph), m->sequences) << spec;
   }
 }
 
