@@ -5,6 +5,7 @@ add_library(asmplan_app STATIC
   GraphSession.cpp
   PlanCommand.cpp
   ProductArgument.cpp
+  ScheduleCommand.cpp
 )
 target_include_directories(asmplan_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(asmplan_app PUBLIC asmplan::core)

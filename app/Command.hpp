@@ -17,5 +17,6 @@ Command addGraphCommand(CLI::App& app);
 Command addCountCommand(CLI::App& app);
 Command addExplainCommand(CLI::App& app);
 Command addPlanCommand(CLI::App& app);
+Command addScheduleCommand(CLI::App& app);
 
 }  // namespace asmplan::app

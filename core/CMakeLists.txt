@@ -1,25 +1,31 @@
 add_library(asmplan_core STATIC
   AndOrGraph.cpp
   AndOrGraphBuilder.cpp
+  ArrivalOrders.cpp
   AoStarSearch.cpp
   AtomicFile.cpp
   CostModel.cpp
   Counts.cpp
   DirectionalBlocking.cpp
   ExhaustiveSearch.cpp
+  FixedSequence.cpp
   GraphJson.cpp
+  JoinIndex.cpp
   Directions.cpp
   Joint.cpp
   JsonReader.cpp
   KBestTrees.cpp
+  MateCompletion.cpp
   MeshLoader.cpp
   Mobility.cpp
   ModularCounts.cpp
   NoPlanReason.cpp
+  OnlinePolicy.cpp
   PartSetSyntax.cpp
   Plan.cpp
   PlanCosts.cpp
   PlanSearch.cpp
+  PrecedenceDiagram.cpp
   Product.cpp
   ProductAnalysis.cpp
   ProductLoader.cpp
@@ -27,6 +33,7 @@ add_library(asmplan_core STATIC
   SplitFeasibility.cpp
   StateGraph.cpp
   Synthetic.cpp
+  Workstation.cpp
 )
 add_library(asmplan::core ALIAS asmplan_core)
 target_include_directories(asmplan_core PUBLIC ${PROJECT_SOURCE_DIR})

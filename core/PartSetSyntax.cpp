@@ -4,6 +4,24 @@
 
 namespace asmplan {
 
+std::string trimmed(const std::string& text) {
+  const std::size_t a = text.find_first_not_of(" \t");
+  if (a == std::string::npos) return {};
+  const std::size_t b = text.find_last_not_of(" \t");
+  return text.substr(a, b - a + 1);
+}
+
+std::vector<std::string> splitTrimmed(const std::string& text, char separator) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = text.find(separator, start);
+    out.push_back(trimmed(text.substr(start, end == std::string::npos ? std::string::npos : end - start)));
+    if (end == std::string::npos) return out;
+    start = end + 1;
+  }
+}
+
 PartSet parsePartSet(const Product& p, const std::string& text, const std::string& source,
                      const std::string& place) {
   PartSet s;

@@ -11,6 +11,12 @@
 
 namespace asmplan {
 
+// `text` without leading and trailing spaces and tabs.
+std::string trimmed(const std::string& text);
+
+// `text` cut at every `separator`, each piece trimmed.
+std::vector<std::string> splitTrimmed(const std::string& text, char separator);
+
 // Parses "a+b+c". Throws InputError(source, place, reason) for an empty set,
 // an empty name, an unknown part or a part named twice.
 PartSet parsePartSet(const Product& p, const std::string& text, const std::string& source,

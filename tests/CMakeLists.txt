@@ -15,6 +15,7 @@ add_executable(asmplan_core_tests
   core/MobilityTest.cpp
   core/PartSetTest.cpp
   core/PlanSearchTest.cpp
+  core/ScheduleTest.cpp
   core/ProductLoaderTest.cpp
   core/SyntheticTest.cpp
 )

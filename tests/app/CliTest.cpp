@@ -236,5 +236,107 @@ TEST(CliPlan, NoPlanExitsThreeWithAReason) {
   EXPECT_FALSE(j["reason"].get<std::string>().empty());
 }
 
+
+TEST(CliSchedule, JsonFollowsTheContract) {
+  const Outcome r = run("schedule " + simple() + " --json --online");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["arms"], 2);
+  ASSERT_EQ(j["orders"].size(), 24u);
+  double sum[3] = {0, 0, 0};
+  const char* names[3] = {"fixed", "precedence", "andor"};
+  for (const auto& o : j["orders"]) {
+    EXPECT_EQ(o["order"].size(), 4u);
+    for (int k = 0; k < 3; ++k) {
+      const int v = o[names[k]].get<int>();
+      EXPECT_GE(v, 7);  // 4 acquires and 3 mates at least
+      EXPECT_EQ(v % 2, 1);  // buffers and retrieves come in pairs
+      EXPECT_GE(o["online"][names[k]].get<int>(), v);
+      sum[k] += v;
+    }
+    EXPECT_LE(o["andor"].get<int>(), o["fixed"].get<int>());
+  }
+  for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(j["average"][names[k]].get<double>(), sum[k] / 24);
+  EXPECT_TRUE(j["average"]["online"].contains("andor"));
+  EXPECT_EQ(j["orders"][0]["order"], nlohmann::json::parse(R"(["cap", "stick", "receptacle", "handle"])"));
+}
+
+TEST(CliSchedule, GivenSequenceDiagramAndOrder) {
+  const Outcome r = run("schedule " + simple() +
+                        " --fixed 'cap|receptacle; cap+receptacle|stick; cap+receptacle+stick|handle'"
+                        " --precedence 'cap-receptacle; receptacle-handle; stick-receptacle'"
+                        " --orders 'handle,stick,receptacle,cap' --json --actions");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["orders"].size(), 1u);
+  const auto& o = j["orders"][0];
+  EXPECT_EQ(o["fixed"], 11);
+  EXPECT_EQ(o["precedence"], 9);
+  EXPECT_EQ(o["andor"], 7);
+  EXPECT_EQ(o["actions"]["andor"].size(), 7u);
+  EXPECT_EQ(o["actions"]["fixed"].size(), 11u);
+  EXPECT_EQ(o["actions"]["andor"][2], "mate stick|handle");
+  const Outcome plain = run("schedule " + simple() + " --orders 'handle,stick,receptacle,cap' --actions");
+  EXPECT_EQ(plain.code, 0);
+  EXPECT_NE(plain.out.find("andor: acquire handle; acquire stick; mate stick|handle;"), std::string::npos)
+      << plain.out;
+}
+
+TEST(CliSchedule, RepresentationThatCannotFinishIsNullWithAReason) {
+  const Outcome r = run("schedule " + simple() + " --precedence cap-receptacle --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const auto& o : j["orders"]) {
+    EXPECT_TRUE(o["precedence"].is_null());
+    EXPECT_NE(o["reasons"]["precedence"].get<std::string>().find("stop at cap+receptacle, stick, handle"),
+              std::string::npos);
+    EXPECT_TRUE(o["andor"].is_number());
+  }
+  EXPECT_TRUE(j["average"]["precedence"].is_null());
+  // A ternary mate with two manipulators.
+  const Outcome t = run("schedule --synthetic complete:3 --max-arity 3 --fixed 'p1|p2|p3' --json");
+  ASSERT_EQ(t.code, 0) << t.err;
+  const auto k = nlohmann::json::parse(t.out);
+  EXPECT_TRUE(k["orders"][0]["fixed"].is_null());
+  EXPECT_NE(k["orders"][0]["reasons"]["fixed"].get<std::string>().find("2 manipulators"), std::string::npos);
+  const Outcome three = run("schedule --synthetic complete:3 --max-arity 3 --fixed 'p1|p2|p3' --arms 3 --json");
+  EXPECT_EQ(nlohmann::json::parse(three.out)["orders"][0]["fixed"], 4);  // three acquires, one mate
+}
+
+TEST(CliSchedule, BadInputExitsTwoNamingTheProblem) {
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"--fixed 'cap|stick; cap+stick|handle'", "--fixed: mate 2 \"cap+stick|handle\": not a hyperarc"},
+      {"--fixed 'cap|receptacle'", "must assemble the whole product"},
+      {"--precedence 'cap-bolt'", "unknown liaison \"cap-bolt\""},
+      {"--precedence 'cap-receptacle < stick-receptacle < cap-receptacle'", "cycle"},
+      {"--orders 'cap,stick'", "--orders: order 1 \"cap,stick\": the order leaves out receptacle+handle"},
+      {"--orders sample:0:3", "K must be 1 to"},
+      {"--arms 1", "--arms"},
+      {"--arms 9", "--arms"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Outcome r = run("schedule " + simple() + " " + args);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_NE(r.err.find(message), std::string::npos) << args << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << args;
+  }
+  const Outcome big = run("schedule --synthetic chain:10 --orders all");
+  EXPECT_EQ(big.code, 2);
+  EXPECT_NE(big.err.find("use sample:K:SEED"), std::string::npos) << big.err;
+  const Outcome many = run("schedule --synthetic complete:9 --orders sample:3:1 --max-states 1000");
+  EXPECT_EQ(many.code, 2);
+  EXPECT_NE(many.err.find("raise --max-states"), std::string::npos) << many.err;
+}
+
+TEST(CliSchedule, SampledOrdersAreReproducible) {
+  const Outcome a = run("schedule --synthetic chain:12 --orders sample:20:4 --json");
+  const Outcome b = run("schedule --synthetic chain:12 --orders sample:20:4 --json");
+  ASSERT_EQ(a.code, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_EQ(nlohmann::json::parse(a.out)["orders"].size(), 20u);
+  const Outcome plain = run("schedule --synthetic chain:12");
+  EXPECT_EQ(plain.code, 0) << plain.err;
+  EXPECT_NE(plain.out.find("1000 arrival orders (sample:1000:1)"), std::string::npos) << plain.out;
+}
 }  // namespace
 }  // namespace asmplan

@@ -1,0 +1,278 @@
+// asmplan schedule PRODUCT [--arms M] [--fixed SEQ] [--precedence DIAGRAM]
+//                  [--orders all|sample:K:SEED|ORDERS] [--online] [--actions] [--json]
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "app/Command.hpp"
+#include "app/ExitCodes.hpp"
+#include "app/GraphSession.hpp"
+#include "core/ArrivalOrders.hpp"
+#include "core/FixedSequence.hpp"
+#include "core/InputError.hpp"
+#include "core/MateCompletion.hpp"
+#include "core/OnlinePolicy.hpp"
+#include "core/PlanSearch.hpp"
+#include "core/PrecedenceDiagram.hpp"
+#include "core/Workstation.hpp"
+
+namespace asmplan::app {
+
+namespace {
+
+struct ScheduleOptions {
+  GraphSession session;
+  int arms = 2;
+  std::string fixed, precedence, orders;
+  bool online = false, actions = false, json = false;
+  std::size_t maxStates = 5000000;
+};
+
+// One plan representation with its exact search and its online policy.
+struct Representation {
+  std::unique_ptr<MateRule> rule;
+  std::string obstacle;  // why no order can be completed; empty when they all can
+  std::unique_ptr<Workstation> exact;
+  std::unique_ptr<MateCompletion> completion;
+};
+
+struct Figure {
+  std::optional<int> actions;
+  std::vector<WorkstationAction> trace;
+};
+
+std::string blocksText(const AndOrGraph& g, const std::vector<std::uint32_t>& blocks) {
+  std::string s;
+  for (std::uint32_t b : blocks) {
+    std::string name;
+    g.nodeParts(b).forEach([&](int i) { name += (name.empty() ? "" : "+") + g.partNames[i]; });
+    s += (s.empty() ? "" : ", ") + name;
+  }
+  return s;
+}
+
+std::string obstacleOf(const AndOrGraph& g, const std::string& name, MateCompletion& c, int arms,
+                       const FixedSequence* seq) {
+  if (seq)
+    for (std::size_t k = 0; k < seq->hyperarcs.size(); ++k)
+      if (const auto kids = g.arcChildren(seq->hyperarcs[k]); static_cast<int>(kids.size()) > arms)
+        return "mate " + std::to_string(k + 1) + " of the sequence joins " + std::to_string(kids.size()) +
+               " subassemblies at once; the workstation has " + std::to_string(arms) + " manipulators";
+  std::vector<std::uint32_t> singles;
+  for (int i = 0; i < g.partCount(); ++i) singles.push_back(static_cast<std::uint32_t>(g.findNode(PartSet::single(i))));
+  if (c.completable(singles, 0)) return {};
+  if (name == "andor")
+    return "no assembly plan uses only mates of at most " + std::to_string(arms) +
+           " subassemblies (one per manipulator)";
+  return "the diagram allows no mate that finishes the product: its mates stop at " + blocksText(g, c.deadEnd());
+}
+
+}  // namespace
+
+Command addScheduleCommand(CLI::App& app) {
+  auto opts = std::make_shared<ScheduleOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "schedule", "least workstation actions per arrival order: fixed sequence, precedence diagram, AND/OR graph");
+  opts->session.addTo(sub);
+  sub->add_option("--arms", opts->arms, "manipulators of the workstation")->check(CLI::Range(2, 8))->capture_default_str();
+  sub->add_option("--fixed", opts->fixed,
+                  "the fixed sequence, its mates in order: \"a|b; a+b|c\" (default: one sequence of the best plan)");
+  sub->add_option("--precedence", opts->precedence,
+                  "the precedence diagram over liaisons: \"a-b < b-c; c-d < b-c\" (default: the best plan's order)");
+  sub->add_option("--orders", opts->orders,
+                  "arrival orders: all, sample:K:SEED, or orders \"a,b,c; c,b,a\" (default: all up to 8 parts, "
+                  "else sample:1000:1)");
+  sub->add_flag("--online", opts->online, "also report the online policy (no look-ahead; see docs/scheduling.md)");
+  sub->add_flag("--actions", opts->actions, "list the actions of each schedule");
+  sub->add_option("--max-states", opts->maxStates, "at most this many search states for one order")
+      ->check(CLI::Range(std::size_t{1000}, std::size_t{200000000}))
+      ->capture_default_str();
+  sub->add_flag("--json", opts->json, "print the result as JSON");
+  return {sub, [opts]() -> int {
+            GraphSession& s = opts->session;
+            if (int rc = s.build(); rc != kOk) return rc;
+            const AndOrGraph& g = s.built.graph;
+            const Product& p = s.analysis->product();
+            if (p.partCount() > 64)
+              throw InputError(p.sourceFile, "", "schedule handles products of up to 64 parts; this one has " +
+                                                     std::to_string(p.partCount()));
+            const std::string ordersText =
+                opts->orders.empty() ? (p.partCount() <= 8 ? "all" : "sample:1000:1") : opts->orders;
+            const auto orders = arrivalOrders(p, ordersText, "--orders");
+            const JoinIndex joins(g);
+
+            FixedSequence seq;
+            PrecedenceDiagram diagram;
+            if (opts->fixed.empty() || opts->precedence.empty()) {
+              const PlanResult best = bestAssemblyPlans(g, p, {});
+              if (best.status != PlanStatus::Solved) {
+                std::cerr << "asmplan: no assembly plan for " << p.name << ": " << best.reason << "\n";
+                return kNoPlan;
+              }
+              seq = sequenceOfPlan(best.plans[0]);
+              diagram = diagramOfTree(g, p, best.plans[0]);
+            }
+            if (!opts->fixed.empty()) seq = parseFixedSequence(p, joins, opts->fixed, "--fixed");
+            if (!opts->precedence.empty()) diagram = parsePrecedenceDiagram(p, opts->precedence, "--precedence");
+
+            const std::size_t maxStates = opts->maxStates;
+            std::vector<Representation> reps(3);
+            reps[0].rule = std::make_unique<FixedSequenceRule>(seq);
+            reps[1].rule = std::make_unique<PrecedenceRule>(g, p, diagram);
+            reps[2].rule = std::make_unique<AndOrRule>();
+            try {
+              for (auto& r : reps) {
+                r.completion = std::make_unique<MateCompletion>(joins, *r.rule, opts->arms, maxStates);
+                r.obstacle = obstacleOf(g, r.rule->name(), *r.completion, opts->arms, &r == &reps[0] ? &seq : nullptr);
+                r.exact = std::make_unique<Workstation>(joins, *r.rule, opts->arms, maxStates);
+              }
+            } catch (const WorkstationLimit& e) {
+              throw InputError(p.sourceFile, "", std::string(e.what()) + " (raise --max-states, or use fewer parts)");
+            }
+
+            // exact[o][r], online[o][r]
+            std::vector<std::vector<Figure>> exact(orders.size(), std::vector<Figure>(3)),
+                online(orders.size(), std::vector<Figure>(3));
+            for (std::size_t o = 0; o < orders.size(); ++o)
+              for (std::size_t r = 0; r < 3; ++r) {
+                if (!reps[r].obstacle.empty()) continue;
+                try {
+                  auto* trace = opts->actions ? &exact[o][r].trace : nullptr;
+                  exact[o][r].actions = reps[r].exact->leastActions(orders[o], trace);
+                  if (opts->online) {
+                    auto* otrace = opts->actions ? &online[o][r].trace : nullptr;
+                    online[o][r].actions =
+                        onlineActions(joins, *reps[r].rule, *reps[r].completion, opts->arms, orders[o], otrace);
+                  }
+                } catch (const WorkstationLimit& e) {
+                  std::string order;
+                  for (int i : orders[o]) order += (order.empty() ? "" : ",") + p.parts[i].name;
+                  throw InputError("--max-states", std::to_string(maxStates),
+                                   std::string(e.what()) + " (" + reps[r].rule->name() + ", order " + order +
+                                       "); raise --max-states or use fewer parts");
+                }
+              }
+
+            const char* names[3] = {"fixed", "precedence", "andor"};
+            auto average = [&](const std::vector<std::vector<Figure>>& f, std::size_t r) -> std::optional<double> {
+              long long sum = 0, count = 0;
+              for (const auto& row : f)
+                if (row[r].actions) sum += *row[r].actions, ++count;
+              if (count == 0) return std::nullopt;
+              return static_cast<double>(sum) / static_cast<double>(count);
+            };
+            auto orderNames = [&](const ArrivalOrder& o) {
+              std::vector<std::string> v;
+              for (int i : o) v.push_back(p.parts[i].name);
+              return v;
+            };
+            if (opts->json) {
+              using J = nlohmann::ordered_json;
+              auto value = [](const std::optional<int>& v) { return v ? J(*v) : J(nullptr); };
+              auto avgJson = [&](const std::vector<std::vector<Figure>>& f) {
+                J a;
+                for (std::size_t r = 0; r < 3; ++r) {
+                  const auto v = average(f, r);
+                  a[names[r]] = v ? J(*v) : J(nullptr);
+                }
+                return a;
+              };
+              J j;
+              j["arms"] = opts->arms;
+              j["product"] = p.name;
+              j["fixed_sequence"] = fixedSequenceText(g, seq);
+              j["precedence_diagram"] = precedenceDiagramText(p, diagram);
+              j["orders_kind"] = ordersText.rfind("sample:", 0) == 0 || ordersText == "all" ? ordersText : "listed";
+              J list = J::array();
+              for (std::size_t o = 0; o < orders.size(); ++o) {
+                J e;
+                e["order"] = orderNames(orders[o]);
+                for (std::size_t r = 0; r < 3; ++r) e[names[r]] = value(exact[o][r].actions);
+                if (opts->online) {
+                  J on;
+                  for (std::size_t r = 0; r < 3; ++r) on[names[r]] = value(online[o][r].actions);
+                  e["online"] = on;
+                }
+                J reasons = J::object();
+                for (std::size_t r = 0; r < 3; ++r)
+                  if (!reps[r].obstacle.empty()) reasons[names[r]] = reps[r].obstacle;
+                if (!reasons.empty()) e["reasons"] = reasons;
+                if (opts->actions) {
+                  J acts;
+                  for (std::size_t r = 0; r < 3; ++r) {
+                    J a = J::array();
+                    for (const auto& x : exact[o][r].trace) a.push_back(actionText(g, x));
+                    acts[names[r]] = a;
+                  }
+                  e["actions"] = acts;
+                }
+                list.push_back(e);
+              }
+              j["orders"] = list;
+              j["average"] = avgJson(exact);
+              if (opts->online) j["average"]["online"] = avgJson(online);
+              std::cout << j.dump(2) << "\n";
+              return kOk;
+            }
+
+            std::cout << p.name << ": " << opts->arms << " manipulators and a buffer, " << orders.size()
+                      << " arrival order" << (orders.size() == 1 ? "" : "s") << " ("
+                      << (ordersText == "all" || ordersText.rfind("sample:", 0) == 0 ? ordersText : "listed")
+                      << "); least actions (acquire, buffer, retrieve, mate: one each)\n";
+            std::cout << "  fixed sequence:     " << fixedSequenceText(g, seq) << "\n";
+            std::cout << "  precedence diagram: " << precedenceDiagramText(p, diagram) << "\n";
+            for (std::size_t r = 0; r < 3; ++r)
+              if (!reps[r].obstacle.empty()) std::cout << "  " << names[r] << ": cannot complete: " << reps[r].obstacle << "\n";
+            auto cell = [](const std::optional<int>& v) { return v ? std::to_string(*v) : std::string("-"); };
+            auto avgCell = [](const std::optional<double>& v) {
+              if (!v) return std::string("-");
+              std::ostringstream os;
+              os << std::fixed << std::setprecision(3) << *v;
+              return os.str();
+            };
+            const int w = 12;
+            std::cout << std::left << std::setw(30) << "" << std::right << std::setw(w) << "fixed" << std::setw(w)
+                      << "precedence" << std::setw(w) << "andor";
+            if (opts->online)
+              std::cout << std::setw(w + 2) << "online fixed" << std::setw(w + 5) << "online preced." << std::setw(w + 2)
+                        << "online andor";
+            std::cout << "\n";
+            auto row = [&](const std::string& label, auto&& value) {
+              std::cout << std::left << std::setw(30) << label << std::right;
+              for (std::size_t r = 0; r < 3; ++r) std::cout << std::setw(w) << value(false, r);
+              if (opts->online) {
+                std::cout << std::setw(w + 2) << value(true, 0) << std::setw(w + 5) << value(true, 1) << std::setw(w + 2)
+                          << value(true, 2);
+              }
+              std::cout << "\n";
+            };
+            row("average", [&](bool on, std::size_t r) { return avgCell(average(on ? online : exact, r)); });
+            const bool listRows = orders.size() <= 50 || opts->actions;
+            if (listRows)
+              for (std::size_t o = 0; o < orders.size(); ++o) {
+                std::string label;
+                for (int i : orders[o]) label += (label.empty() ? "" : ",") + p.parts[i].name;
+                if (label.size() > 29) label = label.substr(0, 26) + "...";
+                row(label, [&](bool on, std::size_t r) { return cell((on ? online : exact)[o][r].actions); });
+                if (opts->actions)
+                  for (std::size_t r = 0; r < 3; ++r) {
+                    auto show = [&](const char* what, const Figure& f) {
+                      if (!f.actions) return;
+                      std::cout << "    " << what << ":";
+                      for (const auto& x : f.trace) std::cout << " " << actionText(g, x) << ";";
+                      std::cout << "\n";
+                    };
+                    show(names[r], exact[o][r]);
+                    if (opts->online) show((std::string("online ") + names[r]).c_str(), online[o][r]);
+                  }
+              }
+            else
+              std::cout << "(" << orders.size() << " orders: --json lists each one)\n";
+            return kOk;
+          }};
+}
+
+}  // namespace asmplan::app

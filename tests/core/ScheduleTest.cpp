@@ -1,0 +1,485 @@
+// Opportunistic scheduling (reference §6): the exact workstation search
+// against a plain breadth-first search over every action, hand-checked
+// figures, the online policy, and the parsers' errors.
+#include <algorithm>
+#include <deque>
+#include <map>
+#include <numeric>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "core/ArrivalOrders.hpp"
+#include "core/FixedSequence.hpp"
+#include "core/InputError.hpp"
+#include "core/MateCompletion.hpp"
+#include "core/OnlinePolicy.hpp"
+#include "core/PlanSearch.hpp"
+#include "core/PrecedenceDiagram.hpp"
+#include "core/ProductAnalysis.hpp"
+#include "core/Synthetic.hpp"
+#include "core/Workstation.hpp"
+#include "tests/support/SimpleProduct.hpp"
+
+namespace asmplan {
+namespace {
+
+using Mask = std::uint32_t;
+
+Mask maskOf(const PartSet& s) {
+  Mask m = 0;
+  s.forEach([&](int i) { m |= Mask{1} << i; });
+  return m;
+}
+
+// The rule of a representation, written again from the reference, on masks.
+struct BruteRule {
+  enum Kind { Fixed, Precedence, AndOr } kind = AndOr;
+  std::vector<std::vector<Mask>> sequence;        // fixed: each mate's children, ascending
+  std::vector<std::pair<int, int>> diagram;       // precedence: liaison ends
+  std::vector<std::vector<bool>> precedes;        // precedes[i][j]: i before j (transitively)
+};
+
+struct BruteState {
+  int next = 0, mates = 0;
+  std::vector<Mask> held, buffered;  // ascending
+  auto tie() const { return std::tie(next, mates, held, buffered); }
+  bool operator<(const BruteState& o) const { return tie() < o.tie(); }
+};
+
+// Whether the graph has a hyperarc joining `kids` (by masks).
+bool isHyperarc(const AndOrGraph& g, std::vector<Mask> kids) {
+  std::sort(kids.begin(), kids.end());
+  for (std::size_t h = 0; h < g.hyperarcCount(); ++h) {
+    std::vector<Mask> c;
+    for (std::uint32_t x : g.arcChildren(h)) c.push_back(maskOf(g.nodeParts(x)));
+    std::sort(c.begin(), c.end());
+    if (c == kids) return true;
+  }
+  return false;
+}
+
+bool bruteAllows(const AndOrGraph& g, const BruteRule& r, const BruteState& s, const std::vector<Mask>& kids) {
+  if (!isHyperarc(g, kids)) return false;
+  if (r.kind == BruteRule::AndOr) return true;
+  if (r.kind == BruteRule::Fixed) {
+    if (s.mates >= static_cast<int>(r.sequence.size())) return false;
+    auto want = r.sequence[s.mates];
+    auto have = kids;
+    std::sort(have.begin(), have.end());
+    return want == have;
+  }
+  auto blockOf = [&](int part) {
+    for (Mask m : kids)
+      if (m >> part & 1) return m;
+    return Mask{0};
+  };
+  std::vector<Mask> blocks = s.held;
+  blocks.insert(blocks.end(), s.buffered.begin(), s.buffered.end());
+  auto established = [&](int l) {
+    for (Mask m : blocks)
+      if ((m >> r.diagram[l].first & 1) && (m >> r.diagram[l].second & 1)) return true;
+    return false;
+  };
+  int fresh = -1, count = 0;
+  for (std::size_t l = 0; l < r.diagram.size(); ++l) {
+    const Mask a = blockOf(r.diagram[l].first), b = blockOf(r.diagram[l].second);
+    if (a && b && a != b) fresh = static_cast<int>(l), ++count;
+  }
+  if (count != 1) return false;
+  for (std::size_t l = 0; l < r.diagram.size(); ++l)
+    if (r.precedes[l][fresh] && !established(static_cast<int>(l))) return false;
+  return true;
+}
+
+// Breadth-first over every acquire, buffer, retrieve and mate.
+std::optional<int> bruteLeast(const AndOrGraph& g, const BruteRule& r, int arms, const std::vector<int>& order) {
+  const int n = g.partCount();
+  const Mask all = (n == 32) ? ~Mask{0} : (Mask{1} << n) - 1;
+  std::map<BruteState, int> dist;
+  std::deque<BruteState> queue;
+  dist[{}] = 0;
+  queue.push_back({});
+  while (!queue.empty()) {
+    const BruteState s = queue.front();
+    queue.pop_front();
+    const int d = dist[s];
+    if (s.next == n && s.held.size() + s.buffered.size() == 1 &&
+        (s.held.empty() ? s.buffered[0] : s.held[0]) == all)
+      return d;
+    std::vector<BruteState> nexts;
+    if (s.next < n && static_cast<int>(s.held.size()) < arms) {
+      BruteState t = s;
+      t.held.push_back(Mask{1} << order[s.next]);
+      ++t.next;
+      nexts.push_back(t);
+    }
+    for (std::size_t i = 0; i < s.held.size(); ++i) {
+      BruteState t = s;
+      t.buffered.push_back(t.held[i]);
+      t.held.erase(t.held.begin() + static_cast<long>(i));
+      nexts.push_back(t);
+    }
+    if (static_cast<int>(s.held.size()) < arms)
+      for (std::size_t i = 0; i < s.buffered.size(); ++i) {
+        BruteState t = s;
+        t.held.push_back(t.buffered[i]);
+        t.buffered.erase(t.buffered.begin() + static_cast<long>(i));
+        nexts.push_back(t);
+      }
+    for (unsigned m = 0; m < (1u << s.held.size()); ++m) {
+      if (__builtin_popcount(m) < 2) continue;
+      std::vector<Mask> kids, keep;
+      for (std::size_t i = 0; i < s.held.size(); ++i) (m >> i & 1 ? kids : keep).push_back(s.held[i]);
+      if (!bruteAllows(g, r, s, kids)) continue;
+      BruteState t = s;
+      t.held = keep;
+      t.held.push_back(std::accumulate(kids.begin(), kids.end(), Mask{0}, [](Mask a, Mask b) { return a | b; }));
+      ++t.mates;
+      nexts.push_back(t);
+    }
+    for (auto& t : nexts) {
+      std::sort(t.held.begin(), t.held.end());
+      std::sort(t.buffered.begin(), t.buffered.end());
+      if (dist.emplace(t, d + 1).second) queue.push_back(t);
+    }
+  }
+  return std::nullopt;
+}
+
+BruteRule bruteFixed(const AndOrGraph& g, const FixedSequence& s) {
+  BruteRule r;
+  r.kind = BruteRule::Fixed;
+  for (std::uint32_t h : s.hyperarcs) {
+    std::vector<Mask> kids;
+    for (std::uint32_t c : g.arcChildren(h)) kids.push_back(maskOf(g.nodeParts(c)));
+    std::sort(kids.begin(), kids.end());
+    r.sequence.push_back(kids);
+  }
+  return r;
+}
+
+BruteRule brutePrecedence(const Product& p, const PrecedenceDiagram& d) {
+  BruteRule r;
+  r.kind = BruteRule::Precedence;
+  const std::size_t n = d.liaisons.size();
+  for (int l : d.liaisons) r.diagram.emplace_back(p.liaisons[l].a, p.liaisons[l].b);
+  r.precedes.assign(n, std::vector<bool>(n, false));
+  for (std::size_t i = 0; i < n; ++i)
+    for (int j : d.before[i]) r.precedes[j][i] = true;
+  for (std::size_t k = 0; k < n; ++k)  // Floyd-Warshall closure
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j)
+        if (r.precedes[i][k] && r.precedes[k][j]) r.precedes[i][j] = true;
+  return r;
+}
+
+// Replays a schedule with the reference's semantics; returns its length or
+// -1 when an action is not allowed.
+int replay(const AndOrGraph& g, const BruteRule& r, int arms, const std::vector<int>& order,
+           const std::vector<WorkstationAction>& trace) {
+  BruteState s;
+  auto take = [](std::vector<Mask>& from, Mask x) {
+    auto it = std::find(from.begin(), from.end(), x);
+    if (it == from.end()) return false;
+    from.erase(it);
+    return true;
+  };
+  for (const auto& a : trace) {
+    const Mask item = a.kind == WorkstationAction::Mate ? 0 : maskOf(g.nodeParts(a.item));
+    switch (a.kind) {
+      case WorkstationAction::Acquire:
+        if (s.next >= static_cast<int>(order.size()) || item != (Mask{1} << order[s.next]) ||
+            static_cast<int>(s.held.size()) >= arms)
+          return -1;
+        s.held.push_back(item);
+        ++s.next;
+        break;
+      case WorkstationAction::Buffer:
+        if (!take(s.held, item)) return -1;
+        s.buffered.push_back(item);
+        break;
+      case WorkstationAction::Retrieve:
+        if (static_cast<int>(s.held.size()) >= arms || !take(s.buffered, item)) return -1;
+        s.held.push_back(item);
+        break;
+      case WorkstationAction::Mate: {
+        std::vector<Mask> kids;
+        for (std::uint32_t c : g.arcChildren(a.item)) kids.push_back(maskOf(g.nodeParts(c)));
+        if (!bruteAllows(g, r, s, kids)) return -1;
+        Mask joined = 0;
+        for (Mask k : kids) {
+          if (!take(s.held, k)) return -1;
+          joined |= k;
+        }
+        s.held.push_back(joined);
+        ++s.mates;
+        break;
+      }
+    }
+  }
+  const Mask all = (Mask{1} << g.partCount()) - 1;
+  if (s.next != g.partCount() || s.held.size() + s.buffered.size() != 1) return -1;
+  if ((s.held.empty() ? s.buffered[0] : s.held[0]) != all) return -1;
+  return static_cast<int>(trace.size());
+}
+
+struct Rules {
+  FixedSequence sequence;
+  PrecedenceDiagram diagram;
+  FixedSequenceRule fixed;
+  PrecedenceRule precedence;
+  AndOrRule andor;
+  Rules(const AndOrGraph& g, const Product& p, const Plan& plan)
+      : sequence(sequenceOfPlan(plan)),
+        diagram(diagramOfTree(g, p, plan)),
+        fixed(sequence),
+        precedence(g, p, diagram) {}
+};
+
+// Every order, every representation: the exact search equals the brute
+// force, its schedule replays to that figure, and the online policy is
+// never better.
+void crossCheck(const AndOrGraph& g, const Product& p, int arms, const std::string& label) {
+  const PlanResult best = bestAssemblyPlans(g, p, {});
+  ASSERT_EQ(best.status, PlanStatus::Solved) << label;
+  Rules rules(g, p, best.plans[0]);
+  const JoinIndex joins(g);
+  const std::vector<std::pair<const MateRule*, BruteRule>> cases{
+      {&rules.fixed, bruteFixed(g, rules.sequence)},
+      {&rules.precedence, brutePrecedence(p, rules.diagram)},
+      {&rules.andor, BruteRule{}}};
+  for (const auto& [rule, brute] : cases) {
+    Workstation ws(joins, *rule, arms, 1000000);
+    MateCompletion completion(joins, *rule, arms, 1000000);
+    for (const auto& order : allOrders(p.partCount())) {
+      std::vector<WorkstationAction> trace, onlineTrace;
+      const auto exact = ws.leastActions(order, &trace);
+      const auto expected = bruteLeast(g, brute, arms, order);
+      ASSERT_EQ(exact, expected) << label << " " << rule->name();
+      const auto online = onlineActions(joins, *rule, completion, arms, order, &onlineTrace);
+      if (!exact) {
+        EXPECT_FALSE(online) << label;
+        continue;
+      }
+      EXPECT_EQ(replay(g, brute, arms, order, trace), *exact) << label << " " << rule->name();
+      ASSERT_TRUE(online) << label << " " << rule->name();
+      EXPECT_GE(*online, *exact) << label;
+      EXPECT_EQ(replay(g, brute, arms, order, onlineTrace), *online) << label << " " << rule->name();
+    }
+  }
+}
+
+TEST(Schedule, ExactSearchMatchesBreadthFirstOnSmallProducts) {
+  crossCheck(test::simpleGraph(), test::simpleAnalysis().product(), 2, "simple");
+  for (const std::string spec : {"chain:5", "star:5", "complete:4", "random:5:2.2:3", "random:6:2.4:11"}) {
+    ProductAnalysis a(syntheticProduct(spec));
+    crossCheck(a.buildGraph().graph, a.product(), 2, spec);
+  }
+}
+
+TEST(Schedule, ThreeManipulatorsAndTernaryMates) {
+  for (const std::string spec : {"chain:5", "complete:4", "random:5:2.4:5"}) {
+    ProductAnalysis a(syntheticProduct(spec));
+    BuildOptions o;
+    o.maxArity = 3;
+    const auto built = a.buildGraph(o);
+    crossCheck(built.graph, a.product(), 3, spec + " arms 3");
+  }
+}
+
+class SimpleSchedule : public ::testing::Test {
+ protected:
+  const AndOrGraph& g = test::simpleGraph();
+  const Product& p = test::simpleAnalysis().product();
+  JoinIndex joins{g};
+
+  std::vector<int> order(const std::string& text) { return arrivalOrders(p, text, "test")[0]; }
+  int least(const MateRule& rule, const std::string& text, int arms = 2) {
+    Workstation ws(joins, rule, arms, 100000);
+    return ws.leastActions(order(text)).value_or(-1);
+  }
+};
+
+TEST_F(SimpleSchedule, FixedSequenceByHand) {
+  const FixedSequenceRule rule(
+      parseFixedSequence(p, joins, "cap|receptacle; cap+receptacle|stick; cap+receptacle+stick|handle", "--fixed"));
+  // In sequence order: acquire, acquire, mate, then acquire and mate twice.
+  EXPECT_EQ(least(rule, "cap,receptacle,stick,handle"), 7);
+  // The stick comes too early: buffered and retrieved once.
+  EXPECT_EQ(least(rule, "stick,cap,receptacle,handle"), 9);
+  // Handle and stick both wait while cap and receptacle are joined.
+  EXPECT_EQ(least(rule, "handle,stick,receptacle,cap"), 11);
+}
+
+TEST_F(SimpleSchedule, PrecedenceAndAndOrByHand) {
+  // No order among the three screwed or inserted liaisons: stick|handle
+  // (which establishes only stick-handle) is never an operation of its own.
+  const PrecedenceRule free(g, p, parsePrecedenceDiagram(p, "cap-receptacle; receptacle-handle; stick-receptacle", "--precedence"));
+  EXPECT_EQ(least(free, "handle,stick,receptacle,cap"), 9);
+  EXPECT_EQ(least(AndOrRule{}, "handle,stick,receptacle,cap"), 7);
+  // A strict order that matches the fixed sequence above.
+  const PrecedenceRule chain(g, p,
+                             parsePrecedenceDiagram(p, "cap-receptacle < stick-receptacle < receptacle-handle", "x"));
+  EXPECT_EQ(least(chain, "handle,stick,receptacle,cap"), 11);
+  EXPECT_EQ(least(chain, "cap,receptacle,stick,handle"), 7);
+}
+
+TEST(Schedule, ClosedForms) {
+  // Every pair joins in complete:N, so no order needs the buffer: 2N - 1.
+  // A fixed sequence that adds p2, p3, ... to p1 in turn, with the parts
+  // arriving in reverse: all but p1 and p2 wait in the buffer: 4N - 5.
+  for (int n : {3, 5, 7}) {
+    ProductAnalysis a(syntheticProduct("complete:" + std::to_string(n)));
+    const auto built = a.buildGraph();
+    const JoinIndex joins(built.graph);
+    const AndOrRule andor;
+    Workstation ws(joins, andor, 2, 1000000);
+    for (const auto& o : sampledOrders(n, 20, 5)) EXPECT_EQ(ws.leastActions(o), 2 * n - 1);
+
+    ProductAnalysis c(syntheticProduct("chain:" + std::to_string(n)));
+    const auto chain = c.buildGraph();
+    const JoinIndex cj(chain.graph);
+    std::string text, sofar = "p1";
+    for (int i = 2; i <= n; ++i) {
+      text += (text.empty() ? "" : "; ") + sofar + "|p" + std::to_string(i);
+      sofar += "+p" + std::to_string(i);
+    }
+    const FixedSequenceRule fixed(parseFixedSequence(c.product(), cj, text, "--fixed"));
+    Workstation fw(cj, fixed, 2, 1000000);
+    std::vector<int> reverse(static_cast<std::size_t>(n));
+    std::iota(reverse.rbegin(), reverse.rend(), 0);
+    EXPECT_EQ(fw.leastActions(reverse), 4 * n - 5) << n;
+    std::vector<int> forward(static_cast<std::size_t>(n));
+    std::iota(forward.begin(), forward.end(), 0);
+    EXPECT_EQ(fw.leastActions(forward), 2 * n - 1) << n;
+  }
+}
+
+TEST_F(SimpleSchedule, ObstaclesAreFoundFromTheSingleParts) {
+  // Only cap-receptacle is an operation: nothing else can ever be joined.
+  const PrecedenceRule rule(g, p, parsePrecedenceDiagram(p, "cap-receptacle", "--precedence"));
+  MateCompletion c(joins, rule, 2, 10000);
+  std::vector<std::uint32_t> singles;
+  for (int i = 0; i < 4; ++i) singles.push_back(static_cast<std::uint32_t>(g.findNode(PartSet::single(i))));
+  EXPECT_FALSE(c.completable(singles, 0));
+  std::set<std::string> dead;
+  for (std::uint32_t b : c.deadEnd()) dead.insert(p.partSetName(g.nodeParts(b)));
+  EXPECT_EQ(dead, (std::set<std::string>{"cap+receptacle", "stick", "handle"}));
+  Workstation ws(joins, rule, 2, 10000);
+  EXPECT_FALSE(ws.leastActions(order("cap,stick,receptacle,handle")));
+}
+
+TEST_F(SimpleSchedule, OnlinePolicyFollowsItsRule) {
+  const FixedSequenceRule rule(
+      parseFixedSequence(p, joins, "cap|receptacle; cap+receptacle|stick; cap+receptacle+stick|handle", "--fixed"));
+  MateCompletion c(joins, rule, 2, 10000);
+  std::vector<WorkstationAction> trace;
+  // When the receptacle arrives, handle and stick are held and neither is in
+  // the next mate (cap|receptacle): the one later in product order, handle,
+  // is put down. When the cap arrives, the stick is put down, not the
+  // receptacle that the next mate needs.
+  EXPECT_EQ(onlineActions(joins, rule, c, 2, order("cap,receptacle,stick,handle"), &trace), 7);
+  EXPECT_EQ(onlineActions(joins, rule, c, 2, order("handle,stick,receptacle,cap"), &trace), 11);
+  std::vector<std::string> text;
+  for (const auto& a : trace) text.push_back(actionText(g, a));
+  EXPECT_EQ(text, (std::vector<std::string>{"acquire handle", "acquire stick", "buffer handle", "acquire receptacle",
+                                            "buffer stick", "acquire cap", "mate cap|receptacle", "retrieve stick",
+                                            "mate cap+receptacle|stick", "retrieve handle",
+                                            "mate cap+stick+receptacle|handle"}));
+}
+
+TEST_F(SimpleSchedule, SequenceErrors) {
+  auto message = [&](const std::string& text) {
+    try {
+      parseFixedSequence(p, joins, text, "--fixed");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(message("cap|stick; cap+stick|handle; cap+stick+handle|receptacle").find("mate 2"), std::string::npos);
+  EXPECT_NE(message("cap|stick; cap+stick|handle; cap+stick+handle|receptacle").find("not a hyperarc"),
+            std::string::npos);
+  EXPECT_NE(message("cap|receptacle; cap+stick|handle").find("not a subassembly at this point"), std::string::npos);
+  EXPECT_NE(message("cap|receptacle; cap+receptacle|stick").find("must assemble the whole product"),
+            std::string::npos);
+  EXPECT_NE(message("cap|bolt").find("unknown part \"bolt\""), std::string::npos);
+  EXPECT_NE(message("cap").find("A|B"), std::string::npos);
+  EXPECT_NE(message("cap|receptacle;; cap+receptacle|stick").find("empty mate"), std::string::npos);
+  EXPECT_EQ(message("cap|receptacle; cap+receptacle|stick; cap+stick+receptacle|handle;"), "accepted");
+}
+
+TEST_F(SimpleSchedule, DiagramErrors) {
+  auto message = [&](const std::string& text) {
+    try {
+      parsePrecedenceDiagram(p, text, "--precedence");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(message("cap-handle < cap-receptacle").find("no liaison between these parts"), std::string::npos);
+  EXPECT_NE(message("cap-bolt").find("unknown liaison \"cap-bolt\""), std::string::npos);
+  EXPECT_NE(message("cap-receptacle < stick-receptacle; stick-receptacle < receptacle-handle < cap-receptacle")
+                .find("cycle: cap-receptacle < stick-receptacle < receptacle-handle < cap-receptacle"),
+            std::string::npos);
+  EXPECT_NE(message("cap-receptacle < receptacle-cap").find("cannot precede itself"), std::string::npos);
+  EXPECT_NE(message("cap-receptacle < ").find("empty liaison"), std::string::npos);
+  EXPECT_EQ(message("receptacle-cap < stick-receptacle"), "accepted");
+}
+
+TEST(Schedule, DefaultDiagramAndSequenceText) {
+  const AndOrGraph& g = test::simpleGraph();
+  const Product& p = test::simpleAnalysis().product();
+  const PlanResult best = bestAssemblyPlans(g, p, {});
+  const auto d = diagramOfTree(g, p, best.plans[0]);
+  // Round trips through the text forms.
+  const auto again = parsePrecedenceDiagram(p, precedenceDiagramText(p, d), "x");
+  EXPECT_EQ(again.liaisons.size(), d.liaisons.size());
+  EXPECT_EQ(precedenceDiagramText(p, again), precedenceDiagramText(p, d));
+  const JoinIndex joins(g);
+  const auto seq = sequenceOfPlan(best.plans[0]);
+  EXPECT_EQ(parseFixedSequence(p, joins, fixedSequenceText(g, seq), "x").hyperarcs, seq.hyperarcs);
+  // The tree's own sequence is allowed by its diagram.
+  const PrecedenceRule rule(g, p, d);
+  Workstation ws(joins, rule, 2, 10000);
+  const FixedSequenceRule fixed(seq);
+  Workstation wf(joins, fixed, 2, 10000);
+  for (const auto& o : allOrders(4)) EXPECT_LE(*ws.leastActions(o), *wf.leastActions(o));
+}
+
+TEST(Schedule, ArrivalOrders) {
+  const Product& p = test::simpleAnalysis().product();
+  EXPECT_EQ(arrivalOrders(p, "all", "--orders").size(), 24u);
+  const auto a = arrivalOrders(p, "sample:5:7", "--orders");
+  EXPECT_EQ(a, arrivalOrders(p, "sample:5:7", "--orders"));
+  EXPECT_EQ(std::set<ArrivalOrder>(a.begin(), a.end()).size(), 5u);
+  EXPECT_TRUE(std::is_sorted(a.begin(), a.end()));
+  EXPECT_NE(a, arrivalOrders(p, "sample:5:8", "--orders"));
+  EXPECT_EQ(arrivalOrders(p, "sample:100:1", "--orders").size(), 24u);  // K >= N!: every order
+  EXPECT_EQ(arrivalOrders(p, "handle, cap,stick,receptacle; cap,stick,receptacle,handle", "--orders"),
+            (std::vector<ArrivalOrder>{{3, 0, 1, 2}, {0, 1, 2, 3}}));
+  for (const std::string bad : {"cap,stick", "cap,cap,stick,handle", "cap,stick,receptacle,bolt", "sample:0:1",
+                                "sample:x:1", "sample:5", ""})
+    EXPECT_THROW(arrivalOrders(p, bad, "--orders"), InputError) << bad;
+  const Product big = syntheticProduct("chain:10");
+  try {
+    arrivalOrders(big, "all", "--orders");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("use sample:K:SEED"), std::string::npos);
+  }
+}
+
+TEST(Schedule, LimitIsReported) {
+  ProductAnalysis a(syntheticProduct("complete:7"));
+  const auto built = a.buildGraph();
+  const JoinIndex joins(built.graph);
+  const AndOrRule rule;
+  Workstation ws(joins, rule, 2, 1000);
+  EXPECT_THROW(ws.leastActions(allOrders(7)[0]), WorkstationLimit);
+}
+
+}  // namespace
+}  // namespace asmplan
