@@ -28,15 +28,10 @@ nlohmann::ordered_json partsJson(const AndOrGraph& g, std::size_t node) {
   return a;
 }
 
-std::string name(const AndOrGraph& g, std::size_t node) {
-  std::string s;
-  g.nodeParts(node).forEach([&](int i) { s += (s.empty() ? "" : "+") + g.partNames[i]; });
-  return s;
-}
 
 void printTree(std::ostream& os, const AndOrGraph& g, const std::map<std::uint32_t, std::uint32_t>& split,
                const ArcCosts& costs, std::uint32_t node, int depth) {
-  os << std::string(2 * depth + 4, ' ') << name(g, node);
+  os << std::string(2 * depth + 4, ' ') << g.nodeName(node);
   auto it = split.find(node);
   if (it == split.end()) {
     os << "\n";
@@ -49,8 +44,8 @@ void printTree(std::ostream& os, const AndOrGraph& g, const std::map<std::uint32
 
 std::string stepText(const AndOrGraph& g, std::uint32_t h, PlanDirection dir) {
   std::string kids;
-  for (std::uint32_t c : g.arcChildren(h)) kids += (kids.empty() ? "" : dir == PlanDirection::Assembly ? " + " : " | ") + name(g, c);
-  const std::string parent = name(g, g.arcParent(h));
+  for (std::uint32_t c : g.arcChildren(h)) kids += (kids.empty() ? "" : dir == PlanDirection::Assembly ? " + " : " | ") + g.nodeName(c);
+  const std::string parent = g.nodeName(g.arcParent(h));
   return dir == PlanDirection::Assembly ? "join " + kids + " -> " + parent : "split " + parent + " -> " + kids;
 }
 

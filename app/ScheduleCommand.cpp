@@ -46,11 +46,7 @@ struct Figure {
 
 std::string blocksText(const AndOrGraph& g, const std::vector<std::uint32_t>& blocks) {
   std::string s;
-  for (std::uint32_t b : blocks) {
-    std::string name;
-    g.nodeParts(b).forEach([&](int i) { name += (name.empty() ? "" : "+") + g.partNames[i]; });
-    s += (s.empty() ? "" : ", ") + name;
-  }
+  for (std::uint32_t b : blocks) s += (s.empty() ? "" : ", ") + g.nodeName(b);
   return s;
 }
 

@@ -10,3 +10,6 @@ target_compile_definitions(asmplan_bench_blocking PRIVATE ASMPLAN_SOURCE_DIR="${
 add_executable(asmplan_bench_search SearchBench.cpp)
 target_link_libraries(asmplan_bench_search PRIVATE asmplan::core benchmark::benchmark)
 target_compile_definitions(asmplan_bench_search PRIVATE ASMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(asmplan_bench_schedule ScheduleBench.cpp)
+target_link_libraries(asmplan_bench_schedule PRIVATE asmplan::core benchmark::benchmark)

@@ -51,6 +51,12 @@ long long AndOrGraph::findNode(const PartSet& s) const {
   return -1;
 }
 
+std::string AndOrGraph::nodeName(std::size_t n) const {
+  std::string s;
+  nodeParts(n).forEach([&](int i) { s += (s.empty() ? "" : "+") + partNames[i]; });
+  return s;
+}
+
 std::uint32_t AndOrGraph::arcParent(std::size_t h) const {
   auto it = std::upper_bound(arcBegin_.begin(), arcBegin_.end(), static_cast<std::uint32_t>(h));
   return static_cast<std::uint32_t>(it - arcBegin_.begin() - 1);

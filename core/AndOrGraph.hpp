@@ -36,6 +36,8 @@ class AndOrGraph {
   std::size_t hyperarcCount() const { return weight_.size(); }
 
   PartSet nodeParts(std::size_t n) const;
+  // "cap+stick": the node's part names in product order.
+  std::string nodeName(std::size_t n) const;
   int nodeSize(std::size_t n) const;
   int nodeDof(std::size_t n) const { return dof_[n]; }
   // -1 when s is not a node.

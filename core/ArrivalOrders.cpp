@@ -6,28 +6,11 @@
 
 #include "core/InputError.hpp"
 #include "core/PartSetSyntax.hpp"
+#include "core/SplitMix64.hpp"
 
 namespace asmplan {
 
 namespace {
-
-struct SplitMix64 {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  // Uniform in [0, bound), bound >= 1.
-  std::uint64_t below(std::uint64_t bound) {
-    const std::uint64_t limit = ~std::uint64_t{0} - (~std::uint64_t{0} % bound);
-    std::uint64_t x;
-    do x = next();
-    while (x >= limit);
-    return x % bound;
-  }
-};
 
 // n! when it is at most `cap`, else cap + 1.
 std::uint64_t factorialCapped(int n, std::uint64_t cap) {

@@ -75,9 +75,7 @@ std::string fixedSequenceText(const AndOrGraph& g, const FixedSequence& s) {
   for (std::uint32_t h : s.hyperarcs) {
     std::string mate;
     for (std::uint32_t c : g.arcChildren(h)) {
-      std::string name;
-      g.nodeParts(c).forEach([&](int i) { name += (name.empty() ? "" : "+") + g.partNames[i]; });
-      mate += (mate.empty() ? "" : "|") + name;
+      mate += (mate.empty() ? "" : "|") + g.nodeName(c);
     }
     out += (out.empty() ? "" : "; ") + mate;
   }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/InputError.hpp"
+#include "core/SplitMix64.hpp"
 
 namespace asmplan {
 
@@ -36,25 +37,6 @@ long long parseInt(const std::string& spec, const std::string& text, const char*
     bad(spec, std::string(what) + " must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + text);
   return v;
 }
-
-// splitmix64: the same sequence on every platform.
-struct Rng {
-  std::uint64_t x;
-  std::uint64_t next() {
-    std::uint64_t z = (x += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  // Uniform in [0, n), by rejection.
-  std::uint64_t below(std::uint64_t n) {
-    const std::uint64_t limit = ~std::uint64_t{0} - (~std::uint64_t{0} % n);
-    std::uint64_t v;
-    do v = next();
-    while (v >= limit);
-    return v % n;
-  }
-};
 
 }  // namespace
 
@@ -91,7 +73,7 @@ Product syntheticProduct(const std::string& spec) {
       bad(spec, "the average degree of a connected graph on " + std::to_string(n) + " parts lies in [" +
                     std::to_string(n > 1 ? 2.0 * (n - 1) / n : 0.0) + ", " + std::to_string(n - 1) + "]");
     }
-    Rng rng{static_cast<std::uint64_t>(seed)};
+    SplitMix64 rng{static_cast<std::uint64_t>(seed)};
     std::set<std::pair<int, int>> used;
     for (int i = 1; i < n; ++i) {  // a random spanning tree keeps it connected
       const int j = static_cast<int>(rng.below(static_cast<std::uint64_t>(i)));

@@ -21,12 +21,6 @@ namespace {
 constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
 constexpr std::int32_t kNever = 0x3FFFFFFF;
 
-std::string nodeName(const AndOrGraph& g, std::uint32_t n) {
-  std::string s;
-  g.nodeParts(n).forEach([&](int i) { s += (s.empty() ? "" : "+") + g.partNames[i]; });
-  return s;
-}
-
 }  // namespace
 
 struct Workstation::State {
@@ -47,12 +41,12 @@ struct Workstation::Move {
 
 std::string actionText(const AndOrGraph& g, const WorkstationAction& a) {
   switch (a.kind) {
-    case WorkstationAction::Acquire: return "acquire " + nodeName(g, a.item);
-    case WorkstationAction::Buffer: return "buffer " + nodeName(g, a.item);
-    case WorkstationAction::Retrieve: return "retrieve " + nodeName(g, a.item);
+    case WorkstationAction::Acquire: return "acquire " + g.nodeName(a.item);
+    case WorkstationAction::Buffer: return "buffer " + g.nodeName(a.item);
+    case WorkstationAction::Retrieve: return "retrieve " + g.nodeName(a.item);
     case WorkstationAction::Mate: {
       std::string s;
-      for (std::uint32_t c : g.arcChildren(a.item)) s += (s.empty() ? "" : "|") + nodeName(g, c);
+      for (std::uint32_t c : g.arcChildren(a.item)) s += (s.empty() ? "" : "|") + g.nodeName(c);
       return "mate " + s;
     }
   }
