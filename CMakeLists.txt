@@ -45,6 +45,7 @@ pkg_check_modules(FCL REQUIRED IMPORTED_TARGET fcl)
 enable_testing()
 
 add_subdirectory(core)
+add_subdirectory(render)
 add_subdirectory(app)
 add_subdirectory(assets)
 add_subdirectory(tests)

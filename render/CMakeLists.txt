@@ -1,0 +1,26 @@
+# The renderer: OSG on OSMesa (offscreen), Graphviz for layout. OSG, OSMesa
+# and Graphviz stay private; the public headers speak core types and Images.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(OSG REQUIRED IMPORTED_TARGET
+  openscenegraph-osgViewer openscenegraph-osgText openscenegraph-osgGA openscenegraph-osgDB
+  openscenegraph-osgUtil openscenegraph-osg)
+pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)
+
+add_library(asmplan_render STATIC
+  Diagram.cpp
+  DiagramLayout.cpp
+  GlContext.cpp
+  Image.cpp
+  OffscreenRenderer.cpp
+  Picture.cpp
+  PictureOsg.cpp
+  PictureSvg.cpp
+  ProductScene.cpp
+  Thumbnails.cpp
+)
+add_library(asmplan::render ALIAS asmplan_render)
+target_include_directories(asmplan_render PUBLIC ${PROJECT_SOURCE_DIR})
+# libOSMesa first: GL symbols must resolve to Mesa, not to glvnd's libGL stubs.
+target_link_libraries(asmplan_render
+  PUBLIC asmplan::core
+  PRIVATE PkgConfig::OSMESA PkgConfig::OSG PkgConfig::GVC stb dl)

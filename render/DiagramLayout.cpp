@@ -1,0 +1,136 @@
+#include "render/DiagramLayout.hpp"
+
+#include <graphviz/gvc.h>
+
+#include <memory>
+#include <mutex>
+#include <sstream>
+
+#include "render/RenderError.hpp"
+
+namespace asmplan::render {
+
+namespace {
+
+std::mutex graphvizMutex;  // libgvc keeps global state
+
+std::string inches(double points) {
+  std::ostringstream os;
+  os.precision(4);
+  os << std::fixed << points / 72.0;
+  return os.str();
+}
+
+// One Graphviz context and graph for the lifetime of a call.
+struct Laid {
+  GVC_t* gvc = nullptr;
+  Agraph_t* g = nullptr;
+  explicit Laid(const std::string& dot) {
+    gvc = gvContext();
+    if (!gvc) throw RenderError("Graphviz: no context");
+    g = agmemread(dot.c_str());
+    if (!g) {
+      gvFreeContext(gvc);
+      throw RenderError("Graphviz could not read the diagram's DOT text");
+    }
+    if (gvLayout(gvc, g, "dot") != 0) {
+      agclose(g);
+      gvFreeContext(gvc);
+      throw RenderError("Graphviz's dot layout failed");
+    }
+  }
+  ~Laid() {
+    gvFreeLayout(gvc, g);
+    agclose(g);
+    gvFreeContext(gvc);
+  }
+  Agnode_t* node(const std::string& name) const { return agnode(g, const_cast<char*>(name.c_str()), 0); }
+};
+
+std::vector<Point> spline(Agedge_t* e) {
+  std::vector<Point> out;
+  const splines* s = ED_spl(e);
+  if (!s || s->size == 0) return out;
+  const bezier& b = s->list[0];
+  for (std::size_t i = 0; i < static_cast<std::size_t>(b.size); ++i) out.push_back({b.list[i].x, b.list[i].y});
+  return out;
+}
+
+}  // namespace
+
+std::string dotSource(const LayoutInput& in) {
+  std::ostringstream os;
+  os << "digraph andor {\n"
+     << "  graph [newrank=true, rankdir=TB, ranksep=" << in.rankSeparation << ", nodesep=" << in.nodeSeparation
+     << ", splines=spline, outputorder=edgesfirst];\n"
+     << "  node [fixedsize=true, label=\"\", shape=box];\n"
+     << "  edge [arrowhead=none];\n";
+  int layers = 0;
+  for (const auto& c : in.cards) layers = std::max(layers, c.layer + 1);
+  // An invisible chain keeps the layers in order even where no edge joins them.
+  for (int l = 0; l < layers; ++l) {
+    os << "  { rank=same; L" << l << " [style=invis, width=0.01, height=0.01];";
+    for (std::size_t i = 0; i < in.cards.size(); ++i)
+      if (in.cards[i].layer == l) os << " n" << i << ";";
+    os << " }\n";
+    if (l > 0) os << "  L" << l - 1 << " -> L" << l << " [style=invis, minlen=2];\n";
+  }
+  for (std::size_t i = 0; i < in.cards.size(); ++i)
+    os << "  n" << i << " [width=" << inches(in.cards[i].width) << ", height=" << inches(in.cards[i].height) << "];\n";
+  for (std::size_t h = 0; h < in.junctions.size(); ++h) {
+    const auto& j = in.junctions[h];
+    os << "  j" << h << " [width=" << inches(j.width) << ", height=" << inches(j.height) << "];\n";
+    os << "  n" << j.parent << " -> j" << h << " [weight=4, headport=n];\n";
+    for (int c : j.children) os << "  j" << h << " -> n" << c << " [tailport=s];\n";
+  }
+  os << "}\n";
+  return os.str();
+}
+
+DiagramLayout layoutDiagram(const LayoutInput& in) {
+  std::lock_guard<std::mutex> lock(graphvizMutex);
+  const Laid laid(dotSource(in));
+  DiagramLayout out;
+  const boxf bb = GD_bb(laid.g);
+  out.width = bb.UR.x - bb.LL.x;
+  out.height = bb.UR.y - bb.LL.y;
+  auto at = [&](Agnode_t* n) { return Point{ND_coord(n).x - bb.LL.x, ND_coord(n).y - bb.LL.y}; };
+  auto shift = [&](std::vector<Point> pts) {
+    for (auto& p : pts) p.x -= bb.LL.x, p.y -= bb.LL.y;
+    return pts;
+  };
+  for (std::size_t i = 0; i < in.cards.size(); ++i) out.card.push_back(at(laid.node("n" + std::to_string(i))));
+  for (std::size_t h = 0; h < in.junctions.size(); ++h) {
+    Agnode_t* j = laid.node("j" + std::to_string(h));
+    out.junction.push_back(at(j));
+    Agnode_t* parent = laid.node("n" + std::to_string(in.junctions[h].parent));
+    std::vector<Point> up;
+    for (Agedge_t* e = agfstin(laid.g, j); e; e = agnxtin(laid.g, e))
+      if (agtail(e) == parent) up = shift(spline(e));
+    out.up.push_back(up);
+    std::vector<std::vector<Point>> down;
+    for (int c : in.junctions[h].children) {
+      Agnode_t* child = laid.node("n" + std::to_string(c));
+      std::vector<Point> d;
+      for (Agedge_t* e = agfstout(laid.g, j); e; e = agnxtout(laid.g, e))
+        if (aghead(e) == child) d = shift(spline(e));
+      down.push_back(d);
+    }
+    out.down.push_back(down);
+  }
+  return out;
+}
+
+std::string positionedDot(const LayoutInput& in) {
+  std::lock_guard<std::mutex> lock(graphvizMutex);
+  const Laid laid(dotSource(in));
+  char* data = nullptr;
+  unsigned int length = 0;
+  if (gvRenderData(laid.gvc, laid.g, "dot", &data, &length) != 0 || !data)
+    throw RenderError("Graphviz could not write the positioned DOT text");
+  std::string out(data, length);
+  gvFreeRenderData(data);
+  return out;
+}
+
+}  // namespace asmplan::render

@@ -1,0 +1,51 @@
+// The layout of an AND/OR diagram, by Graphviz's dot engine: cards (nodes)
+// in one layer per subassembly size, largest on top, and each hyperarc as a
+// small junction box between its parent and its children, so that dot
+// orders the layers to reduce crossings. Positions and edge splines are read
+// back; Graphviz draws nothing. Internal to render/; no Graphviz types here.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace asmplan::render {
+
+struct Point {
+  double x = 0, y = 0;  // points, y up
+};
+
+struct LayoutInput {
+  struct Card {
+    double width = 0, height = 0;  // points
+    int layer = 0;                 // 0 on top
+  };
+  struct Junction {
+    int parent = 0;
+    std::vector<int> children;
+    double width = 0, height = 0;  // the label box, points
+  };
+  std::vector<Card> cards;
+  std::vector<Junction> junctions;
+  double rankSeparation = 0.35, nodeSeparation = 0.25;  // inches, as dot has them
+};
+
+struct DiagramLayout {
+  double width = 0, height = 0;     // bounding box, origin at its lower left
+  std::vector<Point> card;          // centres
+  std::vector<Point> junction;      // centres
+  // Cubic Bezier control points (1 + 3k points) of each edge, drawn from
+  // the parent card to the junction and from the junction to each child.
+  std::vector<std::vector<Point>> up;
+  std::vector<std::vector<std::vector<Point>>> down;
+};
+
+// The DOT text of the input (what dot lays out).
+std::string dotSource(const LayoutInput& in);
+
+// Lays out with dot. Throws RenderError when Graphviz fails.
+DiagramLayout layoutDiagram(const LayoutInput& in);
+
+// The DOT text with the positions dot computed (Graphviz's "dot" output).
+std::string positionedDot(const LayoutInput& in);
+
+}  // namespace asmplan::render

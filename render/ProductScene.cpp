@@ -1,0 +1,112 @@
+#include "render/ProductScene.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include <osg/Geode>
+#include <osg/Geometry>
+#include <osg/Material>
+
+namespace asmplan::render {
+
+namespace {
+
+osg::ref_ptr<osg::Node> partNode(const Part& part) {
+  auto geode = osg::ref_ptr<osg::Geode>(new osg::Geode);
+  if (!part.mesh) return geode;
+  // Flat shading: every triangle its own three vertices and normal, which
+  // shows machined faces and edges crisply.
+  const TriangleMesh& m = *part.mesh;
+  auto vertices = osg::ref_ptr<osg::Vec3Array>(new osg::Vec3Array);
+  auto normals = osg::ref_ptr<osg::Vec3Array>(new osg::Vec3Array);
+  vertices->reserve(m.triangles.size() * 3);
+  normals->reserve(m.triangles.size() * 3);
+  for (const auto& t : m.triangles) {
+    const Eigen::Vector3d a = part.pose * m.vertices[t[0]], b = part.pose * m.vertices[t[1]],
+                          c = part.pose * m.vertices[t[2]];
+    Eigen::Vector3d n = (b - a).cross(c - a);
+    if (n.norm() > 0) n.normalize();
+    for (const auto* v : {&a, &b, &c}) {
+      vertices->push_back(osg::Vec3(static_cast<float>(v->x()), static_cast<float>(v->y()), static_cast<float>(v->z())));
+      normals->push_back(osg::Vec3(static_cast<float>(n.x()), static_cast<float>(n.y()), static_cast<float>(n.z())));
+    }
+  }
+  auto geom = osg::ref_ptr<osg::Geometry>(new osg::Geometry);
+  geom->setUseDisplayList(false);
+  geom->setUseVertexBufferObjects(true);
+  geom->setVertexArray(vertices.get());
+  geom->setNormalArray(normals.get(), osg::Array::BIND_PER_VERTEX);
+  geom->addPrimitiveSet(new osg::DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices->size())));
+  auto material = osg::ref_ptr<osg::Material>(new osg::Material);
+  const osg::Vec4 colour(part.colour[0], part.colour[1], part.colour[2], 1.0f);
+  material->setDiffuse(osg::Material::FRONT_AND_BACK, colour);
+  material->setAmbient(osg::Material::FRONT_AND_BACK, colour * 0.35f);
+  material->setSpecular(osg::Material::FRONT_AND_BACK, osg::Vec4(0.25f, 0.25f, 0.25f, 1.0f));
+  material->setShininess(osg::Material::FRONT_AND_BACK, 32.0f);
+  geom->getOrCreateStateSet()->setAttributeAndModes(material.get());
+  geode->addDrawable(geom.get());
+  return geode;
+}
+
+}  // namespace
+
+ProductScene::ProductScene(const Product& p) {
+  for (const auto& part : p.parts) {
+    parts_.push_back(partNode(part));
+    std::vector<Eigen::Vector3d> pts;
+    if (part.mesh) {
+      const std::size_t step = std::max<std::size_t>(1, part.mesh->vertices.size() / 4000);
+      for (std::size_t i = 0; i < part.mesh->vertices.size(); i += step) pts.push_back(part.pose * part.mesh->vertices[i]);
+      // the bounding box corners keep the frame from cutting off thinned extremes
+      const Eigen::AlignedBox3d b = part.mesh->bounds();
+      for (int k = 0; k < 8; ++k) pts.push_back(part.pose * b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)));
+    }
+    hull_.push_back(std::move(pts));
+  }
+}
+
+osg::ref_ptr<osg::Group> ProductScene::subassembly(const PartSet& s) const {
+  auto g = osg::ref_ptr<osg::Group>(new osg::Group);
+  s.forEach([&](int i) {
+    if (i < partCount()) g->addChild(parts_[static_cast<std::size_t>(i)].get());
+  });
+  return g;
+}
+
+Eigen::Vector3d ProductScene::viewDirection() { return Eigen::Vector3d(-0.55, 0.8, -0.45).normalized(); }
+
+void ProductScene::frame(const PartSet& s, double aspect, osg::Matrixd& view, osg::Matrixd& projection,
+                         double margin) const {
+  const Eigen::Vector3d d = viewDirection();
+  const Eigen::Vector3d up0(0, 0, 1);
+  const Eigen::Vector3d right = d.cross(up0).normalized();
+  const Eigen::Vector3d up = right.cross(d).normalized();
+  double lo[3] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+                  std::numeric_limits<double>::max()};
+  double hi[3] = {-lo[0], -lo[1], -lo[2]};
+  bool any = false;
+  s.forEach([&](int i) {
+    if (i >= partCount()) return;
+    for (const auto& p : hull_[static_cast<std::size_t>(i)]) {
+      const double c[3] = {p.dot(right), p.dot(up), p.dot(d)};
+      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], c[k]), hi[k] = std::max(hi[k], c[k]);
+      any = true;
+    }
+  });
+  if (!any) {
+    for (int k = 0; k < 3; ++k) lo[k] = -1, hi[k] = 1;
+  }
+  const Eigen::Vector3d centre = right * (lo[0] + hi[0]) / 2 + up * (lo[1] + hi[1]) / 2 + d * (lo[2] + hi[2]) / 2;
+  double halfW = std::max((hi[0] - lo[0]) / 2, 1e-6), halfH = std::max((hi[1] - lo[1]) / 2, 1e-6);
+  if (halfW / halfH < aspect) halfW = halfH * aspect;
+  else halfH = halfW / aspect;
+  halfW *= 1 + 2 * margin;
+  halfH *= 1 + 2 * margin;
+  const double depth = std::max(hi[2] - lo[2], 1e-6);
+  const Eigen::Vector3d eye = centre - d * depth * 2;
+  view.makeLookAt(osg::Vec3d(eye.x(), eye.y(), eye.z()), osg::Vec3d(centre.x(), centre.y(), centre.z()),
+                  osg::Vec3d(up.x(), up.y(), up.z()));
+  projection.makeOrtho(-halfW, halfW, -halfH, halfH, depth * 0.5, depth * 3.5);
+}
+
+}  // namespace asmplan::render

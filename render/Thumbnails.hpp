@@ -1,0 +1,29 @@
+// Pictures of subassemblies in their assembled pose, all seen from one view
+// direction, as the classic AND/OR figures show them: square images for the
+// diagram's cards.
+#pragma once
+
+#include <memory>
+
+#include "core/PartSet.hpp"
+#include "core/Product.hpp"
+#include "render/Image.hpp"
+
+namespace asmplan::render {
+
+class ThumbnailRenderer {
+ public:
+  // size: the side of the square image in pixels. Throws RenderError when
+  // the machine cannot render offscreen.
+  ThumbnailRenderer(const Product& p, int size);
+  ~ThumbnailRenderer();
+
+  // The parts of s, framed to fill the image, on `background` (RGB).
+  Image render(const PartSet& s, const std::array<std::uint8_t, 3>& background = {255, 255, 255});
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace asmplan::render
