@@ -4,11 +4,13 @@ add_library(asmplan_app STATIC
   GraphCommand.cpp
   GraphSession.cpp
   PlanCommand.cpp
+  PlanSelection.cpp
   ProductArgument.cpp
+  RenderCommand.cpp
   ScheduleCommand.cpp
 )
 target_include_directories(asmplan_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(asmplan_app PUBLIC asmplan::core)
+target_link_libraries(asmplan_app PUBLIC asmplan::core asmplan::render)
 if(TARGET CLI11::CLI11)
   target_link_libraries(asmplan_app PUBLIC CLI11::CLI11)
 endif()

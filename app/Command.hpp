@@ -18,5 +18,6 @@ Command addCountCommand(CLI::App& app);
 Command addExplainCommand(CLI::App& app);
 Command addPlanCommand(CLI::App& app);
 Command addScheduleCommand(CLI::App& app);
+Command addRenderCommand(CLI::App& app);
 
 }  // namespace asmplan::app

@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
   cli.require_subcommand(1);
   std::vector<app::Command> commands{app::addGraphCommand(cli), app::addCountCommand(cli),
                                      app::addExplainCommand(cli), app::addPlanCommand(cli),
-                                     app::addScheduleCommand(cli)};
+                                     app::addScheduleCommand(cli), app::addRenderCommand(cli)};
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

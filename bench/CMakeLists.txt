@@ -13,3 +13,7 @@ target_compile_definitions(asmplan_bench_search PRIVATE ASMPLAN_SOURCE_DIR="${PR
 
 add_executable(asmplan_bench_schedule ScheduleBench.cpp)
 target_link_libraries(asmplan_bench_schedule PRIVATE asmplan::core benchmark::benchmark)
+
+add_executable(asmplan_bench_render RenderBench.cpp)
+target_link_libraries(asmplan_bench_render PRIVATE asmplan::render benchmark::benchmark)
+target_compile_definitions(asmplan_bench_render PRIVATE ASMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -84,11 +84,14 @@ std::vector<std::string> nodeNames(const AndOrGraph& g, std::uint32_t n) {
 double pixelScale(const Picture& pic, const DiagramOptions& o) {
   if (o.width > 0 || o.height > 0)
     return std::min(o.width > 0 ? o.width / pic.width : 1e9, o.height > 0 ? o.height / pic.height : 1e9);
-  return 1.5;
+  // 1.5 pixels a point, less when that would pass 8192 pixels on a side.
+  return std::min({1.5, 8192 / pic.width, 8192 / pic.height});
 }
 
-Built build(const Product& p, const AndOrGraph& g, const DiagramOptions& o) {
+Built build(const Product& p, const AndOrGraph& g, const DiagramOptions& options) {
+  DiagramOptions o = options;
   const bool treeMode = !o.tree.empty();
+  if (!p.hasGeometry) o.thumbnails = false;
   // Which hyperarcs and nodes are drawn.
   std::set<std::uint32_t> arcs, nodes;
   bool summary = false;
@@ -98,7 +101,13 @@ Built build(const Product& p, const AndOrGraph& g, const DiagramOptions& o) {
     for (std::uint32_t h = 0; h < g.hyperarcCount(); ++h) arcs.insert(h);
   } else {
     summary = true;
-    for (const auto& hl : o.highlights) arcs.insert(hl.hyperarcs.begin(), hl.hyperarcs.end());
+    for (auto& hl : o.highlights) {
+      if (hl.trees.size() > 1) {
+        hl.name += ", the first tree shown";
+        hl.trees.resize(1);
+      }
+      for (const auto& t : hl.trees) arcs.insert(t.begin(), t.end());
+    }
   }
   nodes.insert(0);
   for (std::uint32_t h : arcs) {
@@ -161,7 +170,8 @@ Built build(const Product& p, const AndOrGraph& g, const DiagramOptions& o) {
   // The picture: title on top, the layout, the legend below.
   Picture& pic = b.picture;
   std::vector<std::string> legend;
-  for (std::size_t k = 0; k < o.highlights.size(); ++k) legend.push_back(o.highlights[k].name);
+  for (std::size_t k = 0; k < o.highlights.size(); ++k)
+    legend.push_back(o.highlights[k].name + (o.highlights[k].marked.empty() ? "" : "; its blocks tinted"));
   const double titleH = 46, legendH = legend.empty() ? 18 : 14 + 16.0 * static_cast<double>(legend.size());
   std::string title = o.title;
   if (title.empty()) {
@@ -173,7 +183,7 @@ Built build(const Product& p, const AndOrGraph& g, const DiagramOptions& o) {
                                   : "layers by subassembly size; each hyperarc labelled id: weight";
   if (summary)
     subtitle = "summarised (more than " + std::to_string(kMaxDrawnNodes) + " nodes or " +
-               std::to_string(kMaxDrawnHyperarcs) + " hyperarcs): a card per layer, the highlighted trees in full";
+               std::to_string(kMaxDrawnHyperarcs) + " hyperarcs): a card per layer, the first tree of each highlight in full";
   const double minW = std::max(textWidth(title, 15, true), textWidth(subtitle, 9)) + 2 * kMargin;
   double legendW = 0;
   for (const auto& l : legend) legendW = std::max(legendW, textWidth(l, 9) + 30);
@@ -190,14 +200,17 @@ Built build(const Product& p, const AndOrGraph& g, const DiagramOptions& o) {
   // Which highlights each hyperarc and node belongs to.
   std::map<std::uint32_t, std::vector<std::size_t>> arcHl, nodeHl, markHl;
   for (std::size_t k = 0; k < o.highlights.size(); ++k) {
-    for (std::uint32_t h : o.highlights[k].hyperarcs) {
+    std::set<std::uint32_t> inHighlight;
+    for (const auto& t : o.highlights[k].trees) inHighlight.insert(t.begin(), t.end());
+    for (std::uint32_t h : inHighlight) {
       arcHl[h].push_back(k);
       nodeHl[g.arcParent(h)].push_back(k);
       for (std::uint32_t c : g.arcChildren(h)) nodeHl[c].push_back(k);
     }
     for (std::uint32_t m : o.highlights[k].marked) markHl[m].push_back(k);
   }
-  for (auto& [n, v] : nodeHl) v.erase(std::unique(v.begin(), v.end()), v.end());
+  for (auto* m : {&arcHl, &nodeHl, &markHl})
+    for (auto& [n, v] : *m) v.erase(std::unique(v.begin(), v.end()), v.end());  // k ascending: duplicates adjacent
 
   // Edges first, highlighted ones as stripes (widest first), then junctions.
   for (std::size_t i = 0; i < arcList.size(); ++i) {
@@ -265,10 +278,11 @@ Built build(const Product& p, const AndOrGraph& g, const DiagramOptions& o) {
       pic.items.push_back(Picture::Rect{x0 + inset - 3, y0 + inset - 3, w - 2 * inset + 6, h - 2 * inset + 6, fill,
                                         colourOf(hl[k]), 2.6, false});
     }
-    double y = y0 + h - 6 - kLabel;
-    pic.items.push_back(Picture::Text{x0 + 6, y, cd.heading, kLabel, kInk, Picture::Align::Left, true});
+    const double pad = 6 + 3.0 * static_cast<double>(hl.size() > 1 ? hl.size() - 1 : 0);
+    double y = y0 + h - pad - kLabel;
+    pic.items.push_back(Picture::Text{x0 + pad, y, cd.heading, kLabel, kInk, Picture::Align::Left, true});
     if (cd.summaryLayer < 0 && !mk.empty())
-      pic.items.push_back(Picture::Text{x0 + w - 6, y, "block", kLabel, colourOf(mk[0]), Picture::Align::Right, true});
+      pic.items.push_back(Picture::Text{x0 + w - pad, y, "block", kLabel, colourOf(mk[0]), Picture::Align::Right, true});
     if (o.thumbnails && cd.summaryLayer < 0) {
       {
         if (!thumbs) thumbs.emplace(p, thumbPx);

@@ -16,8 +16,8 @@
 namespace asmplan::render {
 
 struct DiagramHighlight {
-  std::string name;                      // for the legend: "best plans (cost 11)"
-  std::vector<std::uint32_t> hyperarcs;  // drawn in the highlight's colour
+  std::string name;                               // for the legend: "best plans (cost 11)"
+  std::vector<std::vector<std::uint32_t>> trees;  // each tree's hyperarcs, drawn in the highlight's colour
   std::vector<std::uint32_t> marked;     // nodes marked as well (a configuration's blocks)
 };
 
@@ -26,13 +26,13 @@ struct DiagramOptions {
   std::vector<DiagramHighlight> highlights;    // at most kMaxHighlights, colours in this order
   std::vector<std::uint32_t> tree;             // non-empty: draw only this tree's hyperarcs
   std::string treeName;                        // what the tree is, for the title
-  bool thumbnails = true;
+  bool thumbnails = true;                      // ignored for products without geometry
   int width = 0, height = 0;                   // pixels; 0: from the layout (both 0: 1.5 px a point)
 };
 
 inline constexpr std::size_t kMaxHighlights = 6;
 // Graphs larger than this are drawn summarised: a card per layer with its
-// counts, and the highlighted trees in full.
+// counts, and the first tree of each highlight in full.
 inline constexpr std::size_t kMaxDrawnNodes = 80, kMaxDrawnHyperarcs = 250;
 
 enum class DiagramFormat { Png, Svg, Dot };

@@ -2,6 +2,7 @@
 
 #include <graphviz/gvc.h>
 
+#include <algorithm>
 #include <memory>
 #include <mutex>
 #include <sstream>
@@ -67,20 +68,40 @@ std::string dotSource(const LayoutInput& in) {
      << "  edge [arrowhead=none];\n";
   int layers = 0;
   for (const auto& c : in.cards) layers = std::max(layers, c.layer + 1);
+  // Junctions below a layer share ranks; when there are more than twice as
+  // many of them as cards in the widest layer, they are spread over up to 4 ranks (round robin per parent)
+  // so that the diagram does not grow only in width.
+  std::vector<int> cardsIn(static_cast<std::size_t>(std::max(layers, 1)), 0), junctionsUnder(cardsIn.size(), 0);
+  for (const auto& c : in.cards)
+    if (c.layer >= 0) ++cardsIn[static_cast<std::size_t>(c.layer)];
+  for (const auto& j : in.junctions) {
+    const int l = in.cards[static_cast<std::size_t>(j.parent)].layer;
+    if (l >= 0) ++junctionsUnder[static_cast<std::size_t>(l)];
+  }
+  std::vector<int> spread(cardsIn.size(), 1);
+  int widest = 1;
+  for (int c : cardsIn) widest = std::max(widest, c);
+  for (std::size_t l = 0; l < cardsIn.size(); ++l)
+    spread[l] = std::clamp((junctionsUnder[l] + 2 * widest - 1) / (2 * widest), 1, 4);
   // An invisible chain keeps the layers in order even where no edge joins them.
   for (int l = 0; l < layers; ++l) {
     os << "  { rank=same; L" << l << " [style=invis, width=0.01, height=0.01];";
     for (std::size_t i = 0; i < in.cards.size(); ++i)
       if (in.cards[i].layer == l) os << " n" << i << ";";
     os << " }\n";
-    if (l > 0) os << "  L" << l - 1 << " -> L" << l << " [style=invis, minlen=2];\n";
+    if (l > 0) os << "  L" << l - 1 << " -> L" << l << " [style=invis, minlen=" << 1 + spread[static_cast<std::size_t>(l - 1)] << "];\n";
   }
   for (std::size_t i = 0; i < in.cards.size(); ++i)
     os << "  n" << i << " [width=" << inches(in.cards[i].width) << ", height=" << inches(in.cards[i].height) << "];\n";
+  std::vector<std::size_t> perParent(in.cards.size(), 0);
   for (std::size_t h = 0; h < in.junctions.size(); ++h) {
     const auto& j = in.junctions[h];
     os << "  j" << h << " [width=" << inches(j.width) << ", height=" << inches(j.height) << "];\n";
-    os << "  n" << j.parent << " -> j" << h << " [weight=4, headport=n];\n";
+    const int l = in.cards[static_cast<std::size_t>(j.parent)].layer;
+    const int rankOffset = l >= 0 ? 1 + static_cast<int>(perParent[static_cast<std::size_t>(j.parent)]++ %
+                                                          static_cast<std::size_t>(spread[static_cast<std::size_t>(l)]))
+                                  : 1;
+    os << "  n" << j.parent << " -> j" << h << " [weight=4, headport=n, minlen=" << rankOffset << "];\n";
     for (int c : j.children) os << "  j" << h << " -> n" << c << " [tailport=s];\n";
   }
   os << "}\n";

@@ -23,9 +23,14 @@ target_link_libraries(asmplan_core_tests PRIVATE asmplan_test_support GTest::gte
 gtest_discover_tests(asmplan_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
 
 # Tests of the executables and the committed assets.
-add_executable(asmplan_app_tests app/CliTest.cpp app/DocsTest.cpp assets/SimpleProductMeshesTest.cpp)
-target_link_libraries(asmplan_app_tests PRIVATE asmplan_test_support GTest::gtest_main)
+add_executable(asmplan_app_tests app/CliTest.cpp app/DocsTest.cpp app/RenderCliTest.cpp assets/SimpleProductMeshesTest.cpp)
+target_link_libraries(asmplan_app_tests PRIVATE asmplan_test_support asmplan::render GTest::gtest_main)
 target_compile_definitions(asmplan_app_tests PRIVATE
   ASMPLAN_BINARY="$<TARGET_FILE:asmplan>" ASMPLAN_MAKE_SIMPLE="$<TARGET_FILE:asmplan-make-simple>")
 add_dependencies(asmplan_app_tests asmplan asmplan-make-simple)
 gtest_discover_tests(asmplan_app_tests PROPERTIES LABELS app DISCOVERY_TIMEOUT 60)
+
+# Renderer tests: headless GL on OSMesa (label gl), golden images in tests/golden.
+add_executable(asmplan_render_tests render/GoldenTest.cpp support/GoldenImage.cpp)
+target_link_libraries(asmplan_render_tests PRIVATE asmplan_test_support asmplan_app GTest::gtest_main)
+gtest_discover_tests(asmplan_render_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)

@@ -48,7 +48,8 @@ TEST(Docs, ReadmeCommandsRun) {
     if (!inShell || line.rfind("build/bin/asmplan ", 0) != 0) continue;
     std::string command = line.substr(0, line.find("  #"));  // drop the comment
     command.replace(0, std::string("build/bin/asmplan").size(), ASMPLAN_BINARY);
-    const std::string full = "cd '" + test::sourceRoot().string() + "' && " + command + " > /dev/null 2>&1";
+    // The README's commands write into out/, which scripts/demo creates.
+    const std::string full = "cd '" + test::sourceRoot().string() + "' && mkdir -p out && " + command + " > /dev/null 2>&1";
     const int status = std::system(full.c_str());
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << line;
     ++ran;

@@ -1,0 +1,113 @@
+#include "app/PlanSelection.hpp"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "core/InputError.hpp"
+#include "core/PartSetSyntax.hpp"
+#include "core/PlanSearch.hpp"
+
+namespace asmplan::app {
+
+namespace {
+
+std::vector<std::uint32_t> configurationNodes(const AndOrGraph& g, const Product& p, const std::string& text,
+                                              const std::string& option) {
+  const auto blocks = parseConfiguration(p, text, option, "\"recover:" + text + "\"");
+  std::vector<std::uint32_t> ids;
+  std::string bad;
+  for (const auto& b : blocks) {
+    const long long id = g.findNode(b);
+    if (id < 0) bad += (bad.empty() ? "" : ", ") + p.partSetName(b);
+    else ids.push_back(static_cast<std::uint32_t>(id));
+  }
+  if (!bad.empty())
+    throw InputError(option, "\"recover:" + text + "\"",
+                     "not a node of the AND/OR graph (not connected, unstable, or never reached by feasible splits): " +
+                         bad);
+  return ids;
+}
+
+// Checks that the ids form one tree from the root down to single parts.
+void checkTree(const AndOrGraph& g, const std::vector<std::uint32_t>& arcs, const std::string& option,
+               const std::string& spec) {
+  std::map<std::uint32_t, std::uint32_t> split;
+  for (std::uint32_t h : arcs) {
+    if (h >= g.hyperarcCount())
+      throw InputError(option, spec, "no hyperarc h" + std::to_string(h) + " (the graph has " +
+                                         std::to_string(g.hyperarcCount()) + ")");
+    if (!split.emplace(g.arcParent(h), h).second)
+      throw InputError(option, spec, "two hyperarcs split " + g.nodeName(g.arcParent(h)) + ": a tree splits each node once");
+  }
+  std::vector<std::uint32_t> stack{0};
+  std::set<std::uint32_t> used;
+  while (!stack.empty()) {
+    const std::uint32_t n = stack.back();
+    stack.pop_back();
+    auto it = split.find(n);
+    if (it == split.end()) {
+      if (g.nodeSize(n) > 1)
+        throw InputError(option, spec, "the tree leaves " + g.nodeName(n) + " unsplit (it must reach single parts)");
+      continue;
+    }
+    used.insert(it->second);
+    for (std::uint32_t c : g.arcChildren(it->second)) stack.push_back(c);
+  }
+  for (std::uint32_t h : arcs)
+    if (!used.count(h))
+      throw InputError(option, spec, "h" + std::to_string(h) + " is not reached from the whole product through the others");
+}
+
+std::string costText(Cost c) { return std::to_string(c); }
+
+}  // namespace
+
+PlanSelection selectPlans(const AndOrGraph& g, const Product& p, const std::string& spec, const std::string& option) {
+  PlanSelection s;
+  PlanOptions all;
+  all.all = true;
+  all.maxListed = 100;
+  auto take = [&](const PlanResult& r, const std::string& what) {
+    if (r.status != PlanStatus::Solved) {
+      s.found = false;
+      s.reason = "no " + what + ": " + r.reason;
+      s.name = what;
+      return;
+    }
+    for (const auto& plan : r.plans) s.trees.push_back(plan.hyperarcs);
+    const std::size_t n = r.plans.size();
+    s.name = what + ": cost " + costText(r.cost) +
+             (n > 1 ? " (" + std::to_string(n) + (r.listedAll ? "" : "+") + " optimal trees)" : "");
+  };
+  if (spec == "best") {
+    take(bestAssemblyPlans(g, p, all), "best plan");
+  } else if (spec.rfind("release:", 0) == 0) {
+    const std::string parts = spec.substr(8);
+    const PartSet set = parsePartSet(p, parts, option, "\"" + spec + "\"");
+    take(releasePlans(g, p, set, all), "release " + p.partSetName(set));
+  } else if (spec.rfind("recover:", 0) == 0) {
+    const std::string config = spec.substr(8);
+    s.marked = configurationNodes(g, p, config, option);
+    take(recoveryPlans(g, p, s.marked, all), "recovery from " + config);
+  } else if (spec.rfind("tree:", 0) == 0) {
+    std::vector<std::uint32_t> arcs;
+    for (const auto& item : splitTrimmed(spec.substr(5), ',')) {
+      if (item.empty() || item.size() > 9 || item.find_first_not_of("0123456789") != std::string::npos)
+        throw InputError(option, "\"" + spec + "\"", "hyperarc ids are whole numbers separated by ',', got \"" + item + "\"");
+      arcs.push_back(static_cast<std::uint32_t>(std::stoul(item)));
+    }
+    checkTree(g, arcs, option, "\"" + spec + "\"");
+    Cost cost = 0;
+    for (std::uint32_t h : arcs) cost += g.arcWeight(h);
+    std::sort(arcs.begin(), arcs.end());
+    s.trees.push_back(arcs);
+    s.name = "tree " + spec.substr(5) + ": cost " + costText(cost);
+  } else {
+    throw InputError(option, "\"" + spec + "\"",
+                     "expected best, release:PART[+PART...], recover:CONFIGURATION or tree:HYPERARC-IDS");
+  }
+  return s;
+}
+
+}  // namespace asmplan::app

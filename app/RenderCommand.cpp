@@ -1,0 +1,110 @@
+// asmplan render PRODUCT --out FILE [--highlight SPEC]... [--tree SPEC]
+//                [--width W] [--height H] [--format png|svg|dot] [--no-thumbnails] [--title T]
+#include <filesystem>
+#include <iostream>
+
+#include "app/Command.hpp"
+#include "app/ExitCodes.hpp"
+#include "app/GraphSession.hpp"
+#include "app/PlanSelection.hpp"
+#include "core/AtomicFile.hpp"
+#include "core/InputError.hpp"
+#include "render/Diagram.hpp"
+#include "render/RenderError.hpp"
+
+namespace asmplan::app {
+
+namespace {
+
+struct RenderOptions {
+  GraphSession session;
+  std::string out, format, tree, title;
+  std::vector<std::string> highlights;
+  int width = 0, height = 0;
+  bool noThumbnails = false;
+};
+
+render::DiagramFormat formatOf(const std::string& format, const std::string& out) {
+  std::string f = format;
+  if (f.empty()) {
+    const std::string ext = std::filesystem::path(out).extension().string();
+    f = ext.empty() ? "png" : ext.substr(1);
+  }
+  if (f == "png") return render::DiagramFormat::Png;
+  if (f == "svg") return render::DiagramFormat::Svg;
+  if (f == "dot") return render::DiagramFormat::Dot;
+  throw InputError(format.empty() ? "--out" : "--format", format.empty() ? out : format,
+                   "unknown format \"" + f + "\" (png, svg or dot)");
+}
+
+}  // namespace
+
+Command addRenderCommand(CLI::App& app) {
+  auto opts = std::make_shared<RenderOptions>();
+  CLI::App* sub = app.add_subcommand("render", "draw the AND/OR graph (or one plan) as a diagram: PNG, SVG or DOT");
+  opts->session.addTo(sub);
+  sub->add_option("--out", opts->out, "the file to write (its extension gives the format)")->required();
+  sub->add_option("--highlight", opts->highlights,
+                  "highlight trees: best, release:PART[+PART], recover:CONFIG, tree:IDS (repeatable)");
+  sub->add_option("--tree", opts->tree, "draw one plan alone: best, release:PART, recover:CONFIG or tree:IDS");
+  sub->add_option("--width", opts->width, "image width in pixels (default: from the layout)")->check(CLI::Range(64, 8192));
+  sub->add_option("--height", opts->height, "image height in pixels")->check(CLI::Range(64, 8192));
+  sub->add_option("--format", opts->format, "png, svg or dot (default: from --out)");
+  sub->add_flag("--no-thumbnails", opts->noThumbnails, "cards without the pictures of the subassemblies");
+  sub->add_option("--title", opts->title, "the diagram's title");
+  return {sub, [opts]() -> int {
+            const render::DiagramFormat format = formatOf(opts->format, opts->out);
+            if (opts->highlights.size() > render::kMaxHighlights)
+              throw InputError("--highlight", std::to_string(opts->highlights.size()) + " given",
+                               "at most " + std::to_string(render::kMaxHighlights) + " highlights (one colour each)");
+            GraphSession& s = opts->session;
+            if (int rc = s.build(); rc != kOk) return rc;
+            const AndOrGraph& g = s.built.graph;
+            const Product& p = s.analysis->product();
+            render::DiagramOptions o;
+            o.title = opts->title;
+            o.thumbnails = !opts->noThumbnails;
+            o.width = opts->width;
+            o.height = opts->height;
+            for (const auto& spec : opts->highlights) {
+              const PlanSelection sel = selectPlans(g, p, spec, "--highlight");
+              if (!sel.found) {
+                std::cerr << "asmplan: " << p.name << ": " << sel.reason << "\n";
+                return kNoPlan;
+              }
+              render::DiagramHighlight h;
+              h.name = sel.name;
+              h.trees = sel.trees;
+              h.marked = sel.marked;
+              o.highlights.push_back(h);
+            }
+            if (!opts->tree.empty()) {
+              const PlanSelection sel = selectPlans(g, p, opts->tree, "--tree");
+              if (!sel.found) {
+                std::cerr << "asmplan: " << p.name << ": " << sel.reason << "\n";
+                return kNoPlan;
+              }
+              o.tree = sel.trees.front();
+              o.treeName = sel.name + (sel.trees.size() > 1 ? ", the first of them" : "");
+              render::DiagramHighlight h;
+              h.name = sel.name;
+              h.trees = {o.tree};
+              h.marked = sel.marked;
+              o.highlights.insert(o.highlights.begin(), h);
+            }
+            std::string bytes;
+            try {
+              bytes = render::renderDiagram(p, g, o, format);
+            } catch (const render::RenderError& e) {
+              std::cerr << "asmplan: render: " << e.what() << "\n";
+              return kBadInput;
+            }
+            writeFileAtomically(opts->out, [&](std::ostream& os) {
+              os.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+            });
+            std::cout << "wrote " << opts->out << "\n";
+            return kOk;
+          }};
+}
+
+}  // namespace asmplan::app

@@ -1,0 +1,87 @@
+// asmplan render as a user runs it: the three formats, checked by their own
+// tools, and every error path.
+#include <cstdlib>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include "render/Image.hpp"
+#include "tests/support/TestProducts.hpp"
+
+namespace asmplan {
+namespace {
+
+int shell(const std::string& cmd) {
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+struct Outcome {
+  int code;
+  std::string err;
+};
+
+Outcome render(const std::string& args) {
+  const auto dir = test::tempDir();
+  const int code = shell(std::string(ASMPLAN_BINARY) + " render " + args + " > /dev/null 2> " + (dir / "err").string());
+  return {code, test::readFile(dir / "err")};
+}
+
+std::string simple() { return test::simpleProductDir().string(); }
+
+TEST(CliRender, PngSvgAndDotOfTheSameDiagram) {
+  const auto dir = test::tempDir();
+  const std::string base = simple() + " --highlight best --highlight release:stick";
+  ASSERT_EQ(render(base + " --out " + (dir / "g.png").string()).code, 0);
+  const auto img = render::readPng((dir / "g.png").string());
+  EXPECT_GT(img.width, 800);
+  EXPECT_GT(img.height, 600);
+  ASSERT_EQ(render(base + " --out " + (dir / "g.svg").string()).code, 0);
+  EXPECT_EQ(shell("xmllint --noout " + (dir / "g.svg").string()), 0) << "the SVG is not well-formed";
+  EXPECT_NE(test::readFile(dir / "g.svg").find("release stick: cost 7"), std::string::npos);
+  ASSERT_EQ(render(base + " --out " + (dir / "g.gv") .string() + " --format dot").code, 0);
+  EXPECT_EQ(shell("dot -Tcanon " + (dir / "g.gv").string() + " > /dev/null"), 0) << "Graphviz's dot refuses the DOT";
+  EXPECT_NE(test::readFile(dir / "g.gv").find("pos="), std::string::npos) << "the DOT carries the layout";
+}
+
+TEST(CliRender, SizeAndTreeAlone) {
+  const auto dir = test::tempDir();
+  ASSERT_EQ(render(simple() + " --highlight best --width 1920 --height 1080 --out " + (dir / "a.png").string()).code, 0);
+  const auto a = render::readPng((dir / "a.png").string());
+  EXPECT_EQ(a.width, 1920);
+  EXPECT_EQ(a.height, 1080);
+  ASSERT_EQ(render(simple() + " --tree recover:cap+stick,receptacle,handle --out " + (dir / "t.png").string()).code, 0);
+  ASSERT_EQ(render("--synthetic complete:9 --highlight best --out " + (dir / "s.png").string()).code, 0);
+}
+
+TEST(CliRender, BadInputExitsTwoAndKeepsTheOldFile) {
+  const auto dir = test::tempDir();
+  const auto out = dir / "keep.png";
+  test::writeFile(out, "old");
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"--highlight nonsense", "expected best, release:PART"},
+      {"--highlight tree:0,99", "no hyperarc h99"},
+      {"--highlight tree:0", "unsplit"},
+      {"--highlight tree:0,7,14,3", "two hyperarcs split"},
+      {"--highlight release:bolt", "unknown part \"bolt\""},
+      {"--highlight recover:cap+handle,stick,receptacle", "not a node of the AND/OR graph"},
+      {"--tree recover:cap,stick", "leaves out"},
+      {"--format jpeg", "unknown format \"jpeg\""},
+      {"--width 9000", "--width"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Outcome r = render(simple() + " " + args + " --out " + out.string());
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_NE(r.err.find(message), std::string::npos) << args << ": " << r.err;
+    EXPECT_EQ(test::readFile(out), "old") << args;
+  }
+  const Outcome nodir = render(simple() + " --out " + (dir / "no" / "such" / "x.png").string());
+  EXPECT_EQ(nodir.code, 2) << nodir.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "no"));
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "a temporary file was left";
+}
+
+}  // namespace
+}  // namespace asmplan

@@ -1,0 +1,81 @@
+// The renderer's golden images: each scene is drawn, compared with its
+// golden under tests/golden, and drawn twice to show that the pixels repeat.
+#include <gtest/gtest.h>
+
+#include "app/PlanSelection.hpp"
+#include "core/ProductAnalysis.hpp"
+#include "core/Synthetic.hpp"
+#include "render/Diagram.hpp"
+#include "render/Thumbnails.hpp"
+#include "tests/support/GoldenImage.hpp"
+#include "tests/support/SimpleProduct.hpp"
+
+namespace asmplan {
+namespace {
+
+render::DiagramOptions highlighted(const AndOrGraph& g, const Product& p, const std::vector<std::string>& specs) {
+  render::DiagramOptions o;
+  for (const auto& spec : specs) {
+    const auto sel = app::selectPlans(g, p, spec, "test");
+    o.highlights.push_back({sel.name, sel.trees, sel.marked});
+  }
+  return o;
+}
+
+render::Image simpleDiagram(const std::vector<std::string>& specs) {
+  return render::renderDiagramImage(test::simpleAnalysis().product(), test::simpleGraph(),
+                                    highlighted(test::simpleGraph(), test::simpleAnalysis().product(), specs));
+}
+
+TEST(Golden, SimpleDiagramWithTheBestTrees) {
+  const auto img = simpleDiagram({"best"});
+  EXPECT_TRUE(test::matchesGolden(img, "simple-best"));
+  EXPECT_EQ(img.rgba, simpleDiagram({"best"}).rgba) << "pixels differ from one run to the next";
+}
+
+TEST(Golden, SimpleDiagramReleasingTheStick) { EXPECT_TRUE(test::matchesGolden(simpleDiagram({"release:stick"}), "simple-release-stick")); }
+
+TEST(Golden, SimpleDiagramRecovering) {
+  EXPECT_TRUE(test::matchesGolden(simpleDiagram({"recover:cap+stick,receptacle,handle"}), "simple-recover"));
+}
+
+TEST(Golden, OneTreeAlone) {
+  const auto& g = test::simpleGraph();
+  const auto& p = test::simpleAnalysis().product();
+  const auto sel = app::selectPlans(g, p, "best", "test");
+  render::DiagramOptions o;
+  o.tree = sel.trees.front();
+  o.treeName = sel.name;
+  o.highlights.push_back({sel.name, {o.tree}, {}});
+  EXPECT_TRUE(test::matchesGolden(render::renderDiagramImage(p, g, o), "simple-best-tree"));
+}
+
+TEST(Golden, SyntheticGraph) {
+  ProductAnalysis a(syntheticProduct("chain:5"));
+  const auto built = a.buildGraph();
+  EXPECT_TRUE(test::matchesGolden(
+      render::renderDiagramImage(a.product(), built.graph, highlighted(built.graph, a.product(), {"tree:3,4,13,17"})),
+      "chain5-tree"));
+}
+
+TEST(Golden, Thumbnail) {
+  render::ThumbnailRenderer r(test::simpleAnalysis().product(), 192);
+  const auto img = r.render(test::simpleAnalysis().product().allParts());
+  EXPECT_EQ(img.width, 192);
+  EXPECT_TRUE(test::matchesGolden(img, "simple-thumbnail"));
+}
+
+TEST(GoldenHelper, CountsPixelsOverTheThreshold) {
+  render::Image a(4, 4), b(4, 4);
+  for (auto& v : a.rgba) v = 100;
+  b = a;
+  b.at(1, 1)[0] = 103;  // over 2 levels
+  b.at(2, 2)[1] = 102;  // within
+  const auto d = test::compareImages(a, b, 2);
+  EXPECT_TRUE(d.sameSize);
+  EXPECT_EQ(d.differing, 1u);
+  EXPECT_FALSE(test::compareImages(a, render::Image(3, 4), 2).sameSize);
+}
+
+}  // namespace
+}  // namespace asmplan

@@ -1,0 +1,33 @@
+// Golden-image comparison (the Skia Gold idea): an exact hash first, then a
+// count of the pixels that differ by more than a per-channel threshold in
+// R, G or B. On failure the actual, expected and diff images are written
+// beside each other for a look. With ASMPLAN_UPDATE_GOLDENS=1 in the
+// environment (scripts/update-goldens) the golden is replaced instead.
+#pragma once
+
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "render/Image.hpp"
+
+namespace asmplan::test {
+
+struct Tolerance {
+  int channel = 2;         // levels a channel may differ by
+  double share = 0.0001;   // the share of pixels allowed to differ by more
+};
+
+// Compares with tests/golden/<name>.png.
+::testing::AssertionResult matchesGolden(const render::Image& actual, const std::string& name, Tolerance t = {});
+
+// The comparison alone: pixels over the threshold, and a diff picture
+// (differing pixels red on a faded copy of the expected image).
+struct ImageDiff {
+  bool sameSize = true;
+  std::size_t differing = 0;
+  render::Image picture;
+};
+ImageDiff compareImages(const render::Image& actual, const render::Image& expected, int channel);
+
+}  // namespace asmplan::test
