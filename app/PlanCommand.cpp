@@ -7,6 +7,7 @@
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
 #include "app/GraphSession.hpp"
+#include "app/PlanSelection.hpp"
 #include "core/InputError.hpp"
 #include "core/PartSetSyntax.hpp"
 #include "core/PlanSearch.hpp"
@@ -81,18 +82,7 @@ Command addPlanCommand(CLI::App& app) {
               r = releasePlans(g, p, parts, po);
               what = "cheapest disassembly releasing " + p.partSetName(parts);
             } else if (!opts->from.empty()) {
-              const auto blocks = parseConfiguration(p, opts->from, "--from", "\"" + opts->from + "\"");
-              std::vector<std::uint32_t> ids;
-              std::string bad;
-              for (const auto& b : blocks) {
-                const long long id = g.findNode(b);
-                if (id < 0) bad += (bad.empty() ? "" : ", ") + p.partSetName(b);
-                else ids.push_back(static_cast<std::uint32_t>(id));
-              }
-              if (!bad.empty())
-                throw InputError("--from", "\"" + opts->from + "\"",
-                                 "not a node of the AND/OR graph (not connected, unstable, or never reached by "
-                                 "feasible splits): " + bad);
+              const auto ids = configurationNodes(g, p, opts->from, "--from", "\"" + opts->from + "\"");
               r = recoveryPlans(g, p, ids, po);
               what = "cheapest completion from " + opts->from;
             } else {

@@ -12,23 +12,6 @@ namespace asmplan::app {
 
 namespace {
 
-std::vector<std::uint32_t> configurationNodes(const AndOrGraph& g, const Product& p, const std::string& text,
-                                              const std::string& option) {
-  const auto blocks = parseConfiguration(p, text, option, "\"recover:" + text + "\"");
-  std::vector<std::uint32_t> ids;
-  std::string bad;
-  for (const auto& b : blocks) {
-    const long long id = g.findNode(b);
-    if (id < 0) bad += (bad.empty() ? "" : ", ") + p.partSetName(b);
-    else ids.push_back(static_cast<std::uint32_t>(id));
-  }
-  if (!bad.empty())
-    throw InputError(option, "\"recover:" + text + "\"",
-                     "not a node of the AND/OR graph (not connected, unstable, or never reached by feasible splits): " +
-                         bad);
-  return ids;
-}
-
 // Checks that the ids form one tree from the root down to single parts.
 void checkTree(const AndOrGraph& g, const std::vector<std::uint32_t>& arcs, const std::string& option,
                const std::string& spec) {
@@ -63,6 +46,23 @@ std::string costText(Cost c) { return std::to_string(c); }
 
 }  // namespace
 
+std::vector<std::uint32_t> configurationNodes(const AndOrGraph& g, const Product& p, const std::string& text,
+                                              const std::string& option, const std::string& place) {
+  const auto blocks = parseConfiguration(p, text, option, place);
+  std::vector<std::uint32_t> ids;
+  std::string bad;
+  for (const auto& b : blocks) {
+    const long long id = g.findNode(b);
+    if (id < 0) bad += (bad.empty() ? "" : ", ") + p.partSetName(b);
+    else ids.push_back(static_cast<std::uint32_t>(id));
+  }
+  if (!bad.empty())
+    throw InputError(option, place,
+                     "not a node of the AND/OR graph (not connected, unstable, or never reached by feasible splits): " +
+                         bad);
+  return ids;
+}
+
 PlanSelection selectPlans(const AndOrGraph& g, const Product& p, const std::string& spec, const std::string& option) {
   PlanSelection s;
   PlanOptions all;
@@ -88,7 +88,7 @@ PlanSelection selectPlans(const AndOrGraph& g, const Product& p, const std::stri
     take(releasePlans(g, p, set, all), "release " + p.partSetName(set));
   } else if (spec.rfind("recover:", 0) == 0) {
     const std::string config = spec.substr(8);
-    s.marked = configurationNodes(g, p, config, option);
+    s.marked = configurationNodes(g, p, config, option, "\"" + spec + "\"");
     take(recoveryPlans(g, p, s.marked, all), "recovery from " + config);
   } else if (spec.rfind("tree:", 0) == 0) {
     std::vector<std::uint32_t> arcs;
