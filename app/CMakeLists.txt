@@ -1,5 +1,6 @@
 add_library(asmplan_app STATIC
   CountCommand.cpp
+  DiagramRequest.cpp
   ExplainCommand.cpp
   GraphCommand.cpp
   GraphSession.cpp

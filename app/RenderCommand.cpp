@@ -6,7 +6,7 @@
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
 #include "app/GraphSession.hpp"
-#include "app/PlanSelection.hpp"
+#include "app/DiagramRequest.hpp"
 #include "core/AtomicFile.hpp"
 #include "core/InputError.hpp"
 #include "render/Diagram.hpp"
@@ -20,7 +20,7 @@ struct RenderOptions {
   GraphSession session;
   std::string out, format, tree, title;
   std::vector<std::string> highlights;
-  int width = 0, height = 0;
+  int width = 0, height = 0, antialias = 2;
   bool noThumbnails = false;
 };
 
@@ -49,49 +49,29 @@ Command addRenderCommand(CLI::App& app) {
   sub->add_option("--tree", opts->tree, "draw one plan alone: best, release:PART, recover:CONFIG or tree:IDS");
   sub->add_option("--width", opts->width, "image width in pixels (default: from the layout)")->check(CLI::Range(64, 8192));
   sub->add_option("--height", opts->height, "image height in pixels")->check(CLI::Range(64, 8192));
+  sub->add_option("--antialias", opts->antialias, "supersampling factor: 1 (off) to 4")
+      ->check(CLI::Range(1, 4))
+      ->capture_default_str();
   sub->add_option("--format", opts->format, "png, svg or dot (default: from --out)");
   sub->add_flag("--no-thumbnails", opts->noThumbnails, "cards without the pictures of the subassemblies");
   sub->add_option("--title", opts->title, "the diagram's title");
   return {sub, [opts]() -> int {
             const render::DiagramFormat format = formatOf(opts->format, opts->out);
-            if (opts->highlights.size() > render::kMaxHighlights)
-              throw InputError("--highlight", std::to_string(opts->highlights.size()) + " given",
-                               "at most " + std::to_string(render::kMaxHighlights) + " highlights (one colour each)");
             GraphSession& s = opts->session;
             if (int rc = s.build(); rc != kOk) return rc;
             const AndOrGraph& g = s.built.graph;
             const Product& p = s.analysis->product();
-            render::DiagramOptions o;
+            std::string reason;
+            render::DiagramOptions o = diagramOptions(g, p, {opts->highlights, opts->tree}, reason);
+            if (!reason.empty()) {
+              std::cerr << "asmplan: " << p.name << ": " << reason << "\n";
+              return kNoPlan;
+            }
             o.title = opts->title;
             o.thumbnails = !opts->noThumbnails;
             o.width = opts->width;
             o.height = opts->height;
-            for (const auto& spec : opts->highlights) {
-              const PlanSelection sel = selectPlans(g, p, spec, "--highlight");
-              if (!sel.found) {
-                std::cerr << "asmplan: " << p.name << ": " << sel.reason << "\n";
-                return kNoPlan;
-              }
-              render::DiagramHighlight h;
-              h.name = sel.name;
-              h.trees = sel.trees;
-              h.marked = sel.marked;
-              o.highlights.push_back(h);
-            }
-            if (!opts->tree.empty()) {
-              const PlanSelection sel = selectPlans(g, p, opts->tree, "--tree");
-              if (!sel.found) {
-                std::cerr << "asmplan: " << p.name << ": " << sel.reason << "\n";
-                return kNoPlan;
-              }
-              o.tree = sel.trees.front();
-              o.treeName = sel.name + (sel.trees.size() > 1 ? ", the first of them" : "");
-              render::DiagramHighlight h;
-              h.name = sel.name;
-              h.trees = {o.tree};
-              h.marked = sel.marked;
-              o.highlights.insert(o.highlights.begin(), h);
-            }
+            o.antialias = opts->antialias;
             std::string bytes;
             try {
               bytes = render::renderDiagram(p, g, o, format);

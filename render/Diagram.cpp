@@ -165,6 +165,10 @@ Built build(const Product& p, const AndOrGraph& g, const DiagramOptions& options
     j.height = kArcLabel + 6;
     in.junctions.push_back(j);
   }
+  // Long edges pass through one dot rank per layer, each pass as wide as the
+  // node separation: with many hyperarcs a small separation keeps the
+  // diagram from growing wide (cards and junction boxes still never overlap).
+  if (in.junctions.size() > 40) in.nodeSeparation = 0.05;
   const DiagramLayout lay = layoutDiagram(in);
 
   // The picture: title on top, the layout, the legend below.
@@ -322,7 +326,10 @@ Image renderDiagramImage(const Product& p, const AndOrGraph& g, const DiagramOpt
     throw RenderError("the diagram would be " + std::to_string(static_cast<long>(b.picture.width * scale)) + "x" +
                       std::to_string(static_cast<long>(b.picture.height * scale)) +
                       " pixels, more than 8192 on a side: give --width or --height");
-  Image img = rasterize(b.picture, scale, 2);
+  // Supersampling within the largest buffer Mesa draws into.
+  const double side = std::max(b.picture.width, b.picture.height) * scale;
+  const int factor = std::clamp(std::min(o.antialias, static_cast<int>(16384 / std::max(side, 1.0))), 1, 4);
+  Image img = rasterize(b.picture, scale, factor);
   if (o.width > 0 && o.height > 0 && (img.width != o.width || img.height != o.height)) {
     // Letterbox into exactly the requested size.
     Image out(o.width, o.height);

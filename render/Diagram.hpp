@@ -28,6 +28,7 @@ struct DiagramOptions {
   std::string treeName;                        // what the tree is, for the title
   bool thumbnails = true;                      // ignored for products without geometry
   int width = 0, height = 0;                   // pixels; 0: from the layout (both 0: 1.5 px a point)
+  int antialias = 2;                           // supersampling factor, 1 (off) to 4
 };
 
 inline constexpr std::size_t kMaxHighlights = 6;

@@ -2,7 +2,7 @@
 // golden under tests/golden, and drawn twice to show that the pixels repeat.
 #include <gtest/gtest.h>
 
-#include "app/PlanSelection.hpp"
+#include "app/DiagramRequest.hpp"
 #include "core/ProductAnalysis.hpp"
 #include "core/Synthetic.hpp"
 #include "render/Diagram.hpp"
@@ -13,18 +13,17 @@
 namespace asmplan {
 namespace {
 
-render::DiagramOptions highlighted(const AndOrGraph& g, const Product& p, const std::vector<std::string>& specs) {
-  render::DiagramOptions o;
-  for (const auto& spec : specs) {
-    const auto sel = app::selectPlans(g, p, spec, "test");
-    o.highlights.push_back({sel.name, sel.trees, sel.marked});
-  }
+// The scene `asmplan render` draws for these specs (same options, same pixels).
+render::DiagramOptions scene(const AndOrGraph& g, const Product& p, const app::DiagramRequest& r) {
+  std::string reason;
+  auto o = app::diagramOptions(g, p, r, reason);
+  EXPECT_EQ(reason, "");
   return o;
 }
 
 render::Image simpleDiagram(const std::vector<std::string>& specs) {
   return render::renderDiagramImage(test::simpleAnalysis().product(), test::simpleGraph(),
-                                    highlighted(test::simpleGraph(), test::simpleAnalysis().product(), specs));
+                                    scene(test::simpleGraph(), test::simpleAnalysis().product(), {specs, ""}));
 }
 
 TEST(Golden, SimpleDiagramWithTheBestTrees) {
@@ -42,19 +41,14 @@ TEST(Golden, SimpleDiagramRecovering) {
 TEST(Golden, OneTreeAlone) {
   const auto& g = test::simpleGraph();
   const auto& p = test::simpleAnalysis().product();
-  const auto sel = app::selectPlans(g, p, "best", "test");
-  render::DiagramOptions o;
-  o.tree = sel.trees.front();
-  o.treeName = sel.name;
-  o.highlights.push_back({sel.name, {o.tree}, {}});
-  EXPECT_TRUE(test::matchesGolden(render::renderDiagramImage(p, g, o), "simple-best-tree"));
+  EXPECT_TRUE(test::matchesGolden(render::renderDiagramImage(p, g, scene(g, p, {{}, "best"})), "simple-best-tree"));
 }
 
 TEST(Golden, SyntheticGraph) {
   ProductAnalysis a(syntheticProduct("chain:5"));
   const auto built = a.buildGraph();
   EXPECT_TRUE(test::matchesGolden(
-      render::renderDiagramImage(a.product(), built.graph, highlighted(built.graph, a.product(), {"tree:3,4,13,17"})),
+      render::renderDiagramImage(a.product(), built.graph, scene(built.graph, a.product(), {{"tree:3,4,13,17"}, ""})),
       "chain5-tree"));
 }
 
