@@ -16,6 +16,7 @@ add_library(asmplan_core STATIC
   JsonReader.cpp
   KBestTrees.cpp
   MateCompletion.cpp
+  MeshErosion.cpp
   MeshLoader.cpp
   Mobility.cpp
   ModularCounts.cpp
@@ -32,6 +33,7 @@ add_library(asmplan_core STATIC
   SplitExplanation.cpp
   SplitFeasibility.cpp
   StateGraph.cpp
+  Storyboard.cpp
   Synthetic.cpp
   Workstation.cpp
 )

@@ -17,9 +17,10 @@ add_executable(asmplan_core_tests
   core/PlanSearchTest.cpp
   core/ScheduleTest.cpp
   core/ProductLoaderTest.cpp
+  core/StoryboardTest.cpp
   core/SyntheticTest.cpp
 )
-target_link_libraries(asmplan_core_tests PRIVATE asmplan_test_support GTest::gtest_main)
+target_link_libraries(asmplan_core_tests PRIVATE asmplan_test_support PkgConfig::FCL GTest::gtest_main)
 gtest_discover_tests(asmplan_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
 
 # Tests of the executables and the committed assets.
