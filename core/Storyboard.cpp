@@ -134,13 +134,29 @@ double durationOf(const AndOrGraph& g, std::uint32_t h, const StoryboardOptions&
   return std::max(o.minimumStep, o.secondsPerWeight * g.arcWeight(h)) * o.durationScale;
 }
 
-// Joins, children before parents, each as soon as its children exist.
+// Joins, children before parents, each as soon as its children exist. The
+// exploded layout is built bottom-up: a moving child starts far enough along
+// its direction to clear its sibling as laid out (with the sibling's own
+// parts still apart), so that every part stands clear.
 void scheduleJoins(Storyboard& sb, const AndOrGraph& g, const Product& p, const Plan& plan,
                    const StoryboardOptions& o, double begin) {
   const double gap = o.gap * productSize(p);
   std::map<std::uint32_t, double> ready;  // node -> when it is made
+  std::vector<Eigen::Vector3d> offset(static_cast<std::size_t>(p.partCount()), Eigen::Vector3d::Zero());
   for (const auto& st : plan.steps) {
     StoryStep s = stepOf(g, p, st.hyperarc, gap, o.screwTurns);
+    const PartSet fixed = g.nodeParts(g.arcParent(st.hyperarc)).minus(s.moving);
+    double hiFixed = -1e300, loMoving = 1e300;
+    for (int i = 0; i < p.partCount(); ++i) {
+      if (!fixed.test(i) && !s.moving.test(i)) continue;
+      for (const auto& q : corners(p, PartSet::single(i))) {
+        const double x = (q + offset[static_cast<std::size_t>(i)]).dot(s.direction);
+        if (fixed.test(i)) hiFixed = std::max(hiFixed, x);
+        else loMoving = std::min(loMoving, x);
+      }
+    }
+    if (hiFixed > -1e300 && loMoving < 1e300) s.distance = std::max(hiFixed - loMoving, 0.0) + gap;
+    s.moving.forEach([&](int i) { offset[static_cast<std::size_t>(i)] += s.direction * s.distance; });
     s.kind = StoryStep::Join;
     s.level = st.level;
     double start = begin;

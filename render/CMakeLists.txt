@@ -5,8 +5,10 @@ pkg_check_modules(OSG REQUIRED IMPORTED_TARGET
   openscenegraph-osgViewer openscenegraph-osgText openscenegraph-osgGA openscenegraph-osgDB
   openscenegraph-osgUtil openscenegraph-osg)
 pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 add_library(asmplan_render STATIC
+  Animation.cpp
   Diagram.cpp
   DiagramLayout.cpp
   GlContext.cpp
@@ -23,4 +25,4 @@ target_include_directories(asmplan_render PUBLIC ${PROJECT_SOURCE_DIR})
 # libOSMesa first: GL symbols must resolve to Mesa, not to glvnd's libGL stubs.
 target_link_libraries(asmplan_render
   PUBLIC asmplan::core
-  PRIVATE PkgConfig::OSMESA PkgConfig::OSG PkgConfig::GVC stb dl)
+  PRIVATE PkgConfig::OSMESA PkgConfig::OSG PkgConfig::GVC PkgConfig::IMGUI stb dl)

@@ -34,6 +34,9 @@ class OffscreenRenderer {
 
   Image render(osg::Node* scene);
 
+  // Makes the GL context current (to release GL objects outside a frame).
+  bool makeCurrent() { return context_->makeCurrent(); }
+
  private:
   int width_, height_, supersample_;
   std::unique_ptr<GlContext> context_;

@@ -1,0 +1,42 @@
+// A plan played on the 3D product, headless: each frame of a Storyboard
+// drawn with the product's meshes and colours, soft lighting and a camera
+// that keeps every moving part in view, with Dear ImGui panels drawn into
+// the same frame (a caption per step, a timeline, the product's name).
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "core/AndOrGraph.hpp"
+#include "core/Product.hpp"
+#include "core/Storyboard.hpp"
+#include "render/Image.hpp"
+
+namespace asmplan::render {
+
+struct AnimationOptions {
+  int width = 1280, height = 720;
+  double fps = 30;
+  int antialias = 2;   // supersampling factor, 1 to 4
+  bool orbit = false;  // turn the view slowly about the vertical
+  bool overlay = true; // the ImGui caption and timeline
+  std::string title;   // the plan, for the caption: "best plan, cost 11"
+};
+
+class AnimationRenderer {
+ public:
+  // Throws RenderError when the machine cannot render offscreen.
+  AnimationRenderer(const Product& p, const AndOrGraph& g, const Storyboard& sb, const AnimationOptions& o);
+  ~AnimationRenderer();
+
+  int frameCount() const;
+  double timeOf(int frame) const;
+  Image frame(double t);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace asmplan::render
