@@ -1,4 +1,6 @@
 add_library(asmplan_app STATIC
+  AnimateCommand.cpp
+  AnimationRequest.cpp
   CountCommand.cpp
   DiagramRequest.cpp
   ExplainCommand.cpp

@@ -19,5 +19,6 @@ Command addExplainCommand(CLI::App& app);
 Command addPlanCommand(CLI::App& app);
 Command addScheduleCommand(CLI::App& app);
 Command addRenderCommand(CLI::App& app);
+Command addAnimateCommand(CLI::App& app);
 
 }  // namespace asmplan::app

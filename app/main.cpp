@@ -13,7 +13,8 @@ int main(int argc, char** argv) {
   cli.require_subcommand(1);
   std::vector<app::Command> commands{app::addGraphCommand(cli), app::addCountCommand(cli),
                                      app::addExplainCommand(cli), app::addPlanCommand(cli),
-                                     app::addScheduleCommand(cli), app::addRenderCommand(cli)};
+                                     app::addScheduleCommand(cli), app::addRenderCommand(cli),
+                                     app::addAnimateCommand(cli)};
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

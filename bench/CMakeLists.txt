@@ -17,3 +17,7 @@ target_link_libraries(asmplan_bench_schedule PRIVATE asmplan::core benchmark::be
 add_executable(asmplan_bench_render RenderBench.cpp)
 target_link_libraries(asmplan_bench_render PRIVATE asmplan::render benchmark::benchmark)
 target_compile_definitions(asmplan_bench_render PRIVATE ASMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(asmplan_bench_animation AnimationBench.cpp)
+target_link_libraries(asmplan_bench_animation PRIVATE asmplan::render benchmark::benchmark)
+target_compile_definitions(asmplan_bench_animation PRIVATE ASMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

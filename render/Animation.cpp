@@ -227,13 +227,15 @@ struct AnimationRenderer::Impl {
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;
     io.LogFilename = nullptr;
-    io.Fonts->AddFontFromFileTTF(kFont, 17.0f * static_cast<float>(s));
+    // The text follows the frame height: 17 px at 720 lines.
+    const float px = std::clamp(static_cast<float>(o.height) / 42.0f, 11.0f, 30.0f);
+    io.Fonts->AddFontFromFileTTF(kFont, px * static_cast<float>(s));
     io.DisplaySize = ImVec2(static_cast<float>(o.width * s), static_cast<float>(o.height * s));
     io.DeltaTime = static_cast<float>(1.0 / o.fps);
     io.MousePos = ImVec2(-1e6f, -1e6f);
     ImGui::StyleColorsLight();
-    ImGui::GetStyle().WindowRounding = 6.0f * static_cast<float>(s);
-    ImGui::GetStyle().ScaleAllSizes(static_cast<float>(s));
+    ImGui::GetStyle().WindowRounding = 6.0f;
+    ImGui::GetStyle().ScaleAllSizes(static_cast<float>(s) * px / 17.0f);
     auto hud = osg::ref_ptr<osg::Camera>(new osg::Camera);
     hud->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
     hud->setRenderOrder(osg::Camera::POST_RENDER);
@@ -251,7 +253,8 @@ struct AnimationRenderer::Impl {
   }
 
   void panels() {
-    const float W = static_cast<float>(o.width * s), H = static_cast<float>(o.height * s), u = static_cast<float>(s);
+    const float W = static_cast<float>(o.width * s), H = static_cast<float>(o.height * s),
+                u = static_cast<float>(s) * std::clamp(static_cast<float>(o.height) / 720.0f, 0.6f, 1.6f);
     const ImGuiWindowFlags flags =
         ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoSavedSettings;
     // Fixed sizes: an auto-resized window would lag one frame behind its text.

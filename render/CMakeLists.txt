@@ -6,9 +6,11 @@ pkg_check_modules(OSG REQUIRED IMPORTED_TARGET
   openscenegraph-osgUtil openscenegraph-osg)
 pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
 
 add_library(asmplan_render STATIC
   Animation.cpp
+  AnimationExport.cpp
   Diagram.cpp
   DiagramLayout.cpp
   GlContext.cpp
@@ -19,10 +21,11 @@ add_library(asmplan_render STATIC
   PictureSvg.cpp
   ProductScene.cpp
   Thumbnails.cpp
+  VideoWriter.cpp
 )
 add_library(asmplan::render ALIAS asmplan_render)
 target_include_directories(asmplan_render PUBLIC ${PROJECT_SOURCE_DIR})
 # libOSMesa first: GL symbols must resolve to Mesa, not to glvnd's libGL stubs.
 target_link_libraries(asmplan_render
   PUBLIC asmplan::core
-  PRIVATE PkgConfig::OSMESA PkgConfig::OSG PkgConfig::GVC PkgConfig::IMGUI stb dl)
+  PRIVATE PkgConfig::OSMESA PkgConfig::OSG PkgConfig::GVC PkgConfig::IMGUI PkgConfig::LIBAV stb dl)

@@ -1,0 +1,98 @@
+// asmplan animate PRODUCT --plan best|release:PART|recover:CONFIG|tree:IDS --out FILE.mp4|FILE.gif|DIR/
+//                 [--fps N] [--width W] [--height H] [--duration-scale X] [--orbit] [--no-overlay] [--antialias N]
+#include <filesystem>
+#include <iostream>
+
+#include "app/Command.hpp"
+#include "app/ExitCodes.hpp"
+#include "app/GraphSession.hpp"
+#include "app/AnimationRequest.hpp"
+#include "app/ProgressLine.hpp"
+#include "core/InputError.hpp"
+#include "render/AnimationExport.hpp"
+#include "render/RenderError.hpp"
+
+namespace asmplan::app {
+
+namespace {
+
+struct AnimateOptions {
+  GraphSession session;
+  std::string plan = "best", out;
+  double fps = 30, durationScale = 1;
+  int width = 1280, height = 720, antialias = 2;
+  bool orbit = false, noOverlay = false;
+};
+
+render::AnimationOutput outputOf(const std::string& out) {
+  const std::filesystem::path p(out);
+  const std::string ext = p.extension().string();
+  if (ext == ".mp4") return render::AnimationOutput::Mp4;
+  if (ext == ".gif") return render::AnimationOutput::Gif;
+  if (!out.empty() && (out.back() == '/' || ext.empty())) return render::AnimationOutput::Frames;
+  throw InputError("--out", out, "write FILE.mp4, FILE.gif, or a folder DIR/ for PNG frames");
+}
+
+}  // namespace
+
+Command addAnimateCommand(CLI::App& app) {
+  auto opts = std::make_shared<AnimateOptions>();
+  CLI::App* sub = app.add_subcommand("animate", "play a plan on the 3D product: MP4, GIF or PNG frames, headless");
+  opts->session.addTo(sub);
+  sub->add_option("--plan", opts->plan, "best, release:PART[+PART], recover:CONFIG or tree:IDS")->capture_default_str();
+  sub->add_option("--out", opts->out, "FILE.mp4, FILE.gif or DIR/ (PNG frames)")->required();
+  sub->add_option("--fps", opts->fps, "frames per second")->check(CLI::Range(1.0, 120.0))->capture_default_str();
+  sub->add_option("--width", opts->width, "frame width in pixels")->check(CLI::Range(64, 4096))->capture_default_str();
+  sub->add_option("--height", opts->height, "frame height in pixels")->check(CLI::Range(64, 4096))->capture_default_str();
+  sub->add_option("--duration-scale", opts->durationScale, "every step's duration multiplied by this")
+      ->check(CLI::Range(0.1, 10.0))
+      ->capture_default_str();
+  sub->add_option("--antialias", opts->antialias, "supersampling factor: 1 (off) to 4")
+      ->check(CLI::Range(1, 4))
+      ->capture_default_str();
+  sub->add_flag("--orbit", opts->orbit, "turn the view slowly about the vertical");
+  sub->add_flag("--no-overlay", opts->noOverlay, "no caption, title or timeline");
+  return {sub, [opts]() -> int {
+            const render::AnimationOutput kind = outputOf(opts->out);
+            if (kind == render::AnimationOutput::Mp4 && (opts->width % 2 || opts->height % 2))
+              throw InputError("--width/--height", std::to_string(opts->width) + "x" + std::to_string(opts->height),
+                               "an MP4 (H.264, yuv420p) needs an even width and height");
+            GraphSession& s = opts->session;
+            if (int rc = s.build(); rc != kOk) return rc;
+            const AndOrGraph& g = s.built.graph;
+            const Product& p = s.analysis->product();
+            if (!p.hasGeometry)
+              throw InputError(p.sourceFile, "", "this product has no geometry (meshes) to animate");
+            StoryboardOptions so;
+            so.durationScale = opts->durationScale;
+            const AnimationScene scene = animationScene(g, p, opts->plan, so);
+            if (!scene.reason.empty()) {
+              std::cerr << "asmplan: " << p.name << ": " << scene.reason << "\n";
+              return kNoPlan;
+            }
+            const Storyboard& sb = scene.storyboard;
+            render::AnimationOptions ao;
+            ao.width = opts->width;
+            ao.height = opts->height;
+            ao.fps = opts->fps;
+            ao.antialias = opts->antialias;
+            ao.orbit = opts->orbit;
+            ao.overlay = !opts->noOverlay;
+            ao.title = scene.title;
+            try {
+              render::AnimationRenderer animation(p, g, sb, ao);
+              ProgressLine line("animating");
+              const auto r = render::exportAnimation(animation, opts->out, kind, [&](int done, int total) {
+                line.update("frame " + std::to_string(done) + " of " + std::to_string(total));
+              });
+              std::cout << "wrote " << opts->out << ": " << r.frames << " frames, " << sb.duration << " s (" << r.codec
+                        << ")\n";
+            } catch (const render::RenderError& e) {
+              std::cerr << "asmplan: animate: " << e.what() << "\n";
+              return kBadInput;
+            }
+            return kOk;
+          }};
+}
+
+}  // namespace asmplan::app

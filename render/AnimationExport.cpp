@@ -1,0 +1,87 @@
+#include "render/AnimationExport.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "render/RenderError.hpp"
+#include "render/VideoWriter.hpp"
+
+namespace asmplan::render {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Removes the temporary file or folder unless the export succeeded.
+struct Temporary {
+  fs::path path;
+  bool keep = false;
+  ~Temporary() {
+    if (keep) return;
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+fs::path temporaryBeside(const fs::path& target) {
+  fs::path t = target;
+  t += ".tmp-" + std::to_string(::getpid());
+  return t;
+}
+
+}  // namespace
+
+ExportResult exportAnimation(AnimationRenderer& a, const std::string& out, AnimationOutput kind,
+                             const std::function<void(int, int)>& progress) {
+  fs::path target = out;
+  if (kind == AnimationOutput::Frames && !target.has_filename()) target = target.parent_path();
+  const fs::path parent = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  if (!fs::is_directory(parent)) throw RenderError("no folder " + parent.string() + " to write " + out + " into");
+  if (kind == AnimationOutput::Frames && fs::exists(target) && !(fs::is_directory(target) && fs::is_empty(target)))
+    throw RenderError(target.string() + " exists and is not an empty folder: frames are never written over files");
+  const int n = a.frameCount();
+  ExportResult r;
+  r.frames = n;
+  Temporary tmp{temporaryBeside(target)};
+  if (kind == AnimationOutput::Frames) {
+    fs::create_directory(tmp.path);
+    r.codec = "png";
+    for (int k = 0; k < n; ++k) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%05d.png", k);
+      const std::string bytes = encodePng(a.frame(a.timeOf(k)));
+      std::FILE* f = std::fopen((tmp.path / name).c_str(), "wb");
+      if (!f || std::fwrite(bytes.data(), 1, bytes.size(), f) != bytes.size() || std::fclose(f) != 0)
+        throw RenderError("cannot write frames into " + tmp.path.string());
+      if (progress) progress(k + 1, n);
+    }
+    if (fs::exists(target)) fs::remove(target);  // an empty folder
+  } else {
+    std::vector<std::array<std::uint8_t, 3>> palette;
+    if (kind == AnimationOutput::Gif) {  // one palette for the clip, from every few frames
+      std::vector<Image> samples;
+      for (int k = 0; k < n; k += std::max(1, n / 24)) samples.push_back(a.frame(a.timeOf(k)));
+      palette = fitPalette(samples);
+    }
+    const Image first = a.frame(a.timeOf(0));
+    VideoWriter w(tmp.path.string(), kind == AnimationOutput::Mp4 ? VideoFormat::Mp4 : VideoFormat::Gif, first.width,
+                  first.height, 1.0 / std::max(a.timeOf(1), 1e-9), palette);
+    r.codec = w.codecName();
+    w.add(first);
+    if (progress) progress(1, n);
+    for (int k = 1; k < n; ++k) {
+      w.add(a.frame(a.timeOf(k)));
+      if (progress) progress(k + 1, n);
+    }
+    w.finish();
+  }
+  std::error_code ec;
+  fs::rename(tmp.path, target, ec);
+  if (ec) throw RenderError("cannot rename " + tmp.path.string() + " to " + target.string() + ": " + ec.message());
+  tmp.keep = true;
+  return r;
+}
+
+}  // namespace asmplan::render

@@ -1,0 +1,161 @@
+// Animations: golden frames of the three kinds of plan, the MP4 and GIF read
+// back with libavformat (and by ffprobe), the PNG frames, and the errors.
+#include <cstdlib>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+}
+
+#include "app/AnimationRequest.hpp"
+#include "render/AnimationExport.hpp"
+#include "tests/support/GoldenImage.hpp"
+#include "tests/support/SimpleProduct.hpp"
+
+namespace asmplan {
+namespace {
+
+const AndOrGraph& g() { return test::simpleGraph(); }
+const Product& p() { return test::simpleAnalysis().product(); }
+
+render::AnimationOptions small() {
+  render::AnimationOptions o;
+  o.width = 640;
+  o.height = 360;
+  o.fps = 10;
+  return o;
+}
+
+render::Image frameAt(const std::string& spec, double share) {
+  const auto scene = app::animationScene(g(), p(), spec);
+  EXPECT_EQ(scene.reason, "");
+  auto o = small();
+  o.title = scene.title;
+  render::AnimationRenderer a(p(), g(), scene.storyboard, o);
+  return a.frame(scene.storyboard.duration * share);
+}
+
+TEST(AnimationGolden, BestPlanMidway) { EXPECT_TRUE(test::matchesGolden(frameAt("best", 0.45), "animate-best")); }
+TEST(AnimationGolden, ReleaseTheStick) {
+  EXPECT_TRUE(test::matchesGolden(frameAt("release:stick", 0.9), "animate-release-stick"));
+}
+TEST(AnimationGolden, RecoveryAfterTheFall) {
+  EXPECT_TRUE(test::matchesGolden(frameAt("recover:cap+stick,receptacle,handle", 0.3), "animate-recover"));
+}
+
+struct Probe {
+  std::string codec;
+  int width = 0, height = 0;
+  long frames = 0;
+  double duration = 0;
+};
+
+// Decodes every frame with libavformat/libavcodec.
+Probe decode(const std::string& path) {
+  Probe r;
+  AVFormatContext* fmt = nullptr;
+  if (avformat_open_input(&fmt, path.c_str(), nullptr, nullptr) < 0) return r;
+  avformat_find_stream_info(fmt, nullptr);
+  const int s = av_find_best_stream(fmt, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
+  if (s >= 0) {
+    const AVCodecParameters* par = fmt->streams[s]->codecpar;
+    const AVCodec* codec = avcodec_find_decoder(par->codec_id);
+    r.codec = codec ? codec->name : "";
+    r.width = par->width;
+    r.height = par->height;
+    r.duration = fmt->duration > 0 ? static_cast<double>(fmt->duration) / AV_TIME_BASE : 0;
+    AVCodecContext* dec = avcodec_alloc_context3(codec);
+    avcodec_parameters_to_context(dec, par);
+    avcodec_open2(dec, codec, nullptr);
+    AVPacket* pkt = av_packet_alloc();
+    AVFrame* frame = av_frame_alloc();
+    auto receive = [&] {
+      while (avcodec_receive_frame(dec, frame) == 0) ++r.frames;
+    };
+    while (av_read_frame(fmt, pkt) >= 0) {
+      if (pkt->stream_index == s && avcodec_send_packet(dec, pkt) == 0) receive();
+      av_packet_unref(pkt);
+    }
+    avcodec_send_packet(dec, nullptr);
+    receive();
+    av_frame_free(&frame);
+    av_packet_free(&pkt);
+    avcodec_free_context(&dec);
+  }
+  avformat_close_input(&fmt);
+  return r;
+}
+
+int shell(const std::string& cmd) {
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(AnimationExport, Mp4GifAndFrames) {
+  const auto scene = app::animationScene(g(), p(), "best");
+  render::AnimationRenderer a(p(), g(), scene.storyboard, small());
+  const int n = a.frameCount();
+  EXPECT_EQ(n, static_cast<int>(std::floor(scene.storyboard.duration * 10)) + 1);
+  const auto dir = test::tempDir();
+
+  const std::string mp4 = (dir / "best.mp4").string();
+  const auto r = render::exportAnimation(a, mp4, render::AnimationOutput::Mp4);
+  EXPECT_EQ(r.frames, n);
+  const Probe v = decode(mp4);
+  EXPECT_EQ(v.codec, r.codec == "libx264" ? "h264" : "mpeg4");
+  EXPECT_EQ(v.width, 640);
+  EXPECT_EQ(v.height, 360);
+  EXPECT_EQ(v.frames, n);
+  EXPECT_NEAR(v.duration, n / 10.0, 0.15);
+  EXPECT_EQ(shell("ffprobe -v error -select_streams v:0 -count_frames -show_entries stream=nb_read_frames,pix_fmt -of "
+                  "csv=p=0 " + mp4 + " > " + (dir / "probe").string()),
+            0);
+  EXPECT_EQ(test::readFile(dir / "probe"), "yuv420p," + std::to_string(n) + "\n");
+
+  const std::string gif = (dir / "best.gif").string();
+  render::exportAnimation(a, gif, render::AnimationOutput::Gif);
+  const Probe gv = decode(gif);
+  EXPECT_EQ(gv.codec, "gif");
+  EXPECT_EQ(gv.frames, n);
+  EXPECT_EQ(gv.width, 640);
+
+  const auto frames = dir / "frames";
+  render::exportAnimation(a, frames.string() + "/", render::AnimationOutput::Frames);
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(frames)) files += e.path().extension() == ".png";
+  EXPECT_EQ(files, n);
+  // Never over a folder that holds something; no temporary left behind.
+  EXPECT_THROW(render::exportAnimation(a, frames.string() + "/", render::AnimationOutput::Frames), std::runtime_error);
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
+TEST(AnimationCli, ErrorsExitTwoAndWriteNothing) {
+  const auto dir = test::tempDir();
+  const std::string bin = std::string(ASMPLAN_BINARY) + " animate " + test::simpleProductDir().string();
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"--plan nonsense --out " + (dir / "a.mp4").string(), "expected best"},
+      {"--plan release:bolt --out " + (dir / "a.mp4").string(), "unknown part"},
+      {"--width 641 --out " + (dir / "a.mp4").string(), "even width and height"},
+      {"--out " + (dir / "a.avi").string(), "FILE.mp4, FILE.gif"},
+      {"--out " + (dir / "no" / "a.mp4").string(), "no folder"},
+  };
+  for (const auto& [args, message] : cases) {
+    const int code = shell(bin + " " + args + " > /dev/null 2> " + (dir / "err").string());
+    EXPECT_EQ(code, 2) << args;
+    EXPECT_NE(test::readFile(dir / "err").find(message), std::string::npos) << args << ": " << test::readFile(dir / "err");
+  }
+  EXPECT_EQ(shell(std::string(ASMPLAN_BINARY) + " animate --synthetic chain:3 --out " + (dir / "s.mp4").string() +
+                  " > /dev/null 2>&1"),
+            2);
+  int left = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) left += e.path().filename() != "err";
+  EXPECT_EQ(left, 0) << "nothing written";
+}
+
+}  // namespace
+}  // namespace asmplan
