@@ -1,5 +1,6 @@
 // asmplan animate PRODUCT --plan best|release:PART|recover:CONFIG|tree:IDS --out FILE.mp4|FILE.gif|DIR/
 //                 [--fps N] [--width W] [--height H] [--duration-scale X] [--orbit] [--no-overlay] [--antialias N]
+//                 [--layout 3d|split]
 #include <filesystem>
 #include <iostream>
 
@@ -22,6 +23,7 @@ struct AnimateOptions {
   double fps = 30, durationScale = 1;
   int width = 1280, height = 720, antialias = 2;
   bool orbit = false, noOverlay = false;
+  std::string layout = "3d";
 };
 
 render::AnimationOutput outputOf(const std::string& out) {
@@ -51,6 +53,9 @@ Command addAnimateCommand(CLI::App& app) {
       ->check(CLI::Range(1, 4))
       ->capture_default_str();
   sub->add_flag("--orbit", opts->orbit, "turn the view slowly about the vertical");
+  sub->add_option("--layout", opts->layout, "3d, or split: the AND/OR diagram beside the 3D view")
+      ->check(CLI::IsMember({"3d", "split"}))
+      ->capture_default_str();
   sub->add_flag("--no-overlay", opts->noOverlay, "no caption, title or timeline");
   return {sub, [opts]() -> int {
             const render::AnimationOutput kind = outputOf(opts->out);
@@ -78,6 +83,7 @@ Command addAnimateCommand(CLI::App& app) {
             ao.antialias = opts->antialias;
             ao.orbit = opts->orbit;
             ao.overlay = !opts->noOverlay;
+            ao.split = opts->layout == "split";
             ao.title = scene.title;
             try {
               render::AnimationRenderer animation(p, g, sb, ao);

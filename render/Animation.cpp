@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include <imgui.h>
 #include <backends/imgui_impl_opengl2.h>
@@ -12,6 +13,7 @@
 #include <osg/Material>
 #include <osg/MatrixTransform>
 
+#include "render/Diagram.hpp"
 #include "render/OffscreenRenderer.hpp"
 #include "render/ProductScene.hpp"
 
@@ -85,8 +87,36 @@ struct AnimationRenderer::Impl {
   const Product& p;
   const AndOrGraph& g;
   const Storyboard& sb;
-  AnimationOptions o;
+  AnimationOptions o;     // the 3D view
+  AnimationOptions full;  // the whole frame
   ProductScene scene;
+  std::map<int, Image> diagrams;  // split layout: per running step (-1: none)
+
+  // The 3D view's share of the frame.
+  static AnimationOptions view3d(AnimationOptions a) {
+    if (a.split) a.width = std::max(64, a.width - diagramWidth(a));
+    return a;
+  }
+  static int diagramWidth(const AnimationOptions& a) { return a.split ? a.width * 9 / 20 : 0; }
+
+  const Image& diagram(int step) {
+    auto it = diagrams.find(step);
+    if (it != diagrams.end()) return it->second;
+    DiagramOptions d;
+    d.width = diagramWidth(full);
+    d.height = full.height;
+    d.title = p.name + ": AND/OR graph";
+    DiagramHighlight plan{"the plan", {{}}, {}}, now{"now", {{}}, {}};
+    for (std::size_t k = 0; k < sb.steps.size(); ++k) {
+      const StoryStep& st = sb.steps[k];
+      if (st.kind != StoryStep::Join && st.kind != StoryStep::Split) continue;
+      plan.trees[0].push_back(st.hyperarc);
+      if (static_cast<int>(k) == step) now.trees[0].push_back(st.hyperarc);
+    }
+    d.highlights.push_back(plan);
+    if (!now.trees[0].empty()) d.highlights.push_back(now);
+    return diagrams.emplace(step, renderDiagramImage(p, g, d)).first->second;
+  }
   OffscreenRenderer renderer;
   osg::ref_ptr<osg::Group> root;
   std::vector<osg::ref_ptr<osg::MatrixTransform>> transforms;
@@ -98,8 +128,8 @@ struct AnimationRenderer::Impl {
   int s = 1;  // supersampling
 
   Impl(const Product& prod, const AndOrGraph& graph, const Storyboard& story, const AnimationOptions& opts)
-      : p(prod), g(graph), sb(story), o(opts), scene(prod),
-        renderer(opts.width, opts.height, std::clamp(opts.antialias, 1, 4)), s(std::clamp(opts.antialias, 1, 4)) {
+      : p(prod), g(graph), sb(story), o(view3d(opts)), full(opts), scene(prod),
+        renderer(o.width, o.height, std::clamp(opts.antialias, 1, 4)), s(std::clamp(opts.antialias, 1, 4)) {
     root = new osg::Group;
     auto world = osg::ref_ptr<osg::Group>(new osg::Group);
     auto model = osg::ref_ptr<osg::LightModel>(new osg::LightModel);
@@ -175,14 +205,13 @@ struct AnimationRenderer::Impl {
       mid = centre + right * (lo[0] + hi[0]) / 2 + up * (lo[1] + hi[1]) / 2;
     }
     const double aspect = static_cast<double>(o.width) / o.height;
-    // The caption and the timeline take the bottom of the frame, the title its top left.
-    const double usable = o.overlay ? 0.78 : 0.92;
-    double halfW = std::max((hi[0] - lo[0]) / 2, 1e-6), halfH = std::max((hi[1] - lo[1]) / 2, 1e-6) / usable;
+    // The caption and the timeline take the bottom of the frame, the title its top.
+    const double top = o.overlay ? 0.12 : 0.04, bottom = o.overlay ? 0.22 : 0.04, usable = 1 - top - bottom;
+    double halfW = std::max((hi[0] - lo[0]) / 2, 1e-6) / 0.96, halfH = std::max((hi[1] - lo[1]) / 2, 1e-6) / usable;
     if (halfW / halfH < aspect) halfW = halfH * aspect;
     else halfH = halfW / aspect;
-    halfW *= 1.06, halfH *= 1.06;
-    // Shift the view so that the drawing sits above the caption.
-    const double shift = o.overlay ? halfH * (1 - usable) * 0.7 : 0;
+    // Shift the view so that the drawing sits between the title and the caption.
+    const double shift = (bottom - top) * halfH;
     const Eigen::Vector3d look = mid - up * shift;
     const Eigen::Vector3d eye = look - d * radius * 4;
     osg::Camera* cam = renderer.camera();
@@ -302,7 +331,18 @@ struct AnimationRenderer::Impl {
           toOsg(sb.pose(p, i, t) * p.parts[static_cast<std::size_t>(i)].pose.inverse()));
     placeCamera(t);
     if (imgui) ImGui::SetCurrentContext(imgui);
-    return renderer.render(root.get());
+    Image view = renderer.render(root.get());
+    if (!full.split) return view;
+    // The diagram to the right of the 3D view.
+    const Image& d = diagram(sb.stepAt(t));
+    Image out(full.width, full.height);
+    std::fill(out.rgba.begin(), out.rgba.end(), 255);
+    for (int y = 0; y < full.height; ++y) {
+      if (y < view.height) std::copy(view.at(0, y), view.at(0, y) + 4 * view.width, out.at(0, y));
+      if (y < d.height)
+        std::copy(d.at(0, y), d.at(0, y) + 4 * std::min(d.width, full.width - view.width), out.at(view.width, y));
+    }
+    return out;
   }
 };
 

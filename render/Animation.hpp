@@ -2,6 +2,8 @@
 // drawn with the product's meshes and colours, soft lighting and a camera
 // that keeps every moving part in view, with Dear ImGui panels drawn into
 // the same frame (a caption per step, a timeline, the product's name).
+// With `split`, the AND/OR diagram stands beside the 3D view with the plan
+// and the hyperarc being played highlighted.
 #pragma once
 
 #include <functional>
@@ -21,6 +23,7 @@ struct AnimationOptions {
   int antialias = 2;   // supersampling factor, 1 to 4
   bool orbit = false;  // turn the view slowly about the vertical
   bool overlay = true; // the ImGui caption and timeline
+  bool split = false;  // the AND/OR diagram beside the 3D view, the running hyperarc highlighted
   std::string title;   // the plan, for the caption: "best plan, cost 11"
 };
 

@@ -47,6 +47,20 @@ TEST(AnimationGolden, RecoveryAfterTheFall) {
   EXPECT_TRUE(test::matchesGolden(frameAt("recover:cap+stick,receptacle,handle", 0.3), "animate-recover"));
 }
 
+TEST(AnimationGolden, SplitLayoutWithTheDiagram) {
+  const auto scene = app::animationScene(g(), p(), "best");
+  render::AnimationOptions o;
+  o.width = 960;
+  o.height = 540;
+  o.split = true;
+  o.title = scene.title;
+  render::AnimationRenderer a(p(), g(), scene.storyboard, o);
+  const auto img = a.frame(scene.storyboard.duration * 0.45);
+  EXPECT_EQ(img.width, 960);
+  EXPECT_EQ(img.height, 540);
+  EXPECT_TRUE(test::matchesGolden(img, "animate-split"));
+}
+
 struct Probe {
   std::string codec;
   int width = 0, height = 0;
