@@ -1,6 +1,8 @@
 // asmplan animate PRODUCT --plan best|release:PART|recover:CONFIG|tree:IDS --out FILE.mp4|FILE.gif|DIR/
 //                 [--fps N] [--width W] [--height H] [--duration-scale X] [--orbit] [--no-overlay] [--antialias N]
 //                 [--layout 3d|split]
+#include <atomic>
+#include <csignal>
 #include <filesystem>
 #include <iostream>
 
@@ -25,6 +27,12 @@ struct AnimateOptions {
   bool orbit = false, noOverlay = false;
   std::string layout = "3d";
 };
+
+// Ctrl-C or a termination request stops the export between two frames; the
+// temporary output is then removed, so nothing half-written remains.
+std::atomic<bool> stopRequested{false};
+extern "C" void requestStop(int) { stopRequested = true; }
+struct Interrupted {};
 
 render::AnimationOutput outputOf(const std::string& out) {
   const std::filesystem::path p(out);
@@ -58,6 +66,8 @@ Command addAnimateCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_flag("--no-overlay", opts->noOverlay, "no caption, title or timeline");
   return {sub, [opts]() -> int {
+            std::signal(SIGINT, requestStop);
+            std::signal(SIGTERM, requestStop);
             const render::AnimationOutput kind = outputOf(opts->out);
             if (kind == render::AnimationOutput::Mp4 && (opts->width % 2 || opts->height % 2))
               throw InputError("--width/--height", std::to_string(opts->width) + "x" + std::to_string(opts->height),
@@ -86,9 +96,11 @@ Command addAnimateCommand(CLI::App& app) {
             ao.split = opts->layout == "split";
             ao.title = scene.title;
             try {
+              if (stopRequested) throw Interrupted{};
               render::AnimationRenderer animation(p, g, sb, ao);
               ProgressLine line("animating");
               const auto r = render::exportAnimation(animation, opts->out, kind, [&](int done, int total) {
+                if (stopRequested) throw Interrupted{};
                 line.update("frame " + std::to_string(done) + " of " + std::to_string(total));
               });
               std::cout << "wrote " << opts->out << ": " << r.frames << " frames, " << sb.duration << " s (" << r.codec
@@ -96,6 +108,9 @@ Command addAnimateCommand(CLI::App& app) {
             } catch (const render::RenderError& e) {
               std::cerr << "asmplan: animate: " << e.what() << "\n";
               return kBadInput;
+            } catch (const Interrupted&) {
+              std::cerr << "asmplan: animate: interrupted; nothing was written\n";
+              return 128 + SIGINT;
             }
             return kOk;
           }};

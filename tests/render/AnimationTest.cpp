@@ -171,5 +171,22 @@ TEST(AnimationCli, ErrorsExitTwoAndWriteNothing) {
   EXPECT_EQ(left, 0) << "nothing written";
 }
 
+TEST(AnimationCli, InterruptedExportLeavesNothing) {
+  const auto dir = test::tempDir();
+  const std::string cmd = std::string(ASMPLAN_BINARY) + " animate " + test::simpleProductDir().string() +
+                          " --duration-scale 10 --out " + (dir / "long.mp4").string() + " > /dev/null 2> " +
+                          (dir / "err").string();
+  // Interrupt it once it is under way.
+  const int code = shell("(" + cmd + " & pid=$!; sleep 1.5; kill -INT $pid; wait $pid; echo $? > " + (dir / "code").string() +
+                         ")");
+  EXPECT_EQ(code, 0);
+  EXPECT_EQ(test::readFile(dir / "code"), "130\n") << test::readFile(dir / "err");
+  EXPECT_NE(test::readFile(dir / "err").find("nothing was written"), std::string::npos);
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    EXPECT_TRUE(name == "err" || name == "code") << name << " was left behind";
+  }
+}
+
 }  // namespace
 }  // namespace asmplan
