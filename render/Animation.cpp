@@ -13,6 +13,7 @@
 #include <osg/Material>
 #include <osg/MatrixTransform>
 
+#include "core/PlanCosts.hpp"
 #include "render/Diagram.hpp"
 #include "render/OffscreenRenderer.hpp"
 #include "render/ProductScene.hpp"
@@ -91,6 +92,7 @@ struct AnimationRenderer::Impl {
   AnimationOptions full;  // the whole frame
   ProductScene scene;
   std::map<int, Image> diagrams;  // split layout: per running step (-1: none)
+  std::vector<long long> weight;  // per step: its hyperarc's weight (disassembly weights for splits)
 
   // The 3D view's share of the frame.
   static AnimationOptions view3d(AnimationOptions a) {
@@ -130,6 +132,11 @@ struct AnimationRenderer::Impl {
   Impl(const Product& prod, const AndOrGraph& graph, const Storyboard& story, const AnimationOptions& opts)
       : p(prod), g(graph), sb(story), o(view3d(opts)), full(opts), scene(prod),
         renderer(o.width, o.height, std::clamp(opts.antialias, 1, 4)), s(std::clamp(opts.antialias, 1, 4)) {
+    const ArcCosts dis = hyperarcCosts(g, p, CostKind::Disassembly);
+    for (const auto& st : sb.steps)
+      weight.push_back(st.kind == StoryStep::Join ? g.arcWeight(st.hyperarc)
+                       : st.kind == StoryStep::Split ? static_cast<long long>(dis[st.hyperarc])
+                                                     : 0);
     root = new osg::Group;
     auto world = osg::ref_ptr<osg::Group>(new osg::Group);
     auto model = osg::ref_ptr<osg::LightModel>(new osg::LightModel);
@@ -239,13 +246,13 @@ struct AnimationRenderer::Impl {
                                  ? op + " " + p.partSetName(st.moving) + " into " + p.partSetName(fixed)
                                  : "undo " + op + ": take " + p.partSetName(st.moving) + " off " + p.partSetName(fixed);
     return "step " + std::to_string(index) + " of " + std::to_string(total) + ": " + verb + "  (weight " +
-           std::to_string(g.arcWeight(st.hyperarc)) + ")";
+           std::to_string(weight[static_cast<std::size_t>(k)]) + ")";
   }
 
-  int costSoFar(double t) const {
-    int c = 0;
-    for (const auto& st : sb.steps)
-      if ((st.kind == StoryStep::Join || st.kind == StoryStep::Split) && st.start <= t) c += g.arcWeight(st.hyperarc);
+  long long costSoFar(double t) const {
+    long long c = 0;
+    for (std::size_t k = 0; k < sb.steps.size(); ++k)
+      if (sb.steps[k].start <= t) c += weight[k];
     return c;
   }
 
@@ -304,7 +311,7 @@ struct AnimationRenderer::Impl {
     ImGui::SetNextWindowBgAlpha(0.9f);
     ImGui::Begin("caption", nullptr, flags);
     ImGui::TextUnformatted(caption(now).c_str());
-    ImGui::TextDisabled("cost so far %d   t = %.1f s of %.1f s", costSoFar(now), now, sb.duration);
+    ImGui::TextDisabled("cost so far %lld   t = %.1f s of %.1f s", costSoFar(now), now, sb.duration);
     ImGui::End();
     // Timeline: one bar per step on its time span, the playhead over it.
     ImDrawList* dl = ImGui::GetForegroundDrawList();
