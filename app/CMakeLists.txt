@@ -11,6 +11,8 @@ add_library(asmplan_app STATIC
   ProductArgument.cpp
   RenderCommand.cpp
   ScheduleCommand.cpp
+  ViewCommand.cpp
+  ViewerScript.cpp
 )
 target_include_directories(asmplan_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(asmplan_app PUBLIC asmplan::core asmplan::render)

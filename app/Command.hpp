@@ -20,5 +20,6 @@ Command addPlanCommand(CLI::App& app);
 Command addScheduleCommand(CLI::App& app);
 Command addRenderCommand(CLI::App& app);
 Command addAnimateCommand(CLI::App& app);
+Command addViewCommand(CLI::App& app);
 
 }  // namespace asmplan::app

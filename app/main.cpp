@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   std::vector<app::Command> commands{app::addGraphCommand(cli), app::addCountCommand(cli),
                                      app::addExplainCommand(cli), app::addPlanCommand(cli),
                                      app::addScheduleCommand(cli), app::addRenderCommand(cli),
-                                     app::addAnimateCommand(cli)};
+                                     app::addAnimateCommand(cli), app::addViewCommand(cli)};
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -115,6 +115,7 @@ struct AnimationRenderer::Impl {
       plan.trees[0].push_back(st.hyperarc);
       if (static_cast<int>(k) == step) now.trees[0].push_back(st.hyperarc);
     }
+    plan.marked = full.markedNodes;
     d.highlights.push_back(plan);
     if (!now.trees[0].empty()) d.highlights.push_back(now);
     return diagrams.emplace(step, renderDiagramImage(p, g, d)).first->second;
@@ -146,13 +147,17 @@ struct AnimationRenderer::Impl {
     for (int i = 0; i < p.partCount(); ++i) {
       auto t = osg::ref_ptr<osg::MatrixTransform>(new osg::MatrixTransform);
       t->addChild(scene.part(i));
-      if (sb.highlighted.test(i)) {  // the released part glows
+      auto paint = [&](const std::array<float, 3>& c, float glow) {
         auto m = osg::ref_ptr<osg::Material>(new osg::Material);
-        m->setDiffuse(osg::Material::FRONT_AND_BACK, osg::Vec4(1.0f, 0.55f, 0.1f, 1.0f));
-        m->setAmbient(osg::Material::FRONT_AND_BACK, osg::Vec4(0.4f, 0.2f, 0.05f, 1.0f));
-        m->setEmission(osg::Material::FRONT_AND_BACK, osg::Vec4(0.35f, 0.15f, 0.0f, 1.0f));
+        m->setDiffuse(osg::Material::FRONT_AND_BACK, osg::Vec4(c[0], c[1], c[2], 1.0f));
+        m->setAmbient(osg::Material::FRONT_AND_BACK, osg::Vec4(c[0] * 0.4f, c[1] * 0.4f, c[2] * 0.4f, 1.0f));
+        m->setEmission(osg::Material::FRONT_AND_BACK, osg::Vec4(c[0] * glow, c[1] * glow, c[2] * glow, 1.0f));
         t->getOrCreateStateSet()->setAttributeAndModes(m.get(), osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE);
-      }
+      };
+      if (sb.highlighted.test(i)) paint({1.0f, 0.55f, 0.1f}, 0.35f);  // the released part glows
+      for (const auto& [parts, colour] : o.tints)
+        if (parts.test(i)) paint(colour, 0.2f);
+      if (o.shown.any() && !o.shown.test(i)) t->setNodeMask(0);
       transforms.push_back(t);
       world->addChild(t.get());
     }
@@ -180,7 +185,7 @@ struct AnimationRenderer::Impl {
       const double t = sb.duration * k / samples;
       for (int i = 0; i < p.partCount(); ++i) {
         const Part& part = p.parts[static_cast<std::size_t>(i)];
-        if (!part.mesh) continue;
+        if (!part.mesh || (o.shown.any() && !o.shown.test(i))) continue;
         const Eigen::AlignedBox3d b = part.mesh->bounds();
         const Eigen::Isometry3d m = sb.pose(p, i, t);
         for (int c = 0; c < 8; ++c) {
@@ -213,7 +218,8 @@ struct AnimationRenderer::Impl {
     }
     const double aspect = static_cast<double>(o.width) / o.height;
     // The caption and the timeline take the bottom of the frame, the title its top.
-    const double top = o.overlay ? 0.12 : 0.04, bottom = o.overlay ? 0.22 : 0.04, usable = 1 - top - bottom;
+    const double top = o.overlay ? 0.12 + (o.panel.empty() ? 0.0 : 0.048 * static_cast<double>(o.panel.size() + 1)) : 0.04;
+    const double bottom = o.overlay ? 0.22 : 0.04, usable = std::max(1 - top - bottom, 0.3);
     double halfW = std::max((hi[0] - lo[0]) / 2, 1e-6) / 0.96, halfH = std::max((hi[1] - lo[1]) / 2, 1e-6) / usable;
     if (halfW / halfH < aspect) halfW = halfH * aspect;
     else halfH = halfW / aspect;
@@ -313,6 +319,21 @@ struct AnimationRenderer::Impl {
     ImGui::TextUnformatted(caption(now).c_str());
     ImGui::TextDisabled("cost so far %lld   t = %.1f s of %.1f s", costSoFar(now), now, sb.duration);
     ImGui::End();
+    if (!o.panel.empty()) {  // the viewer's panel, under the title
+      float wide = ImGui::CalcTextSize(o.panelTitle.c_str()).x;
+      for (const auto& l : o.panel) wide = std::max(wide, ImGui::CalcTextSize(l.c_str()).x);
+      const float w = std::min(wide + 2 * style.WindowPadding.x + 4 * u, W - 32 * u);
+      const float h = static_cast<float>(o.panel.size() + 1) * ImGui::GetTextLineHeightWithSpacing() +
+                      2 * style.WindowPadding.y + style.ItemSpacing.y;
+      ImGui::SetNextWindowPos(ImVec2(16 * u, 14 * u + lines2 + 8 * u));
+      ImGui::SetNextWindowSize(ImVec2(w, h));
+      ImGui::SetNextWindowBgAlpha(0.9f);
+      ImGui::Begin("panel", nullptr, flags);
+      ImGui::TextUnformatted(o.panelTitle.c_str());
+      ImGui::Separator();
+      for (const auto& l : o.panel) ImGui::TextUnformatted(l.c_str());
+      ImGui::End();
+    }
     // Timeline: one bar per step on its time span, the playhead over it.
     ImDrawList* dl = ImGui::GetForegroundDrawList();
     const float x0 = 16 * u, x1 = W - 16 * u, y0 = H - 30 * u, y1 = H - 14 * u;

@@ -8,7 +8,10 @@
 
 #include <functional>
 #include <memory>
+#include <array>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/AndOrGraph.hpp"
 #include "core/Product.hpp"
@@ -25,6 +28,13 @@ struct AnimationOptions {
   bool overlay = true; // the ImGui caption and timeline
   bool split = false;  // the AND/OR diagram beside the 3D view, the running hyperarc highlighted
   std::string title;   // the plan, for the caption: "best plan, cost 11"
+  // For the interactive viewer: a text panel at the top right, parts shown
+  // (none: all), parts drawn in a colour (RGB 0..1), diagram nodes marked.
+  std::string panelTitle;
+  std::vector<std::string> panel;
+  PartSet shown;
+  std::vector<std::pair<PartSet, std::array<float, 3>>> tints;
+  std::vector<std::uint32_t> markedNodes;
 };
 
 class AnimationRenderer {

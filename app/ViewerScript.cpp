@@ -1,0 +1,101 @@
+#include "app/ViewerScript.hpp"
+
+#include <sstream>
+
+#include "core/InputError.hpp"
+#include "core/PartSetSyntax.hpp"
+
+namespace asmplan::app {
+
+namespace {
+
+bool wholeNumber(const std::string& s) {
+  return !s.empty() && s.size() <= 9 && s.find_first_not_of("0123456789") == std::string::npos;
+}
+
+bool number(const std::string& s) {
+  if (s.empty() || s.size() > 20) return false;
+  std::size_t used = 0;
+  try {
+    (void)std::stod(s, &used);
+  } catch (...) {
+    return false;
+  }
+  return used == s.size();
+}
+
+}  // namespace
+
+std::vector<ScriptAction> parseViewerScript(const std::string& text, const std::string& file) {
+  std::vector<ScriptAction> out;
+  std::istringstream in(text);
+  std::string raw;
+  int lineNo = 0;
+  while (std::getline(in, raw)) {
+    ++lineNo;
+    const std::string line = trimmed(raw.substr(0, raw.find('#')));
+    if (line.empty()) continue;
+    const std::string place = "line " + std::to_string(lineNo);
+    const std::size_t space = line.find_first_of(" \t");
+    const std::string verb = line.substr(0, space);
+    const std::string rest = space == std::string::npos ? "" : trimmed(line.substr(space + 1));
+    ScriptAction a;
+    a.line = lineNo;
+    auto words = [&] {
+      std::vector<std::string> w;
+      std::istringstream ws(rest);
+      for (std::string x; ws >> x;) w.push_back(x);
+      return w;
+    };
+    auto need = [&](bool ok, const std::string& usage) {
+      if (!ok) throw InputError(file, place, "\"" + line + "\": expected " + usage);
+    };
+    if (verb == "size") {
+      a.kind = ScriptAction::Size;
+      a.args = words();
+      need(a.args.size() == 2 && wholeNumber(a.args[0]) && wholeNumber(a.args[1]), "size WIDTH HEIGHT");
+      const int w = std::stoi(a.args[0]), h = std::stoi(a.args[1]);
+      need(w >= 64 && h >= 64 && w <= 4096 && h <= 4096, "a size from 64 to 4096 pixels");
+    } else if (verb == "plan") {
+      a.kind = ScriptAction::Plan;
+      a.args = words();
+      need(a.args.size() == 1 && wholeNumber(a.args[0]) && std::stoi(a.args[0]) >= 1, "plan N (1: the best)");
+    } else if (verb == "release") {
+      a.kind = ScriptAction::Release;
+      a.args = words();
+      need(a.args.size() == 1, "release PART[+PART...]");
+    } else if (verb == "break") {
+      a.kind = ScriptAction::Break;
+      const std::size_t into = rest.find(" into ");
+      need(into != std::string::npos, "break BLOCK into CONFIG");
+      a.args = {trimmed(rest.substr(0, into)), trimmed(rest.substr(into + 6))};
+      need(!a.args[0].empty() && !a.args[1].empty(), "break BLOCK into CONFIG");
+    } else if (verb == "play") {
+      a.kind = ScriptAction::Play;
+      a.args = words();
+      need(a.args.size() == 1 && number(a.args[0]) && std::stod(a.args[0]) >= 0, "play SECONDS");
+    } else if (verb == "click") {
+      a.kind = ScriptAction::Click;
+      a.args = words();
+      std::string id = a.args.size() == 1 ? a.args[0] : "";
+      if (!id.empty() && id[0] == 'n') id = id.substr(1);
+      need(a.args.size() == 1 && wholeNumber(id), "click NODE (n3 or 3)");
+      a.args = {id};
+    } else if (verb == "explain") {
+      a.kind = ScriptAction::Explain;
+      a.args = {rest};
+      need(rest.find('|') != std::string::npos, "explain A|B");
+    } else if (verb == "screenshot") {
+      a.kind = ScriptAction::Screenshot;
+      a.args = words();
+      need(a.args.size() == 1 && a.args[0].find_first_of("/\\.") == std::string::npos, "screenshot NAME (no '/' or '.')");
+    } else {
+      throw InputError(file, place,
+                       "unknown action \"" + verb + "\" (size, plan, release, break, play, click, explain, screenshot)");
+    }
+    out.push_back(a);
+  }
+  return out;
+}
+
+}  // namespace asmplan::app
