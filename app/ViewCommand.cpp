@@ -10,12 +10,16 @@
 #include "app/GraphSession.hpp"
 #include "app/PlanSelection.hpp"
 #include "app/ViewerScript.hpp"
+#include "core/ArrivalOrders.hpp"
+#include "core/FixedSequence.hpp"
 #include "core/InputError.hpp"
 #include "core/JsonReader.hpp"
 #include "core/PartSetSyntax.hpp"
 #include "core/PlanSearch.hpp"
+#include "core/PrecedenceDiagram.hpp"
 #include "core/SplitExplanation.hpp"
 #include "core/Storyboard.hpp"
+#include "core/Workstation.hpp"
 #include "render/Animation.hpp"
 #include "render/RenderError.hpp"
 
@@ -167,6 +171,35 @@ Command addViewCommand(CLI::App& app) {
                                  (e.feasible ? "feasible" : "infeasible"),
                              "blue: moving side; red: parts that block it"};
                   if (blockers.any()) v.panel.push_back("blocked by " + p.partSetName(blockers));
+                  break;
+                }
+                case ScriptAction::Schedule: {
+                  const std::string spec = a.args[0] == "random" ? "sample:1:" + a.args[1] : a.args[0];
+                  const ArrivalOrder order = arrivalOrders(p, spec, file + ": " + place)[0];
+                  const JoinIndex joins(g);
+                  const PlanResult best = bestAssemblyPlans(g, p, {});
+                  const FixedSequenceRule fixed(sequenceOfPlan(best.plans[0]));
+                  const PrecedenceRule precedence(g, p, diagramOfTree(g, p, best.plans[0]));
+                  const AndOrRule andor;
+                  std::string names;
+                  for (int i : order) names += (names.empty() ? "" : ",") + p.parts[static_cast<std::size_t>(i)].name;
+                  v.panel = {"arrival order " + names + ", 2 manipulators"};
+                  v.storyboard = Storyboard{};
+                  v.storyboard.chains.assign(static_cast<std::size_t>(p.partCount()), {});
+                  v.time = 0, v.shown = {}, v.tints = {}, v.marked = {};
+                  v.mode = "opportunistic scheduling";
+                  for (const MateRule* rule : std::initializer_list<const MateRule*>{&fixed, &precedence, &andor}) {
+                    Workstation ws(joins, *rule, 2, 5000000);
+                    std::vector<WorkstationAction> trace;
+                    const auto n = ws.leastActions(order, &trace);
+                    std::string line = std::string(rule->name()) + ": " + (n ? std::to_string(*n) + " actions" : "cannot finish");
+                    int buffered = 0;
+                    for (const auto& t : trace) buffered += t.kind == WorkstationAction::Buffer;
+                    if (n) line += " (" + std::to_string(buffered) + " put in the buffer)";
+                    v.panel.push_back(line);
+                    if (rule == &andor && n)
+                      for (const auto& t : trace) v.panel.push_back("    " + actionText(g, t));
+                  }
                   break;
                 }
                 case ScriptAction::Screenshot: {

@@ -85,13 +85,19 @@ std::vector<ScriptAction> parseViewerScript(const std::string& text, const std::
       a.kind = ScriptAction::Explain;
       a.args = {rest};
       need(rest.find('|') != std::string::npos, "explain A|B");
+    } else if (verb == "schedule") {
+      a.kind = ScriptAction::Schedule;
+      a.args = words();
+      const bool random = a.args.size() == 2 && a.args[0] == "random" && wholeNumber(a.args[1]);
+      need(random || (a.args.size() == 1 && a.args[0].find(',') != std::string::npos),
+           "schedule PART,PART,... or schedule random SEED");
     } else if (verb == "screenshot") {
       a.kind = ScriptAction::Screenshot;
       a.args = words();
       need(a.args.size() == 1 && a.args[0].find_first_of("/\\.") == std::string::npos, "screenshot NAME (no '/' or '.')");
     } else {
       throw InputError(file, place,
-                       "unknown action \"" + verb + "\" (size, plan, release, break, play, click, explain, screenshot)");
+                       "unknown action \"" + verb + "\" (size, plan, release, break, play, click, explain, schedule, screenshot)");
     }
     out.push_back(a);
   }

@@ -8,6 +8,8 @@
 //   play T                   put the playhead at T seconds (clamped to the plan)
 //   click N                  show node N's subassembly alone ("n3" or "3")
 //   explain A|B              why the split is (in)feasible: blockers in red
+//   schedule ORDER           the workstation's least actions for this arrival
+//                            order ("a,b,c,d", or "random SEED"), per plan representation
 //   screenshot NAME          write NAME.png into the output folder
 #pragma once
 
@@ -17,7 +19,7 @@
 namespace asmplan::app {
 
 struct ScriptAction {
-  enum Kind { Size, Plan, Release, Break, Play, Click, Explain, Screenshot };
+  enum Kind { Size, Plan, Release, Break, Play, Click, Explain, Schedule, Screenshot };
   Kind kind = Plan;
   std::vector<std::string> args;
   int line = 0;

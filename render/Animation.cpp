@@ -218,8 +218,10 @@ struct AnimationRenderer::Impl {
     }
     const double aspect = static_cast<double>(o.width) / o.height;
     // The caption and the timeline take the bottom of the frame, the title its top.
-    const double top = o.overlay ? 0.12 + (o.panel.empty() ? 0.0 : 0.048 * static_cast<double>(o.panel.size() + 1)) : 0.04;
-    const double bottom = o.overlay ? 0.22 : 0.04, usable = std::max(1 - top - bottom, 0.3);
+    // (A text line takes about 3% of the height, with the panel's padding.)
+    const double top =
+        o.overlay ? 0.12 + (o.panel.empty() ? 0.0 : 0.03 + 0.03 * static_cast<double>(o.panel.size() + 1)) : 0.04;
+    const double bottom = o.overlay ? 0.2 : 0.04, usable = std::max(1 - top - bottom, 0.25);
     double halfW = std::max((hi[0] - lo[0]) / 2, 1e-6) / 0.96, halfH = std::max((hi[1] - lo[1]) / 2, 1e-6) / usable;
     if (halfW / halfH < aspect) halfW = halfH * aspect;
     else halfH = halfW / aspect;

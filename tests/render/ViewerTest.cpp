@@ -29,7 +29,7 @@ TEST(Viewer, TourScreenshotsMatchTheirGoldens) {
   const auto dir = test::tempDir();
   const std::string script = (test::sourceRoot() / "tests/scripts/simple-tour.view").string();
   ASSERT_EQ(shell(view(script, dir / "shots", dir / "err")), 0) << test::readFile(dir / "err");
-  for (const std::string name : {"best-plan", "third-plan", "release-stick", "recover", "node-3", "explain-stick"}) {
+  for (const std::string name : {"best-plan", "third-plan", "release-stick", "recover", "node-3", "explain-stick", "schedule"}) {
     const auto img = render::readPng((dir / "shots" / (name + ".png")).string());
     EXPECT_EQ(img.width, 1280);
     EXPECT_TRUE(test::matchesGolden(img, "view-" + name));
@@ -60,6 +60,7 @@ TEST(Viewer, ScriptErrorsNameTheLine) {
       {"click n40\n", "line 1: no node n40"},
       {"break cap+handle into cap,handle\n", "line 1: cap+handle is not a subassembly"},
       {"teleport\n", "line 1: unknown action"},
+      {"schedule cap,stick\n", "line 1"},
   };
   for (const auto& [text, want] : cases) {
     test::writeFile(dir / "s.view", text);
