@@ -2,8 +2,13 @@
 
 #include <unistd.h>
 
+#include <condition_variable>
 #include <cstdio>
+#include <deque>
+#include <exception>
 #include <filesystem>
+#include <mutex>
+#include <thread>
 
 #include "render/RenderError.hpp"
 #include "render/VideoWriter.hpp"
@@ -23,6 +28,71 @@ struct Temporary {
     std::error_code ec;
     fs::remove_all(path, ec);
   }
+};
+
+// Frames are drawn on the calling thread and encoded on this one, through a
+// queue of a few frames, so that drawing and encoding share the two cores.
+class EncoderThread {
+ public:
+  explicit EncoderThread(VideoWriter& w) : w_(w), thread_([this] { run(); }) {}
+  ~EncoderThread() {  // on an error or an interruption: stop without finishing the file
+    if (!thread_.joinable()) return;
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      done_ = true;
+      queue_.clear();
+    }
+    cv_.notify_all();
+    thread_.join();
+  }
+  void push(Image img) {
+    std::unique_lock<std::mutex> lock(m_);
+    cv_.wait(lock, [&] { return queue_.size() < 3 || error_; });
+    if (error_) std::rethrow_exception(error_);
+    queue_.push_back(std::move(img));
+    cv_.notify_all();
+  }
+  void finish() {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      done_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+    if (error_) std::rethrow_exception(error_);
+    w_.finish();
+  }
+
+ private:
+  void run() {
+    while (true) {
+      Image img;
+      {
+        std::unique_lock<std::mutex> lock(m_);
+        cv_.wait(lock, [&] { return !queue_.empty() || done_; });
+        if (queue_.empty()) return;
+        img = std::move(queue_.front());
+        queue_.pop_front();
+      }
+      cv_.notify_all();
+      try {
+        w_.add(img);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(m_);
+        error_ = std::current_exception();
+        queue_.clear();
+        cv_.notify_all();
+        return;
+      }
+    }
+  }
+  VideoWriter& w_;
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::deque<Image> queue_;
+  bool done_ = false;
+  std::exception_ptr error_;
+  std::thread thread_;
 };
 
 fs::path temporaryBeside(const fs::path& target) {
@@ -69,13 +139,14 @@ ExportResult exportAnimation(AnimationRenderer& a, const std::string& out, Anima
     VideoWriter w(tmp.path.string(), kind == AnimationOutput::Mp4 ? VideoFormat::Mp4 : VideoFormat::Gif, first.width,
                   first.height, 1.0 / std::max(a.timeOf(1), 1e-9), palette);
     r.codec = w.codecName();
-    w.add(first);
+    EncoderThread encoder(w);
+    encoder.push(first);
     if (progress) progress(1, n);
     for (int k = 1; k < n; ++k) {
-      w.add(a.frame(a.timeOf(k)));
+      encoder.push(a.frame(a.timeOf(k)));
       if (progress) progress(k + 1, n);
     }
-    w.finish();
+    encoder.finish();
   }
   std::error_code ec;
   fs::rename(tmp.path, target, ec);

@@ -1,5 +1,6 @@
 # The renderer: OSG on OSMesa (offscreen), Graphviz for layout. OSG, OSMesa
 # and Graphviz stay private; the public headers speak core types and Images.
+find_package(Threads REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(OSG REQUIRED IMPORTED_TARGET
   openscenegraph-osgViewer openscenegraph-osgText openscenegraph-osgGA openscenegraph-osgDB
@@ -28,4 +29,4 @@ target_include_directories(asmplan_render PUBLIC ${PROJECT_SOURCE_DIR})
 # libOSMesa first: GL symbols must resolve to Mesa, not to glvnd's libGL stubs.
 target_link_libraries(asmplan_render
   PUBLIC asmplan::core
-  PRIVATE PkgConfig::OSMESA PkgConfig::OSG PkgConfig::GVC PkgConfig::IMGUI PkgConfig::LIBAV stb dl)
+  PRIVATE PkgConfig::OSMESA PkgConfig::OSG PkgConfig::GVC PkgConfig::IMGUI PkgConfig::LIBAV Threads::Threads stb dl)
