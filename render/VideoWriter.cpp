@@ -212,6 +212,14 @@ void VideoWriter::add(const Image& img) {
       std::uint8_t* row = m.frame->data[0] + static_cast<std::ptrdiff_t>(y) * m.frame->linesize[0];
       for (int x = 0; x < img.width; ++x) {
         const std::uint8_t* p = img.at(x, y);
+        // Flat areas whose colour the palette holds stay flat; the rest is
+        // dithered with a fixed pattern, which does not crawl between frames.
+        const std::uint8_t plain = m.lookup[static_cast<std::size_t>(((p[0] >> 3) << 10) | ((p[1] >> 3) << 5) | (p[2] >> 3))];
+        const auto& c = m.palette[plain];
+        if (std::abs(c[0] - p[0]) <= 4 && std::abs(c[1] - p[1]) <= 4 && std::abs(c[2] - p[2]) <= 4) {
+          row[x] = plain;
+          continue;
+        }
         const int d = (bayer[y & 3][x & 3] - 8);  // -8..7: a quarter of a 5-bit step either way
         auto q = [&](int v) { return std::clamp((v + d) >> 3, 0, 31); };
         row[x] = m.lookup[static_cast<std::size_t>((q(p[0]) << 10) | (q(p[1]) << 5) | q(p[2]))];
