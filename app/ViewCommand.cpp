@@ -177,9 +177,9 @@ Command addViewCommand(CLI::App& app) {
                   const std::string spec = a.args[0] == "random" ? "sample:1:" + a.args[1] : a.args[0];
                   const ArrivalOrder order = arrivalOrders(p, spec, file + ": " + place)[0];
                   const JoinIndex joins(g);
-                  const PlanResult best = bestAssemblyPlans(g, p, {});
-                  const FixedSequenceRule fixed(sequenceOfPlan(best.plans[0]));
-                  const PrecedenceRule precedence(g, p, diagramOfTree(g, p, best.plans[0]));
+                  const Plan& best = kbest.plans[0];  // the k-best list starts with the best plan
+                  const FixedSequenceRule fixed(sequenceOfPlan(best));
+                  const PrecedenceRule precedence(g, p, diagramOfTree(g, p, best));
                   const AndOrRule andor;
                   std::string names;
                   for (int i : order) names += (names.empty() ? "" : ",") + p.parts[static_cast<std::size_t>(i)].name;

@@ -17,14 +17,10 @@ namespace {
 // (llvmpipe), one thread count, and the CPU features llvmpipe may use, so
 // that machines with and without AVX draw the same pixels.
 void pinDriverSettings() {
-  static const bool done = [] {
-    setenv("GALLIUM_DRIVER", "llvmpipe", 1);
-    setenv("LP_NUM_THREADS", "2", 1);
-    setenv("LP_NATIVE_VECTOR_WIDTH", "128", 1);
-    setenv("GALLIUM_OVERRIDE_CPU_CAPS", "sse4.1", 1);
-    return true;
-  }();
-  (void)done;
+  setenv("GALLIUM_DRIVER", "llvmpipe", 1);
+  setenv("LP_NUM_THREADS", "2", 1);
+  setenv("LP_NATIVE_VECTOR_WIDTH", "128", 1);
+  setenv("GALLIUM_OVERRIDE_CPU_CAPS", "sse4.1", 1);
 }
 
 // GL calls must reach Mesa, not the empty stubs of glvnd's libGL (which
