@@ -1,6 +1,7 @@
 add_library(asmplan_core STATIC
   AndOrGraph.cpp
   AndOrGraphBuilder.cpp
+  ArmAssignment.cpp
   ArrivalOrders.cpp
   AoStarSearch.cpp
   AtomicFile.cpp

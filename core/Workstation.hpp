@@ -44,6 +44,9 @@ class Workstation {
   // arms: 2 to 8. maxStates bounds the memo (it is emptied between orders
   // when full; one order that needs more throws WorkstationLimit).
   Workstation(const JoinIndex& joins, const MateRule& rule, int arms, std::size_t maxStates);
+  // The index and the rule are kept by reference: no temporaries.
+  Workstation(const JoinIndex&&, const MateRule&, int, std::size_t) = delete;
+  Workstation(const JoinIndex&, const MateRule&&, int, std::size_t) = delete;
 
   // The least actions that complete the product when the parts (indices,
   // each exactly once) arrive in `order`; nullopt when the rule cannot

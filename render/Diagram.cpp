@@ -5,8 +5,10 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <tuple>
 
 #include "render/DiagramLayout.hpp"
+#include "render/DiagramPainter.hpp"
 #include "render/Picture.hpp"
 #include "render/PictureOsg.hpp"
 #include "render/PictureSvg.hpp"
@@ -70,10 +72,6 @@ struct Card {
   int layer = 0;
 };
 
-struct Built {
-  Picture picture;
-  LayoutInput input;
-};
 
 std::vector<std::string> nodeNames(const AndOrGraph& g, std::uint32_t n) {
   std::vector<std::string> v;
@@ -88,7 +86,21 @@ double pixelScale(const Picture& pic, const DiagramOptions& o) {
   return std::min({1.5, 8192 / pic.width, 8192 / pic.height});
 }
 
-Built build(const Product& p, const AndOrGraph& g, const DiagramOptions& options) {
+}  // namespace
+
+struct DiagramPainter::Caches {
+  std::map<std::string, DiagramLayout> layouts;  // by the DOT source
+  std::map<std::tuple<std::uint32_t, int, std::uint8_t, std::uint8_t, std::uint8_t>, Image> thumbnails;
+  std::optional<ThumbnailRenderer> thumbs;
+  int thumbPx = 0;
+};
+
+DiagramPainter::DiagramPainter(const Product& p, const AndOrGraph& g) : p_(p), g_(g), caches_(std::make_unique<Caches>()) {}
+DiagramPainter::~DiagramPainter() = default;
+
+DiagramPicture DiagramPainter::paint(const DiagramOptions& options) {
+  const Product& p = p_;
+  const AndOrGraph& g = g_;
   DiagramOptions o = options;
   const bool treeMode = !o.tree.empty();
   if (!p.hasGeometry) o.thumbnails = false;
@@ -151,7 +163,7 @@ Built build(const Product& p, const AndOrGraph& g, const DiagramOptions& options
     }
   }
 
-  Built b;
+  DiagramPicture b;
   LayoutInput& in = b.input;
   for (const auto& c : cards)
     in.cards.push_back({kCardW, c.summaryLayer >= 0 ? 6 + 3 * kLine + 6 : cardH, treeMode ? -1 : c.layer});
@@ -169,7 +181,13 @@ Built build(const Product& p, const AndOrGraph& g, const DiagramOptions& options
   // node separation: with many hyperarcs a small separation keeps the
   // diagram from growing wide (cards and junction boxes still never overlap).
   if (in.junctions.size() > 40) in.nodeSeparation = 0.05;
-  const DiagramLayout lay = layoutDiagram(in);
+  const std::string key = dotSource(in);
+  auto found = caches_->layouts.find(key);
+  if (found == caches_->layouts.end()) {
+    if (caches_->layouts.size() > 64) caches_->layouts.clear();
+    found = caches_->layouts.emplace(key, layoutDiagram(in)).first;
+  }
+  const DiagramLayout& lay = found->second;
 
   // The picture: title on top, the layout, the legend below.
   Picture& pic = b.picture;
@@ -264,9 +282,14 @@ Built build(const Product& p, const AndOrGraph& g, const DiagramOptions& options
   }
 
   // Cards, with thumbnails.
-  std::optional<ThumbnailRenderer> thumbs;
   const double scale = pixelScale(pic, o);
+  b.scale = scale;
   const int thumbPx = std::clamp(static_cast<int>(std::lround(kThumb * scale * 1.5)), 16, 1024);
+  if (caches_->thumbPx != thumbPx) {
+    caches_->thumbnails.clear();
+    caches_->thumbs.reset();
+    caches_->thumbPx = thumbPx;
+  }
   for (std::size_t i = 0; i < cards.size(); ++i) {
     const Card& cd = cards[i];
     const Point c = at(lay.card[i]);
@@ -277,6 +300,7 @@ Built build(const Product& p, const AndOrGraph& g, const DiagramOptions& options
     Colour fill = kCardFill;
     if (!mk.empty()) fill = colourOf(mk[0], 60);
     pic.items.push_back(Picture::Rect{x0, y0, w, h, fill, kBorder, hl.empty() ? 1.0 : 0.0});
+    b.cards.push_back({cd.node, cd.summaryLayer >= 0, x0, y0, w, h});
     for (std::size_t k = 0; k < hl.size(); ++k) {
       const double inset = 1.5 + 3.0 * static_cast<double>(k);
       pic.items.push_back(Picture::Rect{x0 + inset - 3, y0 + inset - 3, w - 2 * inset + 6, h - 2 * inset + 6, fill,
@@ -289,11 +313,16 @@ Built build(const Product& p, const AndOrGraph& g, const DiagramOptions& options
       pic.items.push_back(Picture::Text{x0 + w - pad, y, "block", kLabel, colourOf(mk[0]), Picture::Align::Right, true});
     if (o.thumbnails && cd.summaryLayer < 0) {
       {
-        if (!thumbs) thumbs.emplace(p, thumbPx);
         const std::uint8_t r = fill.a == 255 ? fill.r : static_cast<std::uint8_t>((fill.r * fill.a + 255 * (255 - fill.a)) / 255);
         const std::uint8_t gg = fill.a == 255 ? fill.g : static_cast<std::uint8_t>((fill.g * fill.a + 255 * (255 - fill.a)) / 255);
         const std::uint8_t bb = fill.a == 255 ? fill.b : static_cast<std::uint8_t>((fill.b * fill.a + 255 * (255 - fill.a)) / 255);
-        pic.images.push_back(thumbs->render(g.nodeParts(cd.node), {r, gg, bb}));
+        const auto tk = std::make_tuple(cd.node, thumbPx, r, gg, bb);
+        auto t = caches_->thumbnails.find(tk);
+        if (t == caches_->thumbnails.end()) {
+          if (!caches_->thumbs) caches_->thumbs.emplace(p, thumbPx);
+          t = caches_->thumbnails.emplace(tk, caches_->thumbs->render(g.nodeParts(cd.node), {r, gg, bb})).first;
+        }
+        pic.images.push_back(t->second);
         const double ty = y - 4 - kThumb;
         pic.items.push_back(Picture::Bitmap{c.x - kThumb / 2, ty, kThumb, kThumb, static_cast<int>(pic.images.size() - 1)});
         y = ty;
@@ -317,10 +346,8 @@ Built build(const Product& p, const AndOrGraph& g, const DiagramOptions& options
   return b;
 }
 
-}  // namespace
-
 Image renderDiagramImage(const Product& p, const AndOrGraph& g, const DiagramOptions& o) {
-  const Built b = build(p, g, o);
+  const DiagramPicture b = DiagramPainter(p, g).paint(o);
   const double scale = pixelScale(b.picture, o);
   if (b.picture.width * scale > 8192 || b.picture.height * scale > 8192)
     throw RenderError("the diagram would be " + std::to_string(static_cast<long>(b.picture.width * scale)) + "x" +
@@ -347,13 +374,13 @@ std::string renderDiagram(const Product& p, const AndOrGraph& g, const DiagramOp
   switch (format) {
     case DiagramFormat::Png: return encodePng(renderDiagramImage(p, g, o));
     case DiagramFormat::Svg: {
-      const Built b = build(p, g, o);
+      const DiagramPicture b = DiagramPainter(p, g).paint(o);
       return pictureSvg(b.picture, o.title.empty() ? p.name : o.title);
     }
     case DiagramFormat::Dot: {
       DiagramOptions light = o;
       light.thumbnails = false;
-      return positionedDot(build(p, g, light).input);
+      return positionedDot(DiagramPainter(p, g).paint(light).input);
     }
   }
   return {};

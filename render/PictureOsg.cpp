@@ -92,14 +92,7 @@ osg::ref_ptr<osg::Geometry> bitmap(const Picture::Bitmap& b, const Image& img) {
 
 }  // namespace
 
-Image rasterize(const Picture& picture, double scale, int supersample) {
-  const int w = std::max(1, static_cast<int>(std::lround(picture.width * scale)));
-  const int h = std::max(1, static_cast<int>(std::lround(picture.height * scale)));
-  OffscreenRenderer r(w, h, supersample);
-  osg::Camera* cam = r.camera();
-  cam->setProjectionMatrixAsOrtho2D(0, picture.width, 0, picture.height);
-  cam->setViewMatrix(osg::Matrixd::identity());
-  cam->setClearColor(vec(picture.background));
+osg::ref_ptr<osg::Node> pictureNode(const Picture& picture, double pixelsPerPoint) {
   auto root = osg::ref_ptr<osg::Geode>(new osg::Geode);
   osg::StateSet* ss = root->getOrCreateStateSet();
   ss->setMode(GL_LIGHTING, osg::StateAttribute::OFF | osg::StateAttribute::OVERRIDE);
@@ -112,7 +105,6 @@ Image rasterize(const Picture& picture, double scale, int supersample) {
     d->getOrCreateStateSet()->setRenderBinDetails(order++, "RenderBin");
     root->addDrawable(d);
   };
-  const double pixelsPerPoint = scale * supersample;
   for (const auto& item : picture.items) {
     if (const auto* rc = std::get_if<Picture::Rect>(&item)) {
       if (rc->filled) add(rect(rc->x, rc->y, rc->w, rc->h, rc->fill).get());
@@ -141,6 +133,18 @@ Image rasterize(const Picture& picture, double scale, int supersample) {
       add(bitmap(*bm, picture.images[static_cast<std::size_t>(bm->image)]).get());
     }
   }
+  return root;
+}
+
+Image rasterize(const Picture& picture, double scale, int supersample) {
+  const int w = std::max(1, static_cast<int>(std::lround(picture.width * scale)));
+  const int h = std::max(1, static_cast<int>(std::lround(picture.height * scale)));
+  OffscreenRenderer r(w, h, supersample);
+  osg::Camera* cam = r.camera();
+  cam->setProjectionMatrixAsOrtho2D(0, picture.width, 0, picture.height);
+  cam->setViewMatrix(osg::Matrixd::identity());
+  cam->setClearColor(vec(picture.background));
+  const osg::ref_ptr<osg::Node> root = pictureNode(picture, scale * supersample);
   return r.render(root.get());
 }
 

@@ -1,9 +1,15 @@
 // Draws a Picture into pixels with OSG on the offscreen context. Internal.
 #pragma once
 
+#include <osg/Node>
+
 #include "render/Picture.hpp"
 
 namespace asmplan::render {
+
+// The picture as OSG drawables in picture points (an orthographic camera
+// over 0..width, 0..height shows it), text glyphs sized for pixelsPerPoint.
+osg::ref_ptr<osg::Node> pictureNode(const Picture& picture, double pixelsPerPoint);
 
 // The picture at `scale` pixels per point; supersample 1 to 4.
 Image rasterize(const Picture& picture, double scale, int supersample = 2);

@@ -1,6 +1,7 @@
 // Opportunistic scheduling (reference §6): the exact workstation search
 // against a plain breadth-first search over every action, hand-checked
 // figures, the online policy, and the parsers' errors.
+#include <tuple>
 #include <algorithm>
 #include <deque>
 #include <map>
@@ -9,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/ArmAssignment.hpp"
 #include "core/ArrivalOrders.hpp"
 #include "core/FixedSequence.hpp"
 #include "core/InputError.hpp"
@@ -479,6 +481,64 @@ TEST(Schedule, LimitIsReported) {
   const AndOrRule rule;
   Workstation ws(joins, rule, 2, 1000);
   EXPECT_THROW(ws.leastActions(allOrders(7)[0]), WorkstationLimit);
+}
+
+// Every schedule the search returns can be given to the arms: an acquire or
+// a retrieve always finds a free arm, a mate finds each child in an arm, and
+// at the end one arm holds the whole product.
+TEST(ArmAssignment, EverySearchedScheduleFitsTheArms) {
+  for (const auto& [spec, arms, arity] : std::vector<std::tuple<std::string, int, int>>{
+           {"simple", 2, 2}, {"chain:5", 2, 2}, {"random:6:2.4:11", 2, 2}, {"complete:4", 3, 3}}) {
+    std::optional<ProductAnalysis> own;
+    const Product* p = &test::simpleAnalysis().product();
+    AndOrGraph built;
+    const AndOrGraph* g = &test::simpleGraph();
+    if (spec != "simple") {
+      own.emplace(syntheticProduct(spec));
+      BuildOptions o;
+      o.maxArity = arity;
+      built = own->buildGraph(o).graph;
+      g = &built;
+      p = &own->product();
+    }
+    const JoinIndex joins(*g);
+    const AndOrRule rule;
+    Workstation ws(joins, rule, arms, 1000000);
+    for (const auto& order : arrivalOrders(*p, "sample:40:3", "test")) {
+      std::vector<WorkstationAction> trace;
+      ASSERT_TRUE(ws.leastActions(order, &trace)) << spec;
+      const auto lanes = assignArms(*g, trace, arms);
+      ASSERT_EQ(lanes.size(), trace.size());
+      std::vector<int> busy(static_cast<std::size_t>(arms), 0);
+      for (std::size_t k = 0; k < trace.size(); ++k) {
+        const auto& use = lanes[k];
+        ASSERT_FALSE(use.empty());
+        for (int a : use) ASSERT_TRUE(a >= 0 && a < arms) << spec;
+        if (trace[k].kind == WorkstationAction::Mate) {
+          EXPECT_EQ(use.size(), g->arcChildren(trace[k].item).size()) << spec;
+          EXPECT_TRUE(std::is_sorted(use.begin(), use.end()));
+          for (std::size_t j = 1; j < use.size(); ++j) busy[static_cast<std::size_t>(use[j])] = 0;
+        } else {
+          EXPECT_EQ(use.size(), 1u);
+          busy[static_cast<std::size_t>(use[0])] = trace[k].kind == WorkstationAction::Buffer ? 0 : 1;
+        }
+      }
+      EXPECT_EQ(std::count(busy.begin(), busy.end(), 1), 1) << spec << ": one arm holds the product at the end";
+    }
+  }
+}
+
+TEST(ArmAssignment, RejectsATraceTheArmsCannotDo) {
+  const AndOrGraph& g = test::simpleGraph();
+  // Three acquires in a row with two arms.
+  std::vector<WorkstationAction> trace;
+  for (std::uint32_t n = 0; n < g.nodeCount() && trace.size() < 3; ++n)
+    if (g.nodeSize(n) == 1) trace.push_back({WorkstationAction::Acquire, n});
+  EXPECT_THROW(assignArms(g, trace, 2), std::invalid_argument);
+  EXPECT_EQ(assignArms(g, std::span(trace).first(2), 2), (std::vector<std::vector<int>>{{0}, {1}}));
+  // A mate whose children nobody holds.
+  const std::vector<WorkstationAction> mate{{WorkstationAction::Mate, 0}};
+  EXPECT_THROW(assignArms(g, mate, 2), std::invalid_argument);
 }
 
 }  // namespace
