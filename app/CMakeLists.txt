@@ -13,6 +13,7 @@ add_library(asmplan_app STATIC
   ScheduleCommand.cpp
   ViewCommand.cpp
   ViewerScript.cpp
+  ViewerSession.cpp
 )
 target_include_directories(asmplan_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(asmplan_app PUBLIC asmplan::core asmplan::render)

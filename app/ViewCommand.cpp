@@ -1,27 +1,24 @@
-// asmplan view PRODUCT --script FILE --out DIR: the viewer, headless, driven
-// by a script of semantic actions (app/ViewerScript.hpp, docs/viewer.md).
+// asmplan view PRODUCT: the interactive viewer, in a window on the X
+// display, or headless with --script FILE --out DIR, replaying a script of
+// semantic actions (app/ViewerScript.hpp, docs/viewer.md). Both run the
+// same Viewer and ViewerSession; a window only adds real input and a screen.
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
+#include <thread>
 
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
 #include "app/GraphSession.hpp"
-#include "app/PlanSelection.hpp"
 #include "app/ViewerScript.hpp"
-#include "core/ArrivalOrders.hpp"
-#include "core/FixedSequence.hpp"
+#include "app/ViewerSession.hpp"
 #include "core/InputError.hpp"
-#include "core/JsonReader.hpp"
-#include "core/PartSetSyntax.hpp"
-#include "core/PlanSearch.hpp"
-#include "core/PrecedenceDiagram.hpp"
-#include "core/SplitExplanation.hpp"
-#include "core/Storyboard.hpp"
-#include "core/Workstation.hpp"
-#include "render/Animation.hpp"
 #include "render/RenderError.hpp"
+#include "render/ScreenWindow.hpp"
+#include "render/Viewer.hpp"
 
 namespace asmplan::app {
 
@@ -30,6 +27,9 @@ namespace {
 struct ViewOptions {
   GraphSession session;
   std::string script, out;
+  bool window = false;
+  int antialias = 0;  // 0: 2 headless, 1 in a window
+  int width = 1280, height = 720;
 };
 
 std::string readText(const std::string& path) {
@@ -40,192 +40,220 @@ std::string readText(const std::string& path) {
   return ss.str();
 }
 
-// What the viewer shows: a plan playing, and what the user asked about.
-struct ViewerState {
-  int width = 1280, height = 720;
-  Storyboard storyboard;
-  std::string mode;             // for the caption: "plan 1 of ...", "release stick"
-  std::vector<std::string> panel;
-  double time = 0;
-  PartSet shown;
-  std::vector<std::pair<PartSet, std::array<float, 3>>> tints;
-  std::vector<std::uint32_t> marked;
+// Runs the viewer: actions from a script or from the panels, frames to the
+// window or to screenshots.
+class ViewerDriver {
+ public:
+  ViewerDriver(const Product& p, const AndOrGraph& g, ViewerSession& session, int width, int height, int antialias,
+               render::ScreenWindow* window)
+      : p_(p), g_(g), session_(session), antialias_(antialias), window_(window) {
+    makeViewer(width, height);
+  }
+
+  render::Viewer& viewer() { return *viewer_; }
+
+  // A new size: a new viewer (the panels' fonts follow the height), with
+  // the same content and playhead.
+  void makeViewer(int width, int height) {
+    render::ViewerOptions o;
+    o.width = width;
+    o.height = height;
+    o.antialias = antialias_;
+    o.sidebar = true;
+    const double t = viewer_ ? viewer_->time() : 0;
+    viewer_ = std::make_unique<render::Viewer>(p_, g_, o);
+    viewer_->setContent(session_.content());
+    viewer_->setTime(t);
+  }
+
+  // Carries out an action of the script (size, play, mouse and screenshot
+  // are the driver's own). Script errors propagate (exit 2).
+  void run(const ScriptAction& a, const std::string& outDir) {
+    switch (a.kind) {
+      case ScriptAction::Size:
+        if (window_) window_->resize(std::stoi(a.args[0]), std::stoi(a.args[1]));
+        makeViewer(std::stoi(a.args[0]), std::stoi(a.args[1]));
+        break;
+      case ScriptAction::Play:
+        viewer_->setTime(std::stod(a.args[0]));
+        break;
+      case ScriptAction::Mouse:
+        mouse(a);
+        break;
+      case ScriptAction::Screenshot: {
+        const render::Image img = window_ ? (frame(), window_->grab()) : (viewer_->update(input_, 0), viewer_->render());
+        render::writePng(img, (std::filesystem::path(outDir) / (a.args[0] + ".png")).string());
+        break;
+      }
+      default:
+        show(a, session_.apply(a));
+        break;
+    }
+    if (window_) frame();
+  }
+
+  // One frame with this input: the panels' requests carried out, the frame
+  // drawn (and shown, in a window).
+  void frame(const render::ViewerInput& in, double dt) {
+    viewer_->update(in, dt);
+    for (const std::string& line : viewer_->takeRequests()) {
+      try {
+        const auto actions = parseViewerScript(line, "the panels");
+        for (const auto& a : actions) show(a, session_.apply(a));
+      } catch (const InputError& e) {  // a panel's request cannot be done: say so, go on
+        render::ViewerContent c = viewer_->content();
+        c.info = {std::string("cannot do that: ") + e.what()};
+        const double t = viewer_->time();
+        viewer_->setContent(c);
+        viewer_->setTime(t);
+      }
+    }
+    if (window_) window_->show(viewer_->render());
+  }
+  void frame() { frame(input_, 0); }
+
+  // The interactive loop: until the window is closed.
+  void loop() {
+    using Clock = std::chrono::steady_clock;
+    auto last = Clock::now();
+    while (window_->poll(input_)) {
+      if (window_->width() != viewer_->width() || window_->height() != viewer_->height())
+        makeViewer(std::max(window_->width(), 64), std::max(window_->height(), 64));
+      const auto now = Clock::now();
+      const double dt = std::chrono::duration<double>(now - last).count();
+      last = now;
+      frame(input_, std::min(dt, 0.25));
+      // At most 60 frames a second; idle when nothing moves.
+      const auto spent = Clock::now() - now;
+      const auto budget = std::chrono::milliseconds(viewer_->playing() ? 16 : 30);
+      if (spent < budget && !window_->pending()) std::this_thread::sleep_for(budget - spent);
+    }
+  }
+
+ private:
+  void show(const ScriptAction&, bool storyboardChanged) {
+    const double t = viewer_->time();
+    viewer_->setContent(session_.content());
+    if (!storyboardChanged) viewer_->setTime(t);
+  }
+
+  // The mouse action as frames of input: headless directly, in a window
+  // through the X server.
+  void mouse(const ScriptAction& a) {
+    std::vector<render::ViewerInput> steps;
+    render::ViewerInput in;
+    auto at = [&](double x, double y) {
+      in.mouseX = x, in.mouseY = y;
+      steps.push_back(in);
+    };
+    const double x0 = std::stod(a.args[1]), y0 = std::stod(a.args[2]);
+    if (a.args[0] == "click") {
+      at(x0, y0);
+      in.buttons[0] = true;
+      at(x0, y0);
+      in.buttons[0] = false;
+      at(x0, y0);
+    } else if (a.args[0] == "drag") {
+      const double x1 = std::stod(a.args[3]), y1 = std::stod(a.args[4]);
+      const std::size_t b = a.args[5] == "left" ? 0 : a.args[5] == "right" ? 1 : 2;
+      at(x0, y0);
+      in.buttons[b] = true;
+      at(x0, y0);
+      const int moves = 8;
+      for (int k = 1; k <= moves; ++k) at(std::round(x0 + (x1 - x0) * k / moves), std::round(y0 + (y1 - y0) * k / moves));
+      in.buttons[b] = false;
+      at(x1, y1);
+    } else {  // wheel
+      at(x0, y0);
+      in.wheel = std::stod(a.args[3]);
+      at(x0, y0);
+      in.wheel = 0;
+      at(x0, y0);
+    }
+    if (!window_) {
+      for (const auto& s : steps) frame(s, 0);
+      input_ = steps.back();
+      return;
+    }
+    // Through the X server: each change its own frame, as a user's would be.
+    render::ViewerInput sent;
+    for (const auto& s : steps) {
+      if (s.mouseX != sent.mouseX || s.mouseY != sent.mouseY)
+        window_->sendMotion(static_cast<int>(s.mouseX), static_cast<int>(s.mouseY));
+      for (int b = 0; b < 3; ++b)
+        if (s.buttons[static_cast<std::size_t>(b)] != sent.buttons[static_cast<std::size_t>(b)])
+          window_->sendButton(b == 0 ? 1 : b == 1 ? 3 : 2, s.buttons[static_cast<std::size_t>(b)]);
+      for (int n = 0; n < static_cast<int>(std::abs(s.wheel)); ++n) {
+        window_->sendButton(s.wheel > 0 ? 4 : 5, true);
+        window_->sendButton(s.wheel > 0 ? 4 : 5, false);
+      }
+      sent = s;
+      sent.wheel = 0;
+      window_->sync();
+      do {
+        window_->poll(input_);
+        frame(input_, 0);
+      } while (window_->pending());
+    }
+  }
+
+  const Product& p_;
+  const AndOrGraph& g_;
+  ViewerSession& session_;
+  int antialias_;
+  render::ScreenWindow* window_;
+  std::unique_ptr<render::Viewer> viewer_;
+  render::ViewerInput input_;
 };
 
 }  // namespace
 
 Command addViewCommand(CLI::App& app) {
   auto opts = std::make_shared<ViewOptions>();
-  CLI::App* sub = app.add_subcommand("view", "the viewer, headless: replay a script of actions, write screenshots");
+  CLI::App* sub = app.add_subcommand("view", "the interactive viewer: a window, or headless from a script of actions");
   opts->session.addTo(sub);
-  sub->add_option("--script", opts->script, "the actions to replay (docs/viewer.md)")->required();
-  sub->add_option("--out", opts->out, "the folder for the screenshots")->required();
+  sub->add_option("--script", opts->script, "replay these actions (docs/viewer.md); headless unless --window");
+  sub->add_option("--out", opts->out, "the folder for the script's screenshots");
+  sub->add_flag("--window", opts->window, "with --script: replay it in a window on the X display");
+  sub->add_option("--antialias", opts->antialias, "supersampling factor, 1 to 4 (default 2 headless, 1 in a window)")
+      ->check(CLI::Range(1, 4));
+  sub->add_option("--width", opts->width, "the window's width in pixels (default 1280)")->check(CLI::Range(64, 4096));
+  sub->add_option("--height", opts->height, "the window's height in pixels (default 720)")->check(CLI::Range(64, 4096));
   return {sub, [opts]() -> int {
-            const auto actions = parseViewerScript(readText(opts->script), opts->script);
+            const bool scripted = !opts->script.empty(), windowed = !scripted || opts->window;
+            if (scripted && opts->out.empty()) throw InputError("--out", "", "a script needs --out DIR for its screenshots");
+            if (!scripted && !opts->out.empty()) throw InputError("--out", "", "screenshots come from a script: give --script FILE");
+            const auto actions = scripted ? parseViewerScript(readText(opts->script), opts->script) : std::vector<ScriptAction>{};
             GraphSession& s = opts->session;
             if (int rc = s.build(); rc != kOk) return rc;
             const AndOrGraph& g = s.built.graph;
             const Product& p = s.analysis->product();
-            if (!p.hasGeometry) throw InputError(p.sourceFile, "", "this product has no geometry (meshes) to view");
-            std::filesystem::create_directories(opts->out);
-            const std::string& file = opts->script;
-            ViewerState v;
-            // The plans, cheapest first, for the panel and `plan N`.
-            PlanOptions ko;
-            ko.k = 5;
-            const PlanResult kbest = bestAssemblyPlans(g, p, ko);
-            if (kbest.status != PlanStatus::Solved) {
-              std::cerr << "asmplan: " << p.name << ": no assembly plan: " << kbest.reason << "\n";
+            ViewerSession session(*s.analysis, g, scripted ? opts->script : std::string("the panels"));
+            if (!session.hasPlan()) {
+              std::cerr << "asmplan: " << p.name << ": no assembly plan: " << session.noPlanReason() << "\n";
               return kNoPlan;
             }
-            auto listPlans = [&](int selected) {
-              std::vector<std::string> lines;
-              for (std::size_t k = 0; k < kbest.plans.size(); ++k) {
-                std::string arcs;
-                for (std::uint32_t h : kbest.plans[k].hyperarcs) arcs += (arcs.empty() ? "h" : " h") + std::to_string(h);
-                lines.push_back(std::string(static_cast<int>(k) + 1 == selected ? "> " : "  ") + std::to_string(k + 1) +
-                                ". cost " + std::to_string(kbest.plans[k].cost) + "  (" + arcs + ")");
+            if (scripted) std::filesystem::create_directories(opts->out);
+            const int antialias = opts->antialias ? opts->antialias : windowed ? 1 : 2;
+            try {
+              std::optional<render::ScreenWindow> window;
+              if (windowed) window.emplace(opts->width, opts->height, "asmplan view: " + p.name);
+              ViewerDriver driver(p, g, session, opts->width, opts->height, antialias, window ? &*window : nullptr);
+              if (!scripted) {
+                driver.loop();
+                return kOk;
               }
-              return lines;
-            };
-            auto selectPlan = [&](int n, int line) {
-              PlanOptions o;
-              o.k = static_cast<std::size_t>(n);
-              const PlanResult r = n <= 5 ? kbest : bestAssemblyPlans(g, p, o);
-              if (static_cast<int>(r.plans.size()) < n)
-                throw InputError(file, "line " + std::to_string(line),
-                                 "plan " + std::to_string(n) + ": the product has only " + std::to_string(r.plans.size()) +
-                                     " plans");
-              v = ViewerState{v.width, v.height, assemblyStoryboard(g, p, r.plans[static_cast<std::size_t>(n - 1)]),
-                              "plan " + std::to_string(n) + ", cost " + std::to_string(r.plans[static_cast<std::size_t>(n - 1)].cost),
-                              listPlans(n), 0, {}, {}, {}};
-            };
-            selectPlan(1, 0);
-            int shots = 0;
-            for (const auto& a : actions) {
-              const std::string place = "line " + std::to_string(a.line);
-              switch (a.kind) {
-                case ScriptAction::Size:
-                  v.width = std::stoi(a.args[0]);
-                  v.height = std::stoi(a.args[1]);
-                  break;
-                case ScriptAction::Plan:
-                  selectPlan(std::stoi(a.args[0]), a.line);
-                  break;
-                case ScriptAction::Release: {
-                  const PartSet parts = parsePartSet(p, a.args[0], file, place);
-                  const PlanResult r = releasePlans(g, p, parts, {});
-                  if (r.status != PlanStatus::Solved) throw InputError(file, place, "no disassembly frees " + a.args[0] + ": " + r.reason);
-                  v.storyboard = releaseStoryboard(g, p, r.plans[0], parts);
-                  v.mode = "release " + p.partSetName(parts) + ", cost " + std::to_string(r.cost);
-                  v.panel = {"release " + p.partSetName(parts) + ": cost " + std::to_string(r.cost),
-                             std::to_string(r.plans[0].steps.size()) + " splits, then the part is taken out"};
-                  v.time = 0, v.shown = {}, v.tints = {}, v.marked = {};
-                  break;
-                }
-                case ScriptAction::Break: {
-                  const PartSet block = parsePartSet(p, a.args[0], file, place);
-                  if (g.findNode(block) < 0) throw InputError(file, place, a.args[0] + " is not a subassembly of the AND/OR graph");
-                  // The pieces, and the rest of the product as it stood.
-                  std::string config = a.args[1];
-                  const PartSet rest = p.allParts().minus(block);
-                  if (rest.any()) config += "," + p.partSetName(rest);
-                  const auto ids = configurationNodes(g, p, config, file, place);
-                  const PlanResult r = recoveryPlans(g, p, ids, {});
-                  if (r.status != PlanStatus::Solved) throw InputError(file, place, "the product cannot be finished from " + config + ": " + r.reason);
-                  v.storyboard = recoveryStoryboard(g, p, r.plans[0]);
-                  v.mode = "recovery from " + config + ", cost " + std::to_string(r.cost);
-                  v.panel = {"error: " + p.partSetName(block) + " fell into " + a.args[1],
-                             "recovery: cost " + std::to_string(r.cost) + ", " + std::to_string(r.plans[0].steps.size()) + " joins"};
-                  v.time = 0, v.shown = {}, v.tints = {}, v.marked = ids;
-                  break;
-                }
-                case ScriptAction::Play:
-                  v.time = std::min(std::stod(a.args[0]), v.storyboard.duration);
-                  break;
-                case ScriptAction::Click: {
-                  const auto n = static_cast<std::size_t>(std::stoul(a.args[0]));
-                  if (n >= g.nodeCount())
-                    throw InputError(file, place, "no node n" + a.args[0] + " (the graph has " + std::to_string(g.nodeCount()) + ")");
-                  v.shown = g.nodeParts(n);
-                  v.marked = {static_cast<std::uint32_t>(n)};
-                  v.panel = {"n" + a.args[0] + ": " + g.nodeName(n), "internal degrees of freedom: " + std::to_string(g.nodeDof(n)),
-                             std::to_string(g.lastArc(n) - g.firstArc(n)) + (g.lastArc(n) - g.firstArc(n) == 1 ? " way" : " ways") + " to split it"};
-                  break;
-                }
-                case ScriptAction::Explain: {
-                  const auto [first, second] = parseSplit(p, a.args[0], file, place);
-                  const SplitExplanation e = explainSplit(*s.analysis, first, second);
-                  PartSet blockers;
-                  for (const auto& d : e.directions)
-                    for (const auto& [i, j] : d.blocks) blockers.set(j);
-                  // The product at rest, assembled.
-                  v.storyboard = Storyboard{};
-                  v.storyboard.chains.assign(static_cast<std::size_t>(p.partCount()), {});
-                  v.time = 0;
-                  v.mode = "why " + a.args[0] + " is " + (e.feasible ? "feasible" : "infeasible");
-                  v.shown = first | second;
-                  v.marked = {};
-                  v.tints = {{first, {0.2f, 0.45f, 0.9f}}, {blockers, {0.9f, 0.15f, 0.1f}}};
-                  v.panel = {p.partSetName(first) + " leaving " + p.partSetName(second) + ": " +
-                                 (e.feasible ? "feasible" : "infeasible"),
-                             "blue: moving side; red: parts that block it"};
-                  if (blockers.any()) v.panel.push_back("blocked by " + p.partSetName(blockers));
-                  break;
-                }
-                case ScriptAction::Schedule: {
-                  const std::string spec = a.args[0] == "random" ? "sample:1:" + a.args[1] : a.args[0];
-                  const ArrivalOrder order = arrivalOrders(p, spec, file + ": " + place)[0];
-                  const JoinIndex joins(g);
-                  const Plan& best = kbest.plans[0];  // the k-best list starts with the best plan
-                  const FixedSequenceRule fixed(sequenceOfPlan(best));
-                  const PrecedenceRule precedence(g, p, diagramOfTree(g, p, best));
-                  const AndOrRule andor;
-                  std::string names;
-                  for (int i : order) names += (names.empty() ? "" : ",") + p.parts[static_cast<std::size_t>(i)].name;
-                  v.panel = {"arrival order " + names + ", 2 manipulators"};
-                  v.storyboard = Storyboard{};
-                  v.storyboard.chains.assign(static_cast<std::size_t>(p.partCount()), {});
-                  v.time = 0, v.shown = {}, v.tints = {}, v.marked = {};
-                  v.mode = "opportunistic scheduling";
-                  for (const MateRule* rule : std::initializer_list<const MateRule*>{&fixed, &precedence, &andor}) {
-                    Workstation ws(joins, *rule, 2, 5000000);
-                    std::vector<WorkstationAction> trace;
-                    const auto n = ws.leastActions(order, &trace);
-                    std::string line = std::string(rule->name()) + ": " + (n ? std::to_string(*n) + " actions" : "cannot finish");
-                    int buffered = 0;
-                    for (const auto& t : trace) buffered += t.kind == WorkstationAction::Buffer;
-                    if (n) line += " (" + std::to_string(buffered) + " put in the buffer)";
-                    v.panel.push_back(line);
-                    if (rule == &andor && n)
-                      for (const auto& t : trace) v.panel.push_back("    " + actionText(g, t));
-                  }
-                  break;
-                }
-                case ScriptAction::Screenshot: {
-                  render::AnimationOptions o;
-                  o.width = v.width;
-                  o.height = v.height;
-                  o.split = true;
-                  o.title = v.mode;
-                  o.panelTitle = "asmplan view";
-                  o.panel = v.panel;
-                  o.shown = v.shown;
-                  o.tints = v.tints;
-                  o.markedNodes = v.marked;
-                  try {
-                    render::AnimationRenderer r(p, g, v.storyboard, o);
-                    render::writePng(r.frame(v.time), (std::filesystem::path(opts->out) / (a.args[0] + ".png")).string());
-                  } catch (const render::RenderError& e) {
-                    std::cerr << "asmplan: view: " << e.what() << "\n";
-                    return kBadInput;
-                  }
-                  ++shots;
-                  break;
-                }
+              if (window) driver.frame();
+              int shots = 0;
+              for (const auto& a : actions) {
+                driver.run(a, opts->out);
+                shots += a.kind == ScriptAction::Screenshot;
               }
+              std::cout << "wrote " << shots << " screenshot" << (shots == 1 ? "" : "s") << " into " << opts->out << "\n";
+            } catch (const render::RenderError& e) {
+              std::cerr << "asmplan: view: " << e.what() << "\n";
+              return kBadInput;
             }
-            std::cout << "wrote " << shots << " screenshot" << (shots == 1 ? "" : "s") << " into " << opts->out << "\n";
             return kOk;
           }};
 }

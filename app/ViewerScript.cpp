@@ -1,5 +1,6 @@
 #include "app/ViewerScript.hpp"
 
+#include <cmath>
 #include <sstream>
 
 #include "core/InputError.hpp"
@@ -91,13 +92,29 @@ std::vector<ScriptAction> parseViewerScript(const std::string& text, const std::
       const bool random = a.args.size() == 2 && a.args[0] == "random" && wholeNumber(a.args[1]);
       need(random || (a.args.size() == 1 && a.args[0].find(',') != std::string::npos),
            "schedule PART,PART,... or schedule random SEED");
+    } else if (verb == "mouse") {
+      a.kind = ScriptAction::Mouse;
+      a.args = words();
+      const std::size_t n = a.args.size();
+      auto coords = [&](std::size_t from, std::size_t count) {
+        for (std::size_t k = from; k < from + count; ++k)
+          if (k >= n || !wholeNumber(a.args[k]) || std::stoi(a.args[k]) > 4096) return false;
+        return true;
+      };
+      const bool click = n == 3 && a.args[0] == "click" && coords(1, 2);
+      const bool drag = (n == 5 || n == 6) && a.args[0] == "drag" && coords(1, 4) &&
+                        (n == 5 || a.args[5] == "left" || a.args[5] == "right" || a.args[5] == "middle");
+      const bool wheel = n == 4 && a.args[0] == "wheel" && coords(1, 2) && number(a.args[3]) &&
+                         std::abs(std::stod(a.args[3])) <= 50;
+      need(click || drag || wheel, "mouse click X Y, mouse drag X0 Y0 X1 Y1 [left|right|middle] or mouse wheel X Y N");
+      if (a.args[0] == "drag" && n == 5) a.args.push_back("left");
     } else if (verb == "screenshot") {
       a.kind = ScriptAction::Screenshot;
       a.args = words();
       need(a.args.size() == 1 && a.args[0].find_first_of("/\\.") == std::string::npos, "screenshot NAME (no '/' or '.')");
     } else {
       throw InputError(file, place,
-                       "unknown action \"" + verb + "\" (size, plan, release, break, play, click, explain, schedule, screenshot)");
+                       "unknown action \"" + verb + "\" (size, plan, release, break, play, click, explain, schedule, mouse, screenshot)");
     }
     out.push_back(a);
   }

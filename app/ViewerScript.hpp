@@ -10,6 +10,9 @@
 //   explain A|B              why the split is (in)feasible: blockers in red
 //   schedule ORDER           the workstation's least actions for this arrival
 //                            order ("a,b,c,d", or "random SEED"), per plan representation
+//   mouse click X Y          the mouse, in pixels from the top left: a left click,
+//   mouse drag X0 Y0 X1 Y1 [left|right|middle]   a drag (left: orbit or pan),
+//   mouse wheel X Y N        N wheel notches (up positive: zoom in)
 //   screenshot NAME          write NAME.png into the output folder
 #pragma once
 
@@ -19,7 +22,7 @@
 namespace asmplan::app {
 
 struct ScriptAction {
-  enum Kind { Size, Plan, Release, Break, Play, Click, Explain, Schedule, Screenshot };
+  enum Kind { Size, Plan, Release, Break, Play, Click, Explain, Schedule, Mouse, Screenshot };
   Kind kind = Plan;
   std::vector<std::string> args;
   int line = 0;

@@ -1,0 +1,186 @@
+#include "app/ViewerSession.hpp"
+
+#include "app/PlanSelection.hpp"
+#include "core/ArmAssignment.hpp"
+#include "core/ArrivalOrders.hpp"
+#include "core/FixedSequence.hpp"
+#include "core/InputError.hpp"
+#include "core/PartSetSyntax.hpp"
+#include "core/PrecedenceDiagram.hpp"
+#include "core/SplitExplanation.hpp"
+#include "core/Storyboard.hpp"
+#include "core/Workstation.hpp"
+
+namespace asmplan::app {
+
+namespace {
+
+constexpr std::size_t kListed = 5;  // plans in the list
+constexpr int kArms = 2;
+
+}  // namespace
+
+ViewerSession::ViewerSession(const ProductAnalysis& analysis, const AndOrGraph& g, std::string file)
+    : analysis_(analysis), p_(analysis.product()), g_(g), file_(std::move(file)) {
+  if (!p_.hasGeometry) throw InputError(p_.sourceFile, "", "this product has no geometry (meshes) to view");
+  PlanOptions ko;
+  ko.k = kListed;
+  kbest_ = bestAssemblyPlans(g_, p_, ko);
+  if (hasPlan()) selectPlan(1, "line 0");
+}
+
+void ViewerSession::listPlans(int selected) {
+  c_.plans.clear();
+  for (std::size_t k = 0; k < kbest_.plans.size(); ++k) {
+    std::string arcs;
+    for (std::uint32_t h : kbest_.plans[k].hyperarcs) arcs += (arcs.empty() ? "h" : " h") + std::to_string(h);
+    c_.plans.push_back(std::to_string(k + 1) + ". cost " + std::to_string(kbest_.plans[k].cost) + "  (" + arcs + ")");
+  }
+  c_.selectedPlan = selected - 1;
+}
+
+void ViewerSession::selectPlan(int n, const std::string& place) {
+  PlanOptions o;
+  o.k = static_cast<std::size_t>(n);
+  const PlanResult r = static_cast<std::size_t>(n) <= kListed ? kbest_ : bestAssemblyPlans(g_, p_, o);
+  if (static_cast<int>(r.plans.size()) < n)
+    throw InputError(file_, place,
+                     "plan " + std::to_string(n) + ": the product has only " + std::to_string(r.plans.size()) + " plans");
+  const Plan& plan = r.plans[static_cast<std::size_t>(n - 1)];
+  c_ = {};
+  c_.storyboard = assemblyStoryboard(g_, p_, plan);
+  c_.title = "plan " + std::to_string(n) + ", cost " + std::to_string(plan.cost);
+  c_.info = {"plan " + std::to_string(n) + ": " + std::to_string(plan.steps.size()) + " joins, cost " +
+             std::to_string(plan.cost)};
+  listPlans(n <= static_cast<int>(kListed) ? n : 0);
+}
+
+bool ViewerSession::apply(const ScriptAction& a) {
+  const std::string place = "line " + std::to_string(a.line);
+  const std::string& file = file_;
+  const Product& p = p_;
+  const AndOrGraph& g = g_;
+  const int selected = c_.selectedPlan + 1;
+  auto fresh = [&] {  // a new view, the plan list kept
+    c_ = {};
+    listPlans(selected);
+  };
+  switch (a.kind) {
+    case ScriptAction::Plan:
+      selectPlan(std::stoi(a.args[0]), place);
+      return true;
+    case ScriptAction::Release: {
+      const PartSet parts = parsePartSet(p, a.args[0], file, place);
+      const PlanResult r = releasePlans(g, p, parts, {});
+      if (r.status != PlanStatus::Solved) throw InputError(file, place, "no disassembly frees " + a.args[0] + ": " + r.reason);
+      fresh();
+      c_.storyboard = releaseStoryboard(g, p, r.plans[0], parts);
+      c_.title = "release " + p.partSetName(parts) + ", cost " + std::to_string(r.cost);
+      c_.info = {"release " + p.partSetName(parts) + ": cost " + std::to_string(r.cost),
+                 std::to_string(r.plans[0].steps.size()) + " splits, then the part is taken out"};
+      return true;
+    }
+    case ScriptAction::Break: {
+      const PartSet block = parsePartSet(p, a.args[0], file, place);
+      if (g.findNode(block) < 0) throw InputError(file, place, a.args[0] + " is not a subassembly of the AND/OR graph");
+      // The pieces, and the rest of the product as it stood.
+      std::string config = a.args[1];
+      const PartSet rest = p.allParts().minus(block);
+      if (rest.any()) config += "," + p.partSetName(rest);
+      const auto ids = configurationNodes(g, p, config, file, place);
+      const PlanResult r = recoveryPlans(g, p, ids, {});
+      if (r.status != PlanStatus::Solved)
+        throw InputError(file, place, "the product cannot be finished from " + config + ": " + r.reason);
+      fresh();
+      c_.storyboard = recoveryStoryboard(g, p, r.plans[0]);
+      c_.title = "recovery from " + config + ", cost " + std::to_string(r.cost);
+      c_.info = {"error: " + p.partSetName(block) + " fell into " + a.args[1],
+                 "recovery: cost " + std::to_string(r.cost) + ", " + std::to_string(r.plans[0].steps.size()) + " joins"};
+      c_.markedNodes = ids;
+      return true;
+    }
+    case ScriptAction::Click: {
+      const auto n = static_cast<std::size_t>(std::stoul(a.args[0]));
+      if (n >= g.nodeCount())
+        throw InputError(file, place, "no node n" + a.args[0] + " (the graph has " + std::to_string(g.nodeCount()) + ")");
+      // The storyboard stays: the subassembly is shown alone in it.
+      c_.shown = g.nodeParts(n);
+      c_.markedNodes = {static_cast<std::uint32_t>(n)};
+      const std::size_t ways = g.lastArc(n) - g.firstArc(n);
+      c_.info = {"n" + a.args[0] + ": " + g.nodeName(n), "internal degrees of freedom: " + std::to_string(g.nodeDof(n)),
+                 std::to_string(ways) + (ways == 1 ? " way" : " ways") + " to split it"};
+      c_.schedules.clear();
+      return false;
+    }
+    case ScriptAction::Explain: {
+      const auto [first, second] = parseSplit(p, a.args[0], file, place);
+      const SplitExplanation e = explainSplit(analysis_, first, second);
+      PartSet blockers;
+      for (const auto& d : e.directions)
+        for (const auto& [i, j] : d.blocks) blockers.set(j);
+      fresh();  // the product at rest, assembled
+      c_.title = "why " + a.args[0] + " is " + (e.feasible ? "feasible" : "infeasible");
+      c_.shown = first | second;
+      c_.tints = {{first, {0.2f, 0.45f, 0.9f}}, {blockers, {0.9f, 0.15f, 0.1f}}};
+      c_.info = {p.partSetName(first) + " leaving " + p.partSetName(second) + ": " + (e.feasible ? "feasible" : "infeasible"),
+                 "blue: moving side; red: parts that block it"};
+      if (blockers.any()) c_.info.push_back("blocked by " + p.partSetName(blockers));
+      return true;
+    }
+    case ScriptAction::Schedule: {
+      const std::string spec = a.args[0] == "random" ? "sample:1:" + a.args[1] : a.args[0];
+      const ArrivalOrder order = arrivalOrders(p, spec, file + ": " + place)[0];
+      const JoinIndex joins(g);
+      // The fixed sequence and the precedence diagram of the selected plan.
+      const int planNo = selected >= 1 ? selected : 1;
+      const Plan& plan = kbest_.plans[static_cast<std::size_t>(planNo - 1)];
+      const FixedSequenceRule fixed(sequenceOfPlan(plan));
+      const PrecedenceRule precedence(g, p, diagramOfTree(g, p, plan));
+      const AndOrRule andor;
+      std::string names;
+      for (int i : order) names += (names.empty() ? "" : ",") + p.parts[static_cast<std::size_t>(i)].name;
+      fresh();
+      c_.title = "opportunistic scheduling, " + std::to_string(kArms) + " manipulators";
+      c_.info = {"arrival order " + names, "sequence and diagram of plan " + std::to_string(planNo)};
+      for (const MateRule* rule : std::initializer_list<const MateRule*>{&fixed, &precedence, &andor}) {
+        Workstation ws(joins, *rule, kArms, 5000000);
+        std::vector<WorkstationAction> trace;
+        const auto n = ws.leastActions(order, &trace);
+        render::ScheduleChart chart;
+        chart.name = rule == &fixed ? "fixed sequence" : rule == &precedence ? "precedence diagram" : "AND/OR graph";
+        chart.arms = kArms;
+        if (!n) {
+          chart.summary = "cannot finish";
+        } else {
+          int buffered = 0;
+          for (const auto& t : trace) buffered += t.kind == WorkstationAction::Buffer;
+          chart.summary = std::to_string(*n) + " actions, " + std::to_string(buffered) + " put in the buffer";
+          const auto arms = assignArms(g, trace, kArms);
+          for (std::size_t k = 0; k < trace.size(); ++k) {
+            const WorkstationAction& t = trace[k];
+            render::ScheduleChart::Action act;
+            using K = render::ScheduleChart::Action::Kind;
+            act.kind = t.kind == WorkstationAction::Acquire  ? K::Acquire
+                       : t.kind == WorkstationAction::Buffer ? K::Buffer
+                       : t.kind == WorkstationAction::Retrieve ? K::Retrieve
+                                                               : K::Mate;
+            act.label = t.kind == WorkstationAction::Mate ? "h" + std::to_string(t.item) : g.nodeName(t.item);
+            act.arms = arms[k];
+            chart.actions.push_back(act);
+          }
+        }
+        c_.info.push_back(chart.name + ": " + chart.summary);
+        c_.schedules.push_back(chart);
+      }
+      return true;
+    }
+    case ScriptAction::Size:
+    case ScriptAction::Play:
+    case ScriptAction::Mouse:
+    case ScriptAction::Screenshot:
+      break;
+  }
+  return false;
+}
+
+}  // namespace asmplan::app

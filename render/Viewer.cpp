@@ -1,0 +1,862 @@
+#include "render/Viewer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <utility>
+
+#include <imgui.h>
+#include <backends/imgui_impl_opengl2.h>
+#include <osg/Drawable>
+#include <osg/GLExtensions>
+#include <osg/Geode>
+#include <osg/Light>
+#include <osg/LightModel>
+#include <osg/LightSource>
+#include <osg/Material>
+#include <osg/MatrixTransform>
+
+#include "core/PlanCosts.hpp"
+#include "render/DiagramPainter.hpp"
+#include "render/OffscreenRenderer.hpp"
+#include "render/PictureOsg.hpp"
+#include "render/ProductScene.hpp"
+
+namespace asmplan::render {
+
+namespace {
+
+constexpr const char* kFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+constexpr double kPi = 3.14159265358979323846;
+
+osg::Matrixd toOsg(const Eigen::Isometry3d& m) {
+  osg::Matrixd r;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) r(j, i) = m.matrix()(i, j);  // OSG is row-vector: transposed
+  return r;
+}
+
+// Draws the ImGui frame last laid out in `context`, inside OSG's draw
+// traversal (so that it lands in the read-back).
+class ImGuiDrawable : public osg::Drawable {
+ public:
+  explicit ImGuiDrawable(ImGuiContext* context) : context_(context) {
+    setUseDisplayList(false);
+    setSupportsDisplayList(false);
+    setCullingActive(false);
+  }
+  ImGuiDrawable(const ImGuiDrawable& o, const osg::CopyOp& op) : osg::Drawable(o, op), context_(o.context_) {}
+  ImGuiDrawable() = default;
+  META_Object(asmplan, ImGuiDrawable)
+
+  void drawImplementation(osg::RenderInfo& info) const override {
+    ImGui::SetCurrentContext(context_);
+    ImDrawData* data = ImGui::GetDrawData();
+    if (!data) return;
+    osg::State* state = info.getState();
+    state->setActiveTextureUnit(0);  // OSG leaves another unit active; the OpenGL2 backend needs 0
+    state->setClientActiveTextureUnit(0);
+    state->disableAllVertexArrays();
+    state->unbindVertexBufferObject();  // client-side arrays must not read from OSG's buffers
+    state->unbindElementBufferObject();
+    if (osg::GLExtensions* ext = state->get<osg::GLExtensions>()) {
+      if (ext->isGlslSupported) ext->glUseProgram(0);
+      if (ext->isVBOSupported) {
+        ext->glBindBuffer(GL_ARRAY_BUFFER_ARB, 0);
+        ext->glBindBuffer(GL_ELEMENT_ARRAY_BUFFER_ARB, 0);
+      }
+      if (ext->isVAOSupported) ext->glBindVertexArray(0);
+      // OSG's record of the active units can differ from GL's: set them in GL.
+      if (ext->glActiveTexture) ext->glActiveTexture(GL_TEXTURE0);
+      if (ext->glClientActiveTexture) ext->glClientActiveTexture(GL_TEXTURE0);
+    }
+    ImGui_ImplOpenGL2_RenderDrawData(data);
+    state->dirtyAllModes();
+    state->dirtyAllAttributes();
+    state->dirtyAllVertexArrays();
+  }
+
+ private:
+  ImGuiContext* context_ = nullptr;
+};
+
+enum class Region { None, Sidebar, View3d, Diagram };
+
+}  // namespace
+
+struct Viewer::Impl {
+  const Product& p;
+  const AndOrGraph& g;
+  ViewerOptions o;
+  ViewerContent c;
+  int s = 1;  // supersampling
+  std::vector<long long> weight;  // per step: its hyperarc's weight (disassembly weights for splits)
+  ArcCosts disassembly;
+
+  OffscreenRenderer renderer;
+  ProductScene scene;
+  DiagramPainter painter;
+  osg::ref_ptr<osg::Group> root;
+  osg::ref_ptr<osg::Camera> cam3d, camDiagram, hud;
+  std::vector<osg::ref_ptr<osg::MatrixTransform>> transforms;
+  osg::ref_ptr<osg::Node> diagramNode;
+  DiagramPicture diagram;
+  int diagramStep = -2;        // the step the diagram shows highlighted; -2: to repaint
+  double diagramZoomBuilt = 1;  // the zoom its text was sized for
+  ImGuiContext* imgui = nullptr;
+  bool laidOut = false;
+
+  double now = 0;
+  bool playing = false;
+  // The 3D view: the framing of what moves, turned and shifted by the user.
+  std::vector<Eigen::Vector3d> reach;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double radius = 1;
+  double yaw = 0, pitch = 0, zoom = 1;
+  Eigen::Vector2d pan = Eigen::Vector2d::Zero();  // world units along the view's right and up
+  double halfW = 1, halfH = 1;                    // the last frame's half extents (world units)
+  // The diagram view: zoom about the picture's centre and a shift in points.
+  double dzoom = 1;
+  Eigen::Vector2d dpan = Eigen::Vector2d::Zero();
+  // Mouse state between frames.
+  std::array<bool, 3> held{};
+  Region dragRegion = Region::None;
+  int dragButton = -1;
+  double pressX = 0, pressY = 0, lastX = 0, lastY = 0;
+  bool dragMoved = false;
+  std::vector<std::string> requests;
+  // Sidebar fields.
+  int releasePart = 0, breakBlock = 0, seed = 1;
+  std::array<char, 512> order{}, pieces{}, split{};
+  std::uint32_t piecesFor = ~0u;
+
+  Impl(const Product& prod, const AndOrGraph& graph, const ViewerOptions& opts)
+      : p(prod), g(graph), o(opts), s(std::clamp(opts.antialias, 1, 4)),
+        disassembly(hyperarcCosts(graph, prod, CostKind::Disassembly)), renderer(opts.width, opts.height, s),
+        scene(prod), painter(prod, graph) {
+    root = new osg::Group;
+    cam3d = subCamera(0);
+    camDiagram = subCamera(1);
+    camDiagram->setClearColor(osg::Vec4(1, 1, 1, 1));
+    root->addChild(cam3d.get());
+    root->addChild(camDiagram.get());
+    auto world = osg::ref_ptr<osg::Group>(new osg::Group);
+    auto model = osg::ref_ptr<osg::LightModel>(new osg::LightModel);
+    model->setAmbientIntensity(osg::Vec4(0.35f, 0.35f, 0.38f, 1.0f));
+    model->setTwoSided(true);
+    world->getOrCreateStateSet()->setAttributeAndModes(model.get());
+    for (int i = 0; i < p.partCount(); ++i) {
+      auto t = osg::ref_ptr<osg::MatrixTransform>(new osg::MatrixTransform);
+      t->addChild(scene.part(i));
+      transforms.push_back(t);
+      world->addChild(t.get());
+    }
+    // A head light, as osgViewer gives its master camera (which the 3D
+    // view, a camera of its own, does not inherit).
+    auto light = osg::ref_ptr<osg::Light>(new osg::Light(0));
+    light->setPosition(osg::Vec4(0, 0, 1, 0));
+    light->setAmbient(osg::Vec4(0.05f, 0.05f, 0.05f, 1));
+    light->setDiffuse(osg::Vec4(0.8f, 0.8f, 0.8f, 1));
+    light->setSpecular(osg::Vec4(1, 1, 1, 1));
+    auto head = osg::ref_ptr<osg::LightSource>(new osg::LightSource);
+    head->setLight(light.get());
+    head->setReferenceFrame(osg::LightSource::ABSOLUTE_RF);
+    cam3d->addChild(head.get());
+    cam3d->getOrCreateStateSet()->setMode(GL_LIGHT0, osg::StateAttribute::ON);
+    cam3d->getOrCreateStateSet()->setMode(GL_LIGHTING, osg::StateAttribute::ON);
+    cam3d->addChild(world.get());
+    std::string names;
+    for (const auto& part : p.parts) names += (names.empty() ? "" : ",") + part.name;
+    std::snprintf(order.data(), order.size(), "%s", names.c_str());
+    if (p.partCount() >= 2)
+      std::snprintf(split.data(), split.size(), "%s|%s", p.parts[0].name.c_str(),
+                    p.partSetName(p.allParts().minus(PartSet::single(0))).c_str());
+    setupImGui();
+    renderer.camera()->setClearColor(osg::Vec4(0.86f, 0.87f, 0.90f, 1.0f));
+  }
+
+  ~Impl() {
+    if (imgui) {
+      ImGui::SetCurrentContext(imgui);
+      if (renderer.makeCurrent()) ImGui_ImplOpenGL2_Shutdown();
+      ImGui::DestroyContext(imgui);
+    }
+  }
+
+  osg::ref_ptr<osg::Camera> subCamera(int order) {
+    auto cam = osg::ref_ptr<osg::Camera>(new osg::Camera);
+    cam->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
+    cam->setRenderOrder(osg::Camera::POST_RENDER, order);
+    cam->setClearMask(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    cam->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
+    cam->setAllowEventFocus(false);
+    return cam;
+  }
+
+  // The frame's columns, in output pixels: sidebar, 3D view, diagram.
+  int sidebarWidth() const { return o.sidebar ? std::clamp(o.width / 4, 240, 480) : 0; }
+  int diagramWidth() const {
+    if (!o.split) return 0;
+    return o.sidebar ? (o.width - sidebarWidth()) / 2 : o.width * 9 / 20;
+  }
+  int viewWidth() const { return std::max(64, o.width - sidebarWidth() - diagramWidth()); }
+  float unit() const { return static_cast<float>(s) * std::clamp(static_cast<float>(o.height) / 720.0f, 0.6f, 1.6f); }
+
+  Region regionAt(double x, double y) const {
+    if (x < 0 || y < 0 || x >= o.width || y >= o.height) return Region::None;
+    if (x < sidebarWidth()) return Region::Sidebar;
+    if (x < sidebarWidth() + viewWidth()) return Region::View3d;
+    return Region::Diagram;
+  }
+
+  void setupImGui() {
+    IMGUI_CHECKVERSION();
+    imgui = ImGui::CreateContext();
+    ImGui::SetCurrentContext(imgui);
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;
+    io.LogFilename = nullptr;
+    io.ConfigInputTextCursorBlink = false;  // frames depend on the input alone
+    for (int k = 0; k < static_cast<int>(ViewerKey::Count); ++k) io.KeyMap[keyOf(static_cast<ViewerKey>(k))] = k;
+    // The text follows the frame height: 17 px at 720 lines.
+    const float px = std::clamp(static_cast<float>(o.height) / 42.0f, 11.0f, 30.0f);
+    io.Fonts->AddFontFromFileTTF(kFont, px * static_cast<float>(s));
+    io.MousePos = ImVec2(-1e6f, -1e6f);
+    ImGui::StyleColorsLight();
+    ImGuiStyle& style = ImGui::GetStyle();
+    style.WindowRounding = 6.0f;
+    style.FrameRounding = 3.0f;
+    style.ScaleAllSizes(static_cast<float>(s) * px / 17.0f);
+    hud = new osg::Camera;
+    hud->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
+    hud->setRenderOrder(osg::Camera::POST_RENDER, 2);
+    hud->setClearMask(0);
+    hud->setAllowEventFocus(false);
+    hud->setViewMatrix(osg::Matrixd::identity());
+    auto geode = osg::ref_ptr<osg::Geode>(new osg::Geode);
+    auto drawable = osg::ref_ptr<ImGuiDrawable>(new ImGuiDrawable(imgui));
+    drawable->setInitialBound(osg::BoundingBox(0, 0, -1, 1e5f, 1e5f, 1));
+    geode->addDrawable(drawable.get());
+    geode->getOrCreateStateSet()->setRenderBinDetails(1000, "RenderBin");
+    hud->addChild(geode.get());
+    root->addChild(hud.get());
+    // The font texture now, so that the first frame's text has it.
+    if (!renderer.makeCurrent()) throw RenderError("cannot make the GL context current for the panels");
+    ImGui_ImplOpenGL2_Init();
+    ImGui_ImplOpenGL2_CreateDeviceObjects();
+  }
+
+  static ImGuiKey_ keyOf(ViewerKey k) {
+    switch (k) {
+      case ViewerKey::Tab: return ImGuiKey_Tab;
+      case ViewerKey::Left: return ImGuiKey_LeftArrow;
+      case ViewerKey::Right: return ImGuiKey_RightArrow;
+      case ViewerKey::Up: return ImGuiKey_UpArrow;
+      case ViewerKey::Down: return ImGuiKey_DownArrow;
+      case ViewerKey::Home: return ImGuiKey_Home;
+      case ViewerKey::End: return ImGuiKey_End;
+      case ViewerKey::Delete: return ImGuiKey_Delete;
+      case ViewerKey::Backspace: return ImGuiKey_Backspace;
+      case ViewerKey::Enter: return ImGuiKey_Enter;
+      case ViewerKey::Escape: return ImGuiKey_Escape;
+      case ViewerKey::Count: break;
+    }
+    return ImGuiKey_Escape;
+  }
+
+  void setContent(ViewerContent content) {
+    c = std::move(content);
+    // No storyboard: the product at rest, assembled.
+    if (c.storyboard.chains.size() != static_cast<std::size_t>(p.partCount()))
+      c.storyboard.chains.assign(static_cast<std::size_t>(p.partCount()), {});
+    const Storyboard& sb = c.storyboard;
+    weight.clear();
+    for (const auto& st : sb.steps)
+      weight.push_back(st.kind == StoryStep::Join    ? g.arcWeight(st.hyperarc)
+                       : st.kind == StoryStep::Split ? static_cast<long long>(disassembly[st.hyperarc])
+                                                     : 0);
+    for (int i = 0; i < p.partCount(); ++i) {
+      osg::MatrixTransform* t = transforms[static_cast<std::size_t>(i)].get();
+      t->setStateSet(nullptr);
+      auto paint = [&](const std::array<float, 3>& col, float glow) {
+        auto m = osg::ref_ptr<osg::Material>(new osg::Material);
+        m->setDiffuse(osg::Material::FRONT_AND_BACK, osg::Vec4(col[0], col[1], col[2], 1.0f));
+        m->setAmbient(osg::Material::FRONT_AND_BACK, osg::Vec4(col[0] * 0.4f, col[1] * 0.4f, col[2] * 0.4f, 1.0f));
+        m->setEmission(osg::Material::FRONT_AND_BACK, osg::Vec4(col[0] * glow, col[1] * glow, col[2] * glow, 1.0f));
+        t->getOrCreateStateSet()->setAttributeAndModes(m.get(), osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE);
+      };
+      if (sb.highlighted.test(i)) paint({1.0f, 0.55f, 0.1f}, 0.35f);  // the released part glows
+      for (const auto& [parts, colour] : c.tints)
+        if (parts.test(i)) paint(colour, 0.2f);
+      t->setNodeMask(c.shown.any() && !c.shown.test(i) ? 0u : ~0u);
+    }
+    frameAll();
+    now = 0;
+    playing = false;
+    diagramStep = -2;
+    // The error panel offers the plan's subassemblies.
+    const auto blocks = breakableBlocks();
+    breakBlock = std::clamp(breakBlock, 0, std::max(0, static_cast<int>(blocks.size()) - 1));
+    piecesFor = ~0u;
+  }
+
+  // Every corner of every part at sampled moments: the camera keeps them
+  // all in view, so nothing leaves the frame.
+  void frameAll() {
+    reach.clear();
+    const Storyboard& sb = c.storyboard;
+    const int samples = 120;
+    Eigen::AlignedBox3d box;
+    for (int k = 0; k <= samples; ++k) {
+      const double t = sb.duration * k / samples;
+      for (int i = 0; i < p.partCount(); ++i) {
+        const Part& part = p.parts[static_cast<std::size_t>(i)];
+        if (!part.mesh || (c.shown.any() && !c.shown.test(i))) continue;
+        const Eigen::AlignedBox3d b = part.mesh->bounds();
+        const Eigen::Isometry3d m = sb.pose(p, i, t);
+        for (int corner = 0; corner < 8; ++corner) {
+          reach.push_back(m * b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)));
+          box.extend(reach.back());
+        }
+      }
+      if (sb.duration <= 0) break;
+    }
+    if (box.isEmpty()) box.extend(Eigen::Vector3d::Zero()), box.extend(Eigen::Vector3d::Ones());
+    centre = box.center();
+    radius = std::max(box.diagonal().norm() / 2, 1e-6);
+  }
+
+  // The blocks an execution error can break: the subassemblies of the
+  // storyboard's operations, the product first.
+  std::vector<std::uint32_t> breakableBlocks() const {
+    std::vector<std::uint32_t> v{0};
+    for (const auto& st : c.storyboard.steps) {
+      if (st.kind != StoryStep::Join && st.kind != StoryStep::Split) continue;
+      for (std::uint32_t n : {g.arcParent(st.hyperarc)})
+        if (std::find(v.begin(), v.end(), n) == v.end()) v.push_back(n);
+      for (std::uint32_t n : g.arcChildren(st.hyperarc))
+        if (g.nodeSize(n) >= 2 && std::find(v.begin(), v.end(), n) == v.end()) v.push_back(n);
+    }
+    return v;
+  }
+
+  // The bottom of the 3D view: caption and timeline, or the arm timelines.
+  float chartsHeight() const {
+    const float line = ImGui::GetTextLineHeightWithSpacing(), lane = 15 * unit();
+    float h = 2 * ImGui::GetStyle().WindowPadding.y + line;  // the legend
+    for (const auto& ch : c.schedules) h += line + static_cast<float>(ch.arms) * lane + 6 * unit();
+    return h;
+  }
+  double bottomShare() const {
+    if (!o.overlay) return 0.04;
+    if (!c.schedules.empty()) return std::min(0.7, static_cast<double>(chartsHeight() + 24 * unit()) / (o.height * s));
+    return 0.2;
+  }
+  double topShare() const {
+    if (!o.overlay) return 0.04;
+    if (o.sidebar || c.info.empty()) return 0.12;
+    return 0.12 + 0.03 + 0.03 * static_cast<double>(c.info.size() + 1);
+  }
+
+  void placeCamera() {
+    const int V = viewWidth();
+    Eigen::Vector3d d = ProductScene::viewDirection();
+    double turn = yaw;
+    if (o.orbit) turn += 2 * kPi * now / 24.0;
+    d = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()) * d;
+    Eigen::Vector3d right = d.cross(Eigen::Vector3d::UnitZ()).normalized();
+    d = Eigen::AngleAxisd(pitch, right) * d;
+    const Eigen::Vector3d up = right.cross(d).normalized();
+    double lo[2] = {-radius, -radius}, hi[2] = {radius, radius};
+    Eigen::Vector3d mid = centre;
+    if (!o.orbit) {
+      lo[0] = lo[1] = 1e300;
+      hi[0] = hi[1] = -1e300;
+      for (const auto& q : reach) {
+        const double x = (q - centre).dot(right), y = (q - centre).dot(up);
+        lo[0] = std::min(lo[0], x), hi[0] = std::max(hi[0], x), lo[1] = std::min(lo[1], y), hi[1] = std::max(hi[1], y);
+      }
+      if (reach.empty()) lo[0] = lo[1] = -1, hi[0] = hi[1] = 1;
+      mid = centre + right * (lo[0] + hi[0]) / 2 + up * (lo[1] + hi[1]) / 2;
+    }
+    const double aspect = static_cast<double>(V) / o.height;
+    const double top = topShare(), bottom = bottomShare(), usable = std::max(1 - top - bottom, 0.25);
+    double hw = std::max((hi[0] - lo[0]) / 2, 1e-6) / 0.96, hh = std::max((hi[1] - lo[1]) / 2, 1e-6) / usable;
+    if (hw / hh < aspect) hw = hh * aspect;
+    else hh = hw / aspect;
+    // Shift the view so that the drawing sits between the title and the caption.
+    const double shift = (bottom - top) * hh;
+    hw /= zoom;
+    hh /= zoom;
+    halfW = hw, halfH = hh;
+    const Eigen::Vector3d look = mid - up * shift - right * pan.x() - up * pan.y();
+    const Eigen::Vector3d eye = look - d * radius * 4;
+    cam3d->setViewport(sidebarWidth() * s, 0, V * s, o.height * s);
+    cam3d->setViewMatrixAsLookAt(osg::Vec3d(eye.x(), eye.y(), eye.z()), osg::Vec3d(look.x(), look.y(), look.z()),
+                                 osg::Vec3d(up.x(), up.y(), up.z()));
+    cam3d->setProjectionMatrixAsOrtho(-hw, hw, -hh, hh, radius * 1.0, radius * 7.0);
+    cam3d->setClearColor(osg::Vec4(0.93f, 0.94f, 0.96f, 1.0f));
+  }
+
+  // The diagram with the plan and the step at `step` highlighted.
+  void paintDiagram(int step) {
+    DiagramOptions d;
+    d.width = diagramWidth();
+    d.height = o.height;
+    d.title = p.name + ": AND/OR graph";
+    DiagramHighlight plan{"the plan", {{}}, {}}, running{"now", {{}}, {}};
+    for (std::size_t k = 0; k < c.storyboard.steps.size(); ++k) {
+      const StoryStep& st = c.storyboard.steps[k];
+      if (st.kind != StoryStep::Join && st.kind != StoryStep::Split) continue;
+      plan.trees[0].push_back(st.hyperarc);
+      if (static_cast<int>(k) == step) running.trees[0].push_back(st.hyperarc);
+    }
+    plan.marked = c.markedNodes;
+    if (!plan.trees[0].empty() || !plan.marked.empty()) d.highlights.push_back(plan);
+    if (!running.trees[0].empty()) d.highlights.push_back(running);
+    diagram = painter.paint(d);
+    diagramZoomBuilt = dzoom;
+    if (diagramNode) camDiagram->removeChild(diagramNode.get());
+    diagramNode = pictureNode(diagram.picture, fitScale() * dzoom * s);
+    camDiagram->addChild(diagramNode.get());
+    diagramStep = step;
+  }
+
+  // Output pixels per picture point when the whole diagram fits.
+  double fitScale() const {
+    const Picture& pic = diagram.picture;
+    if (pic.width <= 0 || pic.height <= 0) return 1;
+    return std::min(diagramWidth() / pic.width, o.height / pic.height);
+  }
+
+  // The picture window the diagram camera shows: centre and half extents.
+  void diagramWindow(double& cx, double& cy, double& hw, double& hh) const {
+    const double f = fitScale() * dzoom;
+    cx = diagram.picture.width / 2 + dpan.x();
+    cy = diagram.picture.height / 2 + dpan.y();
+    hw = diagramWidth() / (2 * f);
+    hh = o.height / (2 * f);
+  }
+
+  void placeDiagram() {
+    if (!o.split) {
+      camDiagram->setNodeMask(0);
+      return;
+    }
+    const int step = c.storyboard.stepAt(now);
+    if (step != diagramStep) paintDiagram(step);
+    if (std::abs(std::log(dzoom / diagramZoomBuilt)) > std::log(1.6) && !held[0] && !held[1] && !held[2])
+      paintDiagram(step);  // text sharp at the new zoom
+    double cx, cy, hw, hh;
+    diagramWindow(cx, cy, hw, hh);
+    camDiagram->setViewport((sidebarWidth() + viewWidth()) * s, 0, diagramWidth() * s, o.height * s);
+    camDiagram->setProjectionMatrixAsOrtho2D(cx - hw, cx + hw, cy - hh, cy + hh);
+    camDiagram->setViewMatrix(osg::Matrixd::identity());
+  }
+
+  // The diagram node under an output pixel, or -1.
+  long long nodeAt(double x, double y) const {
+    double cx, cy, hw, hh;
+    diagramWindow(cx, cy, hw, hh);
+    const double u = (x - sidebarWidth() - viewWidth()) / diagramWidth(), v = y / o.height;
+    const double px = cx - hw + 2 * hw * u, py = cy + hh - 2 * hh * v;
+    for (const auto& card : diagram.cards)
+      if (!card.summary && px >= card.x && px <= card.x + card.w && py >= card.y && py <= card.y + card.h)
+        return card.node;
+    return -1;
+  }
+
+  // ---- input ------------------------------------------------------------
+
+  void mouse(const ViewerInput& in, bool panelsWantMouse) {
+    const double x = in.mouseX, y = in.mouseY;
+    for (int b = 0; b < 3; ++b) {
+      const bool down = in.buttons[static_cast<std::size_t>(b)], was = held[static_cast<std::size_t>(b)];
+      if (down && !was && dragButton < 0) {
+        const Region r = regionAt(x, y);
+        dragRegion = panelsWantMouse || r == Region::Sidebar ? Region::None : r;
+        dragButton = b;
+        pressX = lastX = x, pressY = lastY = y;
+        dragMoved = false;
+      } else if (!down && was && b == dragButton) {
+        if (dragRegion == Region::Diagram && !dragMoved && b == 0) {
+          placeDiagram();  // the cards as they are drawn now
+          const long long n = nodeAt(x, y);
+          if (n >= 0) requests.push_back("click " + std::to_string(n));
+        }
+        dragRegion = Region::None;
+        dragButton = -1;
+      }
+      held[static_cast<std::size_t>(b)] = down;
+    }
+    if (dragButton >= 0 && dragRegion != Region::None) {
+      const double dx = x - lastX, dy = y - lastY;
+      if (std::hypot(x - pressX, y - pressY) > 4) dragMoved = true;
+      if (dragRegion == Region::View3d) {
+        if (dragButton == 0 && !in.shift) {
+          yaw -= dx * 0.01;
+          pitch = std::clamp(pitch + dy * 0.01, -1.45, 1.45);
+        } else {  // right, middle or shift: pan, the product following the mouse
+          pan.x() -= dx * 2 * halfW / viewWidth();
+          pan.y() += dy * 2 * halfH / o.height;
+        }
+      } else if (dragRegion == Region::Diagram) {
+        const double f = fitScale() * dzoom;
+        dpan.x() -= dx / f;
+        dpan.y() += dy / f;
+      }
+      lastX = x, lastY = y;
+    }
+    if (in.wheel != 0 && !panelsWantMouse) {
+      const double factor = std::pow(1.2, in.wheel);
+      const Region r = regionAt(x, y);
+      if (r == Region::View3d) zoom = std::clamp(zoom * factor, 0.2, 40.0);
+      if (r == Region::Diagram) {
+        // Zoom about the point under the mouse.
+        double cx, cy, hw, hh;
+        diagramWindow(cx, cy, hw, hh);
+        const double u = (x - sidebarWidth() - viewWidth()) / diagramWidth() - 0.5, v = y / o.height - 0.5;
+        const double next = std::clamp(dzoom * factor, 0.3, 30.0), ratio = dzoom / next;
+        dpan.x() += 2 * hw * u * (1 - ratio);
+        dpan.y() -= 2 * hh * v * (1 - ratio);
+        dzoom = next;
+      }
+    }
+  }
+
+  void update(const ViewerInput& in, double dt) {
+    ImGui::SetCurrentContext(imgui);
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(static_cast<float>(o.width * s), static_cast<float>(o.height * s));
+    io.DeltaTime = static_cast<float>(dt > 0 ? dt : 1.0 / o.fps);
+    const bool panelsWantMouse = laidOut && io.WantCaptureMouse;
+    mouse(in, panelsWantMouse && dragRegion == Region::None);
+    const bool onFrame = in.mouseX >= 0 && in.mouseY >= 0 && in.mouseX < o.width && in.mouseY < o.height;
+    io.MousePos = onFrame ? ImVec2(static_cast<float>(in.mouseX * s), static_cast<float>(in.mouseY * s)) : ImVec2(-1e6f, -1e6f);
+    // The panels see the buttons only for presses that began on them.
+    for (int b = 0; b < 3; ++b)
+      io.MouseDown[b] = in.buttons[static_cast<std::size_t>(b)] && !(dragButton == b && dragRegion != Region::None);
+    io.MouseWheel = panelsWantMouse ? static_cast<float>(in.wheel) : 0.0f;
+    for (int k = 0; k < static_cast<int>(ViewerKey::Count); ++k) io.KeysDown[k] = in.keys[static_cast<std::size_t>(k)];
+    io.KeyShift = in.shift;
+    io.KeyCtrl = in.ctrl;
+    if (!in.text.empty()) io.AddInputCharactersUTF8(in.text.c_str());
+    if (playing) {
+      now += dt;
+      if (now >= c.storyboard.duration) now = c.storyboard.duration, playing = false;
+    }
+    ImGui::NewFrame();
+    if (o.overlay) panels();
+    ImGui::Render();
+    laidOut = true;
+  }
+
+  // ---- panels -----------------------------------------------------------
+
+  std::string caption() const {
+    const Storyboard& sb = c.storyboard;
+    const int k = sb.stepAt(now);
+    if (k < 0) {
+      if (sb.steps.empty()) return "at rest";
+      return now < sb.steps.front().start ? "ready" : "done";
+    }
+    const StoryStep& st = sb.steps[static_cast<std::size_t>(k)];
+    int index = 0, total = 0;
+    for (std::size_t j = 0; j < sb.steps.size(); ++j) {
+      if (sb.steps[j].kind == StoryStep::FallApart) continue;
+      ++total;
+      if (static_cast<int>(j) <= k) ++index;
+    }
+    if (st.kind == StoryStep::FallApart) return "execution error: the product falls apart";
+    if (st.kind == StoryStep::Lift)
+      return "step " + std::to_string(index) + " of " + std::to_string(total) + ": take out " + p.partSetName(st.moving);
+    const std::string op = g.operationNames[static_cast<std::size_t>(g.arcOperation(st.hyperarc))];
+    const PartSet fixed = g.nodeParts(g.arcParent(st.hyperarc)).minus(st.moving);
+    const std::string verb = st.kind == StoryStep::Join
+                                 ? op + " " + p.partSetName(st.moving) + " into " + p.partSetName(fixed)
+                                 : "undo " + op + ": take " + p.partSetName(st.moving) + " off " + p.partSetName(fixed);
+    return "step " + std::to_string(index) + " of " + std::to_string(total) + ": " + verb + "  (weight " +
+           std::to_string(weight[static_cast<std::size_t>(k)]) + ")";
+  }
+
+  long long costSoFar() const {
+    long long cost = 0;
+    for (std::size_t k = 0; k < c.storyboard.steps.size(); ++k)
+      if (c.storyboard.steps[k].start <= now) cost += weight[k];
+    return cost;
+  }
+
+  void panels() {
+    const float H = static_cast<float>(o.height * s), u = unit();
+    const float x0 = static_cast<float>(sidebarWidth() * s), x1 = x0 + static_cast<float>(viewWidth() * s);
+    const ImGuiWindowFlags fixed =
+        ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoSavedSettings;
+    // Fixed sizes: an auto-resized window would lag one frame behind its text.
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float lines2 = 2 * ImGui::GetTextLineHeightWithSpacing() + 2 * style.WindowPadding.y;
+    const float titleW = std::min(std::max(ImGui::CalcTextSize(p.name.c_str()).x, ImGui::CalcTextSize(c.title.c_str()).x) +
+                                      2 * style.WindowPadding.x + 2 * u,
+                                  x1 - x0 - 32 * u);
+    ImGui::SetNextWindowPos(ImVec2(x0 + 16 * u, 14 * u));
+    ImGui::SetNextWindowSize(ImVec2(titleW, lines2));
+    ImGui::SetNextWindowBgAlpha(0.85f);
+    ImGui::Begin("title", nullptr, fixed);
+    ImGui::TextUnformatted(p.name.c_str());
+    if (!c.title.empty()) ImGui::TextDisabled("%s", c.title.c_str());
+    ImGui::End();
+    if (!o.sidebar && !c.info.empty()) infoPanel(x0 + 16 * u, 14 * u + lines2 + 8 * u, x1 - x0 - 32 * u);
+    if (!c.schedules.empty()) armTimelines(x0, x1, H);
+    else captionAndTimeline(x0, x1, H, lines2);
+    if (o.sidebar) sidebar();
+  }
+
+  void infoPanel(float x, float y, float maxW) {
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float u = unit();
+    float wide = ImGui::CalcTextSize(o.panelTitle.c_str()).x;
+    for (const auto& l : c.info) wide = std::max(wide, ImGui::CalcTextSize(l.c_str()).x);
+    const float w = std::min(wide + 2 * style.WindowPadding.x + 4 * u, maxW);
+    const float h = static_cast<float>(c.info.size() + 1) * ImGui::GetTextLineHeightWithSpacing() +
+                    2 * style.WindowPadding.y + style.ItemSpacing.y;
+    ImGui::SetNextWindowPos(ImVec2(x, y));
+    ImGui::SetNextWindowSize(ImVec2(w, h));
+    ImGui::SetNextWindowBgAlpha(0.9f);
+    ImGui::Begin("panel", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoSavedSettings);
+    ImGui::TextUnformatted(o.panelTitle.c_str());
+    ImGui::Separator();
+    for (const auto& l : c.info) ImGui::TextUnformatted(l.c_str());
+    ImGui::End();
+  }
+
+  void captionAndTimeline(float x0, float x1, float H, float lines2) {
+    const float u = unit();
+    const Storyboard& sb = c.storyboard;
+    ImGui::SetNextWindowPos(ImVec2(x0 + 16 * u, H - 38 * u - lines2));
+    ImGui::SetNextWindowSize(ImVec2(x1 - x0 - 32 * u, lines2));
+    ImGui::SetNextWindowBgAlpha(0.9f);
+    ImGui::Begin("caption", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoSavedSettings);
+    ImGui::TextUnformatted(caption().c_str());
+    ImGui::TextDisabled("cost so far %lld   t = %.1f s of %.1f s", costSoFar(), now, sb.duration);
+    ImGui::End();
+    // Timeline: one bar per step on its time span, the playhead over it. With
+    // the sidebar, pressing or dragging on it moves the playhead.
+    const float a0 = x0 + 16 * u, a1 = x1 - 16 * u, y0 = H - 30 * u, y1 = H - 14 * u;
+    const double T = std::max(sb.duration, 1e-9);
+    if (o.sidebar) {
+      ImGui::SetNextWindowPos(ImVec2(a0, y0 - 4 * u));
+      ImGui::SetNextWindowSize(ImVec2(a1 - a0, y1 - y0 + 8 * u));
+      ImGui::SetNextWindowBgAlpha(0.0f);
+      ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+      ImGui::Begin("timeline", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoSavedSettings |
+                                            ImGuiWindowFlags_NoBackground);
+      ImGui::InvisibleButton("scrub", ImVec2(a1 - a0, y1 - y0 + 8 * u));
+      if (ImGui::IsItemActive()) {
+        now = std::clamp((ImGui::GetIO().MousePos.x - a0) / (a1 - a0), 0.0f, 1.0f) * sb.duration;
+        playing = false;
+      }
+      ImGui::End();
+      ImGui::PopStyleVar();
+    }
+    ImDrawList* dl = ImGui::GetForegroundDrawList();
+    dl->AddRectFilled(ImVec2(a0, y0), ImVec2(a1, y1), IM_COL32(255, 255, 255, 220), 4 * u);
+    int lane = 0;
+    for (const auto& st : sb.steps) {
+      const float a = a0 + static_cast<float>((a1 - a0) * st.start / T), b = a0 + static_cast<float>((a1 - a0) * st.end / T);
+      const bool on = now >= st.start && now < st.end, done = now >= st.end;
+      const ImU32 col = on ? IM_COL32(230, 120, 0, 255) : done ? IM_COL32(120, 160, 210, 255) : IM_COL32(190, 195, 205, 255);
+      const float ya = y0 + 3 * u + static_cast<float>(lane % 2) * 5 * u;
+      dl->AddRectFilled(ImVec2(a, ya), ImVec2(std::max(b, a + 2 * u), ya + 5 * u), col, 2 * u);
+      ++lane;
+    }
+    const float px = a0 + static_cast<float>((a1 - a0) * now / T);
+    dl->AddLine(ImVec2(px, y0 - 3 * u), ImVec2(px, y1 + 3 * u), IM_COL32(40, 40, 40, 255), 2 * u);
+  }
+
+  // One chart per plan representation: a lane per arm, a box per action
+  // (a mate spans the arms it joins), in the order the actions happen.
+  void armTimelines(float x0, float x1, float H) {
+    const float u = unit(), h = chartsHeight(), w = x1 - x0 - 32 * u;
+    ImGui::SetNextWindowPos(ImVec2(x0 + 16 * u, H - 16 * u - h));
+    ImGui::SetNextWindowSize(ImVec2(w, h));
+    ImGui::SetNextWindowBgAlpha(0.94f);
+    ImGui::Begin("arms", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoSavedSettings);
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    const float lane = 15 * u, labelW = ImGui::CalcTextSize("arm 2 ").x;
+    std::size_t most = 1;
+    for (const auto& ch : c.schedules) most = std::max(most, ch.actions.size());
+    const float inner = ImGui::GetContentRegionAvail().x;
+    const float cell = std::max((inner - labelW) / static_cast<float>(most), 2 * u);
+    const ImU32 colours[4] = {IM_COL32(120, 150, 190, 255), IM_COL32(150, 90, 170, 255), IM_COL32(60, 150, 100, 255),
+                              IM_COL32(230, 120, 0, 255)};
+    for (const auto& ch : c.schedules) {
+      ImGui::Text("%s: %s", ch.name.c_str(), ch.summary.c_str());
+      const ImVec2 at = ImGui::GetCursorScreenPos();
+      for (int a = 0; a < ch.arms; ++a) {
+        const float y = at.y + static_cast<float>(a) * lane;
+        dl->AddText(ImVec2(at.x, y + (lane - ImGui::GetFontSize()) / 2), IM_COL32(90, 90, 90, 255),
+                    ("arm " + std::to_string(a + 1)).c_str());
+        dl->AddLine(ImVec2(at.x + labelW, y + lane - 1), ImVec2(at.x + inner, y + lane - 1), IM_COL32(215, 215, 220, 255));
+      }
+      for (std::size_t k = 0; k < ch.actions.size(); ++k) {
+        const auto& act = ch.actions[k];
+        if (act.arms.empty()) continue;
+        const auto [lo, hi] = std::minmax_element(act.arms.begin(), act.arms.end());
+        const float bx = at.x + labelW + cell * static_cast<float>(k) + 1, bw = cell - 2;
+        const float by = at.y + static_cast<float>(*lo) * lane + 1, bh = static_cast<float>(*hi - *lo + 1) * lane - 3;
+        dl->AddRectFilled(ImVec2(bx, by), ImVec2(bx + bw, by + bh), colours[act.kind], 3 * u);
+        // The label in small type, cut to the box ("stick" may become "sti").
+        ImFont* font = ImGui::GetFont();
+        const float size = ImGui::GetFontSize() * 0.8f;
+        std::string label = act.label;
+        auto width = [&] { return font->CalcTextSizeA(size, 1e9f, 0.0f, label.c_str()).x; };
+        while (!label.empty() && width() > bw - 2 * u) label.pop_back();
+        if (!label.empty())
+          dl->AddText(font, size, ImVec2(bx + (bw - width()) / 2, by + (bh - size) / 2), IM_COL32(255, 255, 255, 255),
+                      label.c_str());
+      }
+      ImGui::Dummy(ImVec2(inner, static_cast<float>(ch.arms) * lane + 6 * u - style().ItemSpacing.y));
+    }
+    // Legend.
+    const char* names[4] = {"acquire", "buffer", "retrieve", "mate"};
+    for (int k = 0; k < 4; ++k) {
+      if (k) ImGui::SameLine();
+      const ImVec2 q = ImGui::GetCursorScreenPos();
+      const float side = ImGui::GetFontSize() * 0.8f;
+      dl->AddRectFilled(ImVec2(q.x, q.y + (ImGui::GetFontSize() - side) / 2),
+                        ImVec2(q.x + side, q.y + (ImGui::GetFontSize() + side) / 2), colours[k], 2 * u);
+      ImGui::Dummy(ImVec2(side + 2 * u, ImGui::GetFontSize()));
+      ImGui::SameLine();
+      ImGui::TextUnformatted(names[k]);
+    }
+    ImGui::End();
+  }
+
+  static const ImGuiStyle& style() { return ImGui::GetStyle(); }
+
+  void sidebar() {
+    const float S = static_cast<float>(sidebarWidth() * s), H = static_cast<float>(o.height * s);
+    ImGui::SetNextWindowPos(ImVec2(0, 0));
+    ImGui::SetNextWindowSize(ImVec2(S, H));
+    ImGui::Begin("asmplan view", nullptr,
+                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                     ImGuiWindowFlags_NoSavedSettings);
+    const float wide = ImGui::GetContentRegionAvail().x;
+    if (ImGui::CollapsingHeader("Plans", ImGuiTreeNodeFlags_DefaultOpen)) {
+      for (std::size_t k = 0; k < c.plans.size(); ++k)
+        if (ImGui::Selectable(c.plans[k].c_str(), static_cast<int>(k) == c.selectedPlan))
+          requests.push_back("plan " + std::to_string(k + 1));
+      if (ImGui::Button(playing ? "Pause" : "Play")) {
+        if (!playing && now >= c.storyboard.duration) now = 0;
+        playing = !playing;
+      }
+      ImGui::SameLine();
+      float t = static_cast<float>(now);
+      ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
+      if (ImGui::SliderFloat("##time", &t, 0.0f, static_cast<float>(std::max(c.storyboard.duration, 0.0)), "%.1f s")) {
+        now = t;
+        playing = false;
+      }
+    }
+    if (ImGui::CollapsingHeader("Repair: release a part", ImGuiTreeNodeFlags_DefaultOpen) && p.partCount() > 0) {
+      releasePart = std::clamp(releasePart, 0, p.partCount() - 1);
+      ImGui::SetNextItemWidth(wide * 0.6f);
+      if (ImGui::BeginCombo("##part", p.parts[static_cast<std::size_t>(releasePart)].name.c_str())) {
+        for (int i = 0; i < p.partCount(); ++i)
+          if (ImGui::Selectable(p.parts[static_cast<std::size_t>(i)].name.c_str(), i == releasePart)) releasePart = i;
+        ImGui::EndCombo();
+      }
+      ImGui::SameLine();
+      if (ImGui::Button("Release")) requests.push_back("release " + p.parts[static_cast<std::size_t>(releasePart)].name);
+    }
+    if (ImGui::CollapsingHeader("Execution error: break a block", ImGuiTreeNodeFlags_DefaultOpen)) {
+      const auto blocks = breakableBlocks();
+      breakBlock = std::clamp(breakBlock, 0, static_cast<int>(blocks.size()) - 1);
+      const std::uint32_t block = blocks[static_cast<std::size_t>(breakBlock)];
+      ImGui::SetNextItemWidth(wide);
+      if (ImGui::BeginCombo("##block", g.nodeName(block).c_str())) {
+        for (std::size_t k = 0; k < blocks.size(); ++k)
+          if (ImGui::Selectable(g.nodeName(blocks[k]).c_str(), static_cast<int>(k) == breakBlock)) breakBlock = static_cast<int>(k);
+        ImGui::EndCombo();
+      }
+      const std::uint32_t chosen = blocks[static_cast<std::size_t>(breakBlock)];
+      if (piecesFor != chosen) {  // every part on its own, to start with
+        std::string all;
+        g.nodeParts(chosen).forEach([&](int i) { all += (all.empty() ? "" : ",") + p.parts[static_cast<std::size_t>(i)].name; });
+        std::snprintf(pieces.data(), pieces.size(), "%s", all.c_str());
+        piecesFor = chosen;
+      }
+      ImGui::SetNextItemWidth(wide * 0.7f);
+      ImGui::InputText("##pieces", pieces.data(), pieces.size());
+      ImGui::SameLine();
+      if (ImGui::Button("Break")) requests.push_back("break " + g.nodeName(chosen) + " into " + std::string(pieces.data()));
+    }
+    if (ImGui::CollapsingHeader("Scheduling: arrival order", ImGuiTreeNodeFlags_DefaultOpen)) {
+      ImGui::SetNextItemWidth(wide);
+      ImGui::InputText("##order", order.data(), order.size());
+      if (ImGui::Button("Schedule")) requests.push_back("schedule " + std::string(order.data()));
+      ImGui::SameLine();
+      if (ImGui::Button("Random order")) requests.push_back("schedule random " + std::to_string(seed++));
+    }
+    if (ImGui::CollapsingHeader("Why: is a split feasible?", ImGuiTreeNodeFlags_DefaultOpen)) {
+      ImGui::SetNextItemWidth(wide * 0.7f);
+      ImGui::InputText("##split", split.data(), split.size());
+      ImGui::SameLine();
+      if (ImGui::Button("Explain")) requests.push_back("explain " + std::string(split.data()));
+    }
+    ImGui::Separator();
+    if (ImGui::Button("Reset view")) resetView();
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextUnformatted("3D: drag to orbit, right-drag to pan, wheel to zoom. Diagram: drag, wheel, click a node.");
+    ImGui::PopTextWrapPos();
+    ImGui::PopStyleColor();
+    // What the last action found, last: the controls above never move.
+    ImGui::Separator();
+    ImGui::PushTextWrapPos(0.0f);
+    for (const auto& l : c.info) ImGui::TextUnformatted(l.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::End();
+  }
+
+  void resetView() {
+    yaw = pitch = 0;
+    zoom = dzoom = 1;
+    pan.setZero();
+    dpan.setZero();
+  }
+
+  Image render() {
+    ImGui::SetCurrentContext(imgui);
+    if (!laidOut) update(ViewerInput{}, 0);
+    const Storyboard& sb = c.storyboard;
+    for (int i = 0; i < p.partCount(); ++i)
+      transforms[static_cast<std::size_t>(i)]->setMatrix(
+          toOsg(sb.pose(p, i, now) * p.parts[static_cast<std::size_t>(i)].pose.inverse()));
+    placeCamera();
+    placeDiagram();
+    hud->setProjectionMatrixAsOrtho2D(0, o.width * s, 0, o.height * s);
+    hud->setViewport(0, 0, o.width * s, o.height * s);
+    return renderer.render(root.get());
+  }
+};
+
+Viewer::Viewer(const Product& p, const AndOrGraph& g, const ViewerOptions& o) : impl_(std::make_unique<Impl>(p, g, o)) {
+  impl_->setContent({});
+}
+Viewer::~Viewer() = default;
+
+void Viewer::setContent(ViewerContent c) { impl_->setContent(std::move(c)); }
+const ViewerContent& Viewer::content() const { return impl_->c; }
+int Viewer::width() const { return impl_->o.width; }
+int Viewer::height() const { return impl_->o.height; }
+void Viewer::setTime(double t) { impl_->now = std::clamp(t, 0.0, impl_->c.storyboard.duration); }
+double Viewer::time() const { return impl_->now; }
+void Viewer::setPlaying(bool on) { impl_->playing = on; }
+bool Viewer::playing() const { return impl_->playing; }
+void Viewer::resetView() { impl_->resetView(); }
+void Viewer::update(const ViewerInput& in, double dt) { impl_->update(in, dt); }
+Image Viewer::render() { return impl_->render(); }
+std::vector<std::string> Viewer::takeRequests() { return std::exchange(impl_->requests, {}); }
+
+}  // namespace asmplan::render
