@@ -636,8 +636,15 @@ struct Viewer::Impl {
     ImGui::SetNextWindowSize(ImVec2(x1 - x0 - 32 * u, lines2));
     ImGui::SetNextWindowBgAlpha(0.9f);
     ImGui::Begin("caption", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoSavedSettings);
-    ImGui::TextUnformatted(caption().c_str());
-    ImGui::TextDisabled("cost so far %lld   t = %.1f s of %.1f s", costSoFar(), now, sb.duration);
+    // The step's weight goes to the second line when the first is too long.
+    std::string first = caption(), weight;
+    const std::size_t cut = first.rfind("  (weight ");
+    if (cut != std::string::npos && ImGui::CalcTextSize(first.c_str()).x > ImGui::GetContentRegionAvail().x) {
+      weight = first.substr(cut + 3, first.size() - cut - 4) + "   ";
+      first.resize(cut);
+    }
+    ImGui::TextUnformatted(first.c_str());
+    ImGui::TextDisabled("%scost so far %lld   t = %.1f s of %.1f s", weight.c_str(), costSoFar(), now, sb.duration);
     ImGui::End();
     // Timeline: one bar per step on its time span, the playhead over it. With
     // the sidebar, pressing or dragging on it moves the playhead.

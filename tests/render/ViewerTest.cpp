@@ -1,4 +1,5 @@
-// The headless viewer: the tour script's screenshots against their goldens,
+// The viewer: the tour and mouse scripts' screenshots against their goldens,
+// the windowed mode under Xvfb showing exactly what the headless one draws,
 // and script errors that exit 2 naming the line.
 #include <cstdlib>
 #include <filesystem>
@@ -36,6 +37,42 @@ TEST(Viewer, TourScreenshotsMatchTheirGoldens) {
   }
 }
 
+// The widgets, orbit, zoom, pan and node clicks, by the mouse alone.
+TEST(Viewer, MouseScriptScreenshotsMatchTheirGoldens) {
+  const auto dir = test::tempDir();
+  const std::string script = (test::sourceRoot() / "tests/scripts/simple-mouse.view").string();
+  ASSERT_EQ(shell(view(script, dir / "shots", dir / "err")), 0) << test::readFile(dir / "err");
+  for (const std::string name : {"mouse-plan-2", "mouse-orbit", "mouse-diagram", "mouse-node", "mouse-schedule"})
+    EXPECT_TRUE(test::matchesGolden(render::readPng((dir / "shots" / (name + ".png")).string()), "view-" + name));
+}
+
+// The window, on a virtual X server: the script's mouse actions travel
+// through the X server (XTest) and its screenshots are read back from the
+// window, and they equal the headless frames drawn without supersampling.
+TEST(Viewer, WindowUnderXvfbShowsTheHeadlessFrames) {
+  ASSERT_EQ(shell("command -v xvfb-run > /dev/null"), 0) << "xvfb-run is missing: scripts/install-deps installs xvfb";
+  const auto dir = test::tempDir();
+  const std::string script = (test::sourceRoot() / "tests/scripts/simple-mouse.view").string();
+  const std::string window = "xvfb-run -a -s '-screen 0 1600x1000x24' " + std::string(ASMPLAN_BINARY) + " view " +
+                             test::simpleProductDir().string() + " --window --script " + script + " --out " +
+                             (dir / "window").string() + " > /dev/null 2> " + (dir / "err").string();
+  ASSERT_EQ(shell(window), 0) << test::readFile(dir / "err");
+  ASSERT_EQ(shell(view(script + " --antialias 1", dir / "headless", dir / "err")), 0) << test::readFile(dir / "err");
+  for (const std::string name : {"mouse-plan-2", "mouse-orbit", "mouse-diagram", "mouse-node", "mouse-schedule"}) {
+    const auto a = render::readPng((dir / "window" / (name + ".png")).string());
+    const auto b = render::readPng((dir / "headless" / (name + ".png")).string());
+    ASSERT_EQ(a.width, b.width);
+    ASSERT_EQ(a.height, b.height);
+    EXPECT_EQ(a.rgba, b.rgba) << name << ": the window shows other pixels than the headless viewer draws";
+  }
+  // Without an X display the window cannot open: exit 2, one clear line.
+  const std::string none = "env -u DISPLAY " + std::string(ASMPLAN_BINARY) + " view " +
+                           test::simpleProductDir().string() + " > /dev/null 2> " + (dir / "err").string();
+  EXPECT_EQ(shell(none), 2);
+  EXPECT_NE(test::readFile(dir / "err").find("cannot open the X display (DISPLAY is not set)"), std::string::npos)
+      << test::readFile(dir / "err");
+}
+
 TEST(Viewer, ScriptErrorsNameTheLine) {
   auto message = [](const std::string& text) {
     try {
@@ -51,6 +88,10 @@ TEST(Viewer, ScriptErrorsNameTheLine) {
   EXPECT_NE(message("size 10 10").find("64 to 4096"), std::string::npos);
   EXPECT_NE(message("break cap+stick").find("break BLOCK into CONFIG"), std::string::npos);
   EXPECT_NE(message("screenshot ../x").find("no '/'"), std::string::npos);
+  EXPECT_NE(message("mouse click 10").find("mouse click X Y"), std::string::npos);
+  EXPECT_NE(message("mouse drag 1 2 3 4 sideways").find("line 1"), std::string::npos);
+  EXPECT_NE(message("mouse wheel 1 2 999").find("mouse wheel X Y N"), std::string::npos);
+  EXPECT_EQ(message("mouse click 10 20\nmouse drag 1 2 3 4\nmouse drag 1 2 3 4 right\nmouse wheel 5 5 -2\n"), "accepted");
   EXPECT_EQ(message("# comment\nplan 2  # the second\nclick n3\nexplain a|b\n"), "accepted");
   // Errors found when the script runs name the line too, and exit 2.
   const auto dir = test::tempDir();
@@ -61,6 +102,7 @@ TEST(Viewer, ScriptErrorsNameTheLine) {
       {"break cap+handle into cap,handle\n", "line 1: cap+handle is not a subassembly"},
       {"teleport\n", "line 1: unknown action"},
       {"schedule cap,stick\n", "line 1"},
+      {"plan 1\nexplain cap|bolt\n", "line 2: unknown part \"bolt\""},
   };
   for (const auto& [text, want] : cases) {
     test::writeFile(dir / "s.view", text);
