@@ -21,3 +21,7 @@ target_compile_definitions(asmplan_bench_render PRIVATE ASMPLAN_SOURCE_DIR="${PR
 add_executable(asmplan_bench_animation AnimationBench.cpp)
 target_link_libraries(asmplan_bench_animation PRIVATE asmplan::render benchmark::benchmark)
 target_compile_definitions(asmplan_bench_animation PRIVATE ASMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(asmplan_bench_viewer ViewerBench.cpp)
+target_link_libraries(asmplan_bench_viewer PRIVATE asmplan::render benchmark::benchmark)
+target_compile_definitions(asmplan_bench_viewer PRIVATE ASMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -12,6 +12,7 @@
 #include "core/Synthetic.hpp"
 #include "render/Diagram.hpp"
 #include "render/Thumbnails.hpp"
+#include "bench/AplanProduct.hpp"
 
 namespace {
 
@@ -59,48 +60,13 @@ BENCHMARK_CAPTURE(BM_SyntheticDiagram, random8_in_full, std::string("random:8:2.
 BENCHMARK_CAPTURE(BM_SyntheticDiagram, random9_summarised, std::string("random:9:2.4:2"))->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_SyntheticDiagram, complete12_summarised, std::string("complete:12"))->Unit(benchmark::kMillisecond)->Iterations(1);
 
-// A real assembly of ../shared/data/aplan as a product. The data has no
-// liaisons yet (their detection from contacts is a later issue): here any two
-// parts whose bounding boxes come within 0.2 mm are taken to be in contact,
-// which over-approximates the liaison graph but gives real geometry,
-// blocking and thumbnails.
-Product aplanProduct(const std::filesystem::path& dir) {
-  const auto doc = parseJsonFile((dir / "manifest.json").string());
-  Product p;
-  p.name = dir.filename().string();
-  p.sourceFile = (dir / "manifest.json").string();
-  p.operations = {{"place", 1, 1}};
-  std::vector<Eigen::AlignedBox3d> boxes;
-  for (const auto& part : doc.at("parts")) {
-    Part q;
-    q.name = part.at("name").get<std::string>();
-    q.meshPath = (dir / part.at("mesh").get<std::string>()).string();
-    q.mesh = std::make_shared<const TriangleMesh>(loadMesh(q.meshPath));
-    boxes.push_back(q.mesh->bounds());
-    p.parts.push_back(std::move(q));
-  }
-  for (int i = 0; i < p.partCount(); ++i)
-    for (int j = i + 1; j < p.partCount(); ++j) {
-      Eigen::AlignedBox3d a = boxes[static_cast<std::size_t>(i)];
-      a.min().array() -= 0.2;
-      a.max().array() += 0.2;
-      if (a.intersects(boxes[static_cast<std::size_t>(j)])) {
-        Liaison l;
-        l.a = i;
-        l.b = j;
-        p.liaisons.push_back(l);
-      }
-    }
-  return p;
-}
-
 void BM_AplanDiagram(benchmark::State& state, std::string folder) {
   const std::filesystem::path dir = std::filesystem::path(ASMPLAN_SOURCE_DIR) / "../shared/data/aplan" / folder;
   if (!std::filesystem::exists(dir / "manifest.json")) {
     state.SkipWithError(("no data at " + dir.string()).c_str());
     return;
   }
-  ProductAnalysis a(aplanProduct(dir));
+  ProductAnalysis a(bench::aplanProduct(dir));
   const BuildResult r = a.buildGraph();
   const auto o = bestHighlighted(r.graph, a.product(), 0, 0);
   for (auto _ : state) benchmark::DoNotOptimize(render::renderDiagramImage(a.product(), r.graph, o));

@@ -240,6 +240,9 @@ DiagramPicture DiagramPainter::paint(const DiagramOptions& options) {
     const auto& hl = arcHl[h];
     std::vector<std::vector<Point>> paths{moved(lay.up[i])};
     for (const auto& d : lay.down[i]) paths.push_back(moved(d));
+    const Point jc = at(lay.junction[i]);
+    b.arcs[h] = {paths, jc.x - in.junctions[i].width / 2, jc.y - in.junctions[i].height / 2, in.junctions[i].width,
+                 in.junctions[i].height};
     if (hl.empty()) {
       for (const auto& path : paths) pic.items.push_back(Picture::Line{path, kGrey, 1.0});
     } else {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -23,10 +24,16 @@ struct DiagramCard {
   double x, y, w, h;        // lower left corner and size, picture points
 };
 
+struct DiagramArc {
+  std::vector<std::vector<Point>> paths;  // parent to junction, junction to each child (picture points)
+  double x, y, w, h;                      // the junction's label box
+};
+
 struct DiagramPicture {
   Picture picture;
   LayoutInput input;              // what dot laid out
   std::vector<DiagramCard> cards;
+  std::map<std::uint32_t, DiagramArc> arcs;  // the hyperarcs drawn
   double scale = 1;               // pixels per point for the options' size
 };
 

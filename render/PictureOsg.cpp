@@ -92,7 +92,7 @@ osg::ref_ptr<osg::Geometry> bitmap(const Picture::Bitmap& b, const Image& img) {
 
 }  // namespace
 
-osg::ref_ptr<osg::Node> pictureNode(const Picture& picture, double pixelsPerPoint) {
+osg::ref_ptr<osg::Node> pictureNode(const Picture& picture, double pixelsPerPoint, int firstBin) {
   auto root = osg::ref_ptr<osg::Geode>(new osg::Geode);
   osg::StateSet* ss = root->getOrCreateStateSet();
   ss->setMode(GL_LIGHTING, osg::StateAttribute::OFF | osg::StateAttribute::OVERRIDE);
@@ -100,7 +100,7 @@ osg::ref_ptr<osg::Node> pictureNode(const Picture& picture, double pixelsPerPoin
   ss->setMode(GL_BLEND, osg::StateAttribute::ON);
   ss->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
   ss->setRenderBinDetails(0, "RenderBin");  // paint in order, no depth sorting
-  int order = 0;
+  int order = firstBin;
   auto add = [&](osg::Drawable* d) {
     d->getOrCreateStateSet()->setRenderBinDetails(order++, "RenderBin");
     root->addDrawable(d);

@@ -1,6 +1,7 @@
 #include "render/ProductScene.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include <osg/Geode>
@@ -14,21 +15,49 @@ namespace {
 osg::ref_ptr<osg::Node> partNode(const Part& part) {
   auto geode = osg::ref_ptr<osg::Geode>(new osg::Geode);
   if (!part.mesh) return geode;
-  // Flat shading: every triangle its own three vertices and normal, which
-  // shows machined faces and edges crisply.
+  // Shading with creases: the triangles around a vertex share it, with their
+  // mean normal, when they lie within 30 degrees of each other (flat faces
+  // and cylinders look smooth), and meet at a sharp edge otherwise
+  // (machined edges stay crisp). Shared vertices are also far fewer to
+  // transform than three per triangle.
   const TriangleMesh& m = *part.mesh;
+  const double creaseCos = std::cos(30.0 * 3.14159265358979323846 / 180.0);
+  std::vector<Eigen::Vector3d> world(m.vertices.size()), faceNormal(m.triangles.size()), faceArea(m.triangles.size());
+  for (std::size_t i = 0; i < m.vertices.size(); ++i) world[i] = part.pose * m.vertices[i];
+  std::vector<std::vector<std::uint32_t>> around(m.vertices.size());  // corners (3 t + k) at each vertex
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    const auto& tri = m.triangles[t];
+    const Eigen::Vector3d n = (world[tri[1]] - world[tri[0]]).cross(world[tri[2]] - world[tri[0]]);
+    faceArea[t] = n;  // area-weighted
+    faceNormal[t] = n.norm() > 0 ? n.normalized() : Eigen::Vector3d::UnitZ();
+    for (std::uint32_t k = 0; k < 3; ++k) around[tri[k]].push_back(static_cast<std::uint32_t>(3 * t + k));
+  }
   auto vertices = osg::ref_ptr<osg::Vec3Array>(new osg::Vec3Array);
   auto normals = osg::ref_ptr<osg::Vec3Array>(new osg::Vec3Array);
-  vertices->reserve(m.triangles.size() * 3);
-  normals->reserve(m.triangles.size() * 3);
-  for (const auto& t : m.triangles) {
-    const Eigen::Vector3d a = part.pose * m.vertices[t[0]], b = part.pose * m.vertices[t[1]],
-                          c = part.pose * m.vertices[t[2]];
-    Eigen::Vector3d n = (b - a).cross(c - a);
-    if (n.norm() > 0) n.normalize();
-    for (const auto* v : {&a, &b, &c}) {
-      vertices->push_back(osg::Vec3(static_cast<float>(v->x()), static_cast<float>(v->y()), static_cast<float>(v->z())));
+  auto indices = osg::ref_ptr<osg::DrawElementsUInt>(new osg::DrawElementsUInt(GL_TRIANGLES, m.triangles.size() * 3));
+  struct Group {
+    Eigen::Vector3d first, sum;
+    std::vector<std::uint32_t> corners;
+  };
+  std::vector<Group> groups;
+  for (std::size_t v = 0; v < m.vertices.size(); ++v) {
+    groups.clear();
+    for (std::uint32_t corner : around[v]) {
+      const std::size_t t = corner / 3;
+      auto g = std::find_if(groups.begin(), groups.end(), [&](const Group& x) { return x.first.dot(faceNormal[t]) >= creaseCos; });
+      if (g == groups.end()) {
+        groups.push_back({faceNormal[t], Eigen::Vector3d::Zero(), {}});
+        g = groups.end() - 1;
+      }
+      g->sum += faceArea[t];
+      g->corners.push_back(corner);
+    }
+    for (const Group& g : groups) {
+      const Eigen::Vector3d n = g.sum.norm() > 0 ? g.sum.normalized() : g.first;
+      const auto index = static_cast<unsigned>(vertices->size());
+      vertices->push_back(osg::Vec3(static_cast<float>(world[v].x()), static_cast<float>(world[v].y()), static_cast<float>(world[v].z())));
       normals->push_back(osg::Vec3(static_cast<float>(n.x()), static_cast<float>(n.y()), static_cast<float>(n.z())));
+      for (std::uint32_t corner : g.corners) (*indices)[corner] = index;
     }
   }
   auto geom = osg::ref_ptr<osg::Geometry>(new osg::Geometry);
@@ -36,7 +65,7 @@ osg::ref_ptr<osg::Node> partNode(const Part& part) {
   geom->setUseVertexBufferObjects(true);
   geom->setVertexArray(vertices.get());
   geom->setNormalArray(normals.get(), osg::Array::BIND_PER_VERTEX);
-  geom->addPrimitiveSet(new osg::DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices->size())));
+  geom->addPrimitiveSet(indices.get());
   auto material = osg::ref_ptr<osg::Material>(new osg::Material);
   const osg::Vec4 colour(part.colour[0], part.colour[1], part.colour[2], 1.0f);
   material->setDiffuse(osg::Material::FRONT_AND_BACK, colour);

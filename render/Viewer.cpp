@@ -11,11 +11,13 @@
 #include <osg/Drawable>
 #include <osg/GLExtensions>
 #include <osg/Geode>
+#include <osg/Geometry>
 #include <osg/Light>
 #include <osg/LightModel>
 #include <osg/LightSource>
 #include <osg/Material>
 #include <osg/MatrixTransform>
+#include <osg/Texture2D>
 
 #include "core/PlanCosts.hpp"
 #include "render/DiagramPainter.hpp"
@@ -101,8 +103,15 @@ struct Viewer::Impl {
   osg::ref_ptr<osg::Camera> cam3d, camDiagram, hud;
   std::vector<osg::ref_ptr<osg::MatrixTransform>> transforms;
   osg::ref_ptr<osg::Node> diagramNode;
+  // The diagram is drawn into a texture only when it changes (a repaint, a
+  // pan or a zoom); each frame shows that texture on one quad.
+  osg::ref_ptr<osg::Camera> rtt;
+  osg::ref_ptr<osg::Texture2D> diagramTexture;
+  std::array<double, 4> rttWindow{};
+  bool rttDirty = true;
   DiagramPicture diagram;
-  int diagramStep = -2;        // the step the diagram shows highlighted; -2: to repaint
+  osg::ref_ptr<osg::Node> overlayNode;  // the running step over it
+  int diagramStep = -2;        // the step the overlay shows; -2: none yet
   double diagramZoomBuilt = 1;  // the zoom its text was sized for
   ImGuiContext* imgui = nullptr;
   bool laidOut = false;
@@ -139,6 +148,7 @@ struct Viewer::Impl {
     cam3d = subCamera(0);
     camDiagram = subCamera(1);
     camDiagram->setClearColor(osg::Vec4(1, 1, 1, 1));
+    if (o.split) setupDiagramTexture();
     root->addChild(cam3d.get());
     root->addChild(camDiagram.get());
     auto world = osg::ref_ptr<osg::Group>(new osg::Group);
@@ -182,6 +192,42 @@ struct Viewer::Impl {
       if (renderer.makeCurrent()) ImGui_ImplOpenGL2_Shutdown();
       ImGui::DestroyContext(imgui);
     }
+  }
+
+  void setupDiagramTexture() {
+    const int tw = diagramWidth() * s, th = o.height * s;
+    diagramTexture = new osg::Texture2D;
+    diagramTexture->setTextureSize(tw, th);
+    diagramTexture->setInternalFormat(GL_RGBA8);
+    diagramTexture->setSourceFormat(GL_RGBA);
+    diagramTexture->setSourceType(GL_UNSIGNED_BYTE);
+    diagramTexture->setFilter(osg::Texture::MIN_FILTER, osg::Texture::NEAREST);  // pixel for pixel
+    diagramTexture->setFilter(osg::Texture::MAG_FILTER, osg::Texture::NEAREST);
+    diagramTexture->setResizeNonPowerOfTwoHint(false);
+    diagramTexture->setWrap(osg::Texture::WRAP_S, osg::Texture::CLAMP_TO_EDGE);
+    diagramTexture->setWrap(osg::Texture::WRAP_T, osg::Texture::CLAMP_TO_EDGE);
+    rtt = new osg::Camera;
+    rtt->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
+    rtt->setRenderOrder(osg::Camera::PRE_RENDER);
+    rtt->setRenderTargetImplementation(osg::Camera::FRAME_BUFFER_OBJECT);
+    rtt->attach(osg::Camera::COLOR_BUFFER, diagramTexture.get());
+    rtt->setViewport(0, 0, tw, th);
+    rtt->setClearColor(osg::Vec4(1, 1, 1, 1));
+    rtt->setClearMask(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    rtt->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
+    rtt->setViewMatrix(osg::Matrixd::identity());
+    root->addChild(rtt.get());
+    osg::ref_ptr<osg::Geometry> quad = osg::createTexturedQuadGeometry(osg::Vec3(0, 0, 0), osg::Vec3(1, 0, 0), osg::Vec3(0, 1, 0));
+    quad->setUseDisplayList(false);
+    osg::StateSet* ss = quad->getOrCreateStateSet();
+    ss->setTextureAttributeAndModes(0, diagramTexture.get());
+    ss->setMode(GL_LIGHTING, osg::StateAttribute::OFF | osg::StateAttribute::OVERRIDE);
+    ss->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF);
+    auto geode = osg::ref_ptr<osg::Geode>(new osg::Geode);
+    geode->addDrawable(quad.get());
+    camDiagram->addChild(geode.get());
+    camDiagram->setProjectionMatrixAsOrtho2D(0, 1, 0, 1);
+    camDiagram->setViewMatrix(osg::Matrixd::identity());
   }
 
   osg::ref_ptr<osg::Camera> subCamera(int order) {
@@ -294,7 +340,8 @@ struct Viewer::Impl {
     frameAll();
     now = 0;
     playing = false;
-    diagramStep = -2;
+    if (diagramNode && rtt) rtt->removeChild(diagramNode.get());
+    diagramNode = nullptr;  // repainted at the next frame
     // The error panel offers the plan's subassemblies.
     const auto blocks = breakableBlocks();
     breakBlock = std::clamp(breakBlock, 0, std::max(0, static_cast<int>(blocks.size()) - 1));
@@ -400,27 +447,54 @@ struct Viewer::Impl {
   }
 
   // The diagram with the plan and the step at `step` highlighted.
-  void paintDiagram(int step) {
+  // The diagram with the plan highlighted, once per content (and zoom).
+  void paintDiagram() {
     DiagramOptions d;
     d.width = diagramWidth();
     d.height = o.height;
     d.title = p.name + ": AND/OR graph";
     DiagramHighlight plan{"the plan", {{}}, {}}, running{"now", {{}}, {}};
-    for (std::size_t k = 0; k < c.storyboard.steps.size(); ++k) {
-      const StoryStep& st = c.storyboard.steps[k];
-      if (st.kind != StoryStep::Join && st.kind != StoryStep::Split) continue;
-      plan.trees[0].push_back(st.hyperarc);
-      if (static_cast<int>(k) == step) running.trees[0].push_back(st.hyperarc);
-    }
+    for (const StoryStep& st : c.storyboard.steps)
+      if (st.kind == StoryStep::Join || st.kind == StoryStep::Split) plan.trees[0].push_back(st.hyperarc);
     plan.marked = c.markedNodes;
     if (!plan.trees[0].empty() || !plan.marked.empty()) d.highlights.push_back(plan);
-    if (!running.trees[0].empty()) d.highlights.push_back(running);
+    if (!plan.trees[0].empty()) d.highlights.push_back(running);  // in the legend; drawn by the overlay
     diagram = painter.paint(d);
     diagramZoomBuilt = dzoom;
-    if (diagramNode) camDiagram->removeChild(diagramNode.get());
+    if (diagramNode) rtt->removeChild(diagramNode.get());
     diagramNode = pictureNode(diagram.picture, fitScale() * dzoom * s);
-    camDiagram->addChild(diagramNode.get());
+    rtt->addChild(diagramNode.get());
+    diagramStep = -2;
+  }
+
+  // The running step's hyperarc over the plan, in the second highlight
+  // colour: its lines as stripes inside the plan's, its junction and cards
+  // framed (as the diagram draws a second highlight).
+  void paintRunning(int step) {
+    if (overlayNode) rtt->removeChild(overlayNode.get());
+    overlayNode = nullptr;
+    rttDirty = true;
     diagramStep = step;
+    if (step < 0) return;
+    const StoryStep& st = c.storyboard.steps[static_cast<std::size_t>(step)];
+    if (st.kind != StoryStep::Join && st.kind != StoryStep::Split) return;
+    const auto arc = diagram.arcs.find(st.hyperarc);
+    if (arc == diagram.arcs.end()) return;
+    const auto& colours = highlightColours();
+    const Colour plan{colours[0].r, colours[0].g, colours[0].b}, now{colours[1].r, colours[1].g, colours[1].b};
+    Picture over;
+    over.width = diagram.picture.width, over.height = diagram.picture.height;
+    for (const auto& path : arc->second.paths) over.items.push_back(Picture::Line{path, plan, 5.0});
+    for (const auto& path : arc->second.paths) over.items.push_back(Picture::Line{path, now, 2.5});
+    const DiagramArc& j = arc->second;
+    over.items.push_back(Picture::Rect{j.x, j.y, j.w, j.h, {}, now, 1.6, false});
+    std::vector<std::uint32_t> nodes{g.arcParent(st.hyperarc)};
+    for (std::uint32_t ch : g.arcChildren(st.hyperarc)) nodes.push_back(ch);
+    for (const auto& card : diagram.cards)
+      if (!card.summary && std::find(nodes.begin(), nodes.end(), card.node) != nodes.end())
+        over.items.push_back(Picture::Rect{card.x + 1.5, card.y + 1.5, card.w - 3, card.h - 3, {}, now, 2.6, false});
+    overlayNode = pictureNode(over, fitScale() * dzoom * s, 1 << 20);  // painted after the diagram
+    rtt->addChild(overlayNode.get());
   }
 
   // Output pixels per picture point when the whole diagram fits.
@@ -444,15 +518,19 @@ struct Viewer::Impl {
       camDiagram->setNodeMask(0);
       return;
     }
+    if (!diagramNode || (std::abs(std::log(dzoom / diagramZoomBuilt)) > std::log(1.6) && !held[0] && !held[1] && !held[2]))
+      paintDiagram();  // new content, or the text sharp at the new zoom
     const int step = c.storyboard.stepAt(now);
-    if (step != diagramStep) paintDiagram(step);
-    if (std::abs(std::log(dzoom / diagramZoomBuilt)) > std::log(1.6) && !held[0] && !held[1] && !held[2])
-      paintDiagram(step);  // text sharp at the new zoom
+    if (step != diagramStep) paintRunning(step);
     double cx, cy, hw, hh;
     diagramWindow(cx, cy, hw, hh);
+    const std::array<double, 4> window{cx, cy, hw, hh};
+    if (window != rttWindow) rttDirty = true;
+    rttWindow = window;
+    rtt->setProjectionMatrixAsOrtho2D(cx - hw, cx + hw, cy - hh, cy + hh);
+    rtt->setNodeMask(rttDirty ? ~0u : 0u);  // drawn into the texture this frame, or kept
+    rttDirty = false;
     camDiagram->setViewport((sidebarWidth() + viewWidth()) * s, 0, diagramWidth() * s, o.height * s);
-    camDiagram->setProjectionMatrixAsOrtho2D(cx - hw, cx + hw, cy - hh, cy + hh);
-    camDiagram->setViewMatrix(osg::Matrixd::identity());
   }
 
   // The diagram node under an output pixel, or -1.
