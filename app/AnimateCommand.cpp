@@ -1,13 +1,12 @@
 // asmplan animate PRODUCT --plan best|release:PART|recover:CONFIG|tree:IDS --out FILE.mp4|FILE.gif|DIR/
 //                 [--fps N] [--width W] [--height H] [--duration-scale X] [--orbit] [--no-overlay] [--antialias N]
 //                 [--layout 3d|split]
-#include <atomic>
-#include <csignal>
 #include <filesystem>
 #include <iostream>
 
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
+#include "app/StopSignal.hpp"
 #include "app/GraphSession.hpp"
 #include "app/AnimationRequest.hpp"
 #include "app/ProgressLine.hpp"
@@ -30,8 +29,6 @@ struct AnimateOptions {
 
 // Ctrl-C or a termination request stops the export between two frames; the
 // temporary output is then removed, so nothing half-written remains.
-std::atomic<bool> stopRequested{false};
-extern "C" void requestStop(int) { stopRequested = true; }
 struct Interrupted {};
 
 render::AnimationOutput outputOf(const std::string& out) {
@@ -66,8 +63,7 @@ Command addAnimateCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_flag("--no-overlay", opts->noOverlay, "no caption, title or timeline");
   return {sub, [opts]() -> int {
-            std::signal(SIGINT, requestStop);
-            std::signal(SIGTERM, requestStop);
+            catchStopSignals();
             const render::AnimationOutput kind = outputOf(opts->out);
             if (kind == render::AnimationOutput::Mp4 && (opts->width % 2 || opts->height % 2))
               throw InputError("--width/--height", std::to_string(opts->width) + "x" + std::to_string(opts->height),
@@ -96,11 +92,11 @@ Command addAnimateCommand(CLI::App& app) {
             ao.split = opts->layout == "split";
             ao.title = scene.title;
             try {
-              if (stopRequested) throw Interrupted{};
+              if (stopRequested()) throw Interrupted{};
               render::AnimationRenderer animation(p, g, sb, ao);
               ProgressLine line("animating");
               const auto r = render::exportAnimation(animation, opts->out, kind, [&](int done, int total) {
-                if (stopRequested) throw Interrupted{};
+                if (stopRequested()) throw Interrupted{};
                 line.update("frame " + std::to_string(done) + " of " + std::to_string(total));
               });
               std::cout << "wrote " << opts->out << ": " << r.frames << " frames, " << sb.duration << " s (" << r.codec
@@ -110,7 +106,7 @@ Command addAnimateCommand(CLI::App& app) {
               return kBadInput;
             } catch (const Interrupted&) {
               std::cerr << "asmplan: animate: interrupted; nothing was written\n";
-              return 128 + SIGINT;
+              return 128 + stopSignal();
             }
             return kOk;
           }};

@@ -11,6 +11,7 @@ add_library(asmplan_app STATIC
   ProductArgument.cpp
   RenderCommand.cpp
   ScheduleCommand.cpp
+  StopSignal.cpp
   ViewCommand.cpp
   ViewerScript.cpp
   ViewerSession.cpp

@@ -13,6 +13,7 @@
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
 #include "app/GraphSession.hpp"
+#include "app/StopSignal.hpp"
 #include "app/ViewerScript.hpp"
 #include "app/ViewerSession.hpp"
 #include "core/InputError.hpp"
@@ -112,16 +113,22 @@ class ViewerDriver {
   }
   void frame() { frame(input_, 0); }
 
-  // The interactive loop: until the window is closed.
+  // The interactive loop: until the window is closed or a signal asks.
   void loop() {
     using Clock = std::chrono::steady_clock;
     auto last = Clock::now();
-    while (window_->poll(input_)) {
+    int still = 0;  // frames since the last event
+    while (!stopRequested() && window_->poll(input_)) {
       if (window_->width() != viewer_->width() || window_->height() != viewer_->height())
         makeViewer(std::max(window_->width(), 64), std::max(window_->height(), 64));
       const auto now = Clock::now();
       const double dt = std::chrono::duration<double>(now - last).count();
       last = now;
+      still = window_->changed() ? 0 : still + 1;
+      if (still > 2 && !viewer_->playing()) {  // nothing moves: the frame shown stays right
+        std::this_thread::sleep_for(std::chrono::milliseconds(15));
+        continue;
+      }
       frame(input_, std::min(dt, 0.25));
       // At most 60 frames a second; idle when nothing moves.
       const auto spent = Clock::now() - now;
@@ -240,8 +247,9 @@ Command addViewCommand(CLI::App& app) {
               if (windowed) window.emplace(opts->width, opts->height, "asmplan view: " + p.name);
               ViewerDriver driver(p, g, session, opts->width, opts->height, antialias, window ? &*window : nullptr);
               if (!scripted) {
+                catchStopSignals();
                 driver.loop();
-                return kOk;
+                return stopRequested() ? 128 + stopSignal() : kOk;
               }
               if (window) driver.frame();
               int shots = 0;

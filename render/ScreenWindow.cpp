@@ -104,9 +104,11 @@ bool ScreenWindow::poll(ViewerInput& in) {
   Impl& x = *impl_;
   in.wheel = 0;
   in.text.clear();
+  changed_ = false;
   while (!x.closed && XPending(x.display) > 0) {
     XEvent e;
     XNextEvent(x.display, &e);
+    changed_ = true;
     switch (e.type) {
       case MotionNotify:
         in.mouseX = e.xmotion.x, in.mouseY = e.xmotion.y;

@@ -30,6 +30,8 @@ class ScreenWindow {
   bool poll(ViewerInput& input);
   // Events are waiting (the next poll would read some).
   bool pending();
+  // The last poll read an event (input, a resize, an exposure).
+  bool changed() const { return changed_; }
 
   int width() const { return width_; }
   int height() const { return height_; }  // follow the window's size after poll()
@@ -48,6 +50,7 @@ class ScreenWindow {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   int width_, height_;
+  bool changed_ = true;
 };
 
 }  // namespace asmplan::render

@@ -45,9 +45,12 @@ TEST(Docs, ReadmeCommandsRun) {
       inShell = line == "```sh";
       continue;
     }
-    if (!inShell || line.rfind("build/bin/asmplan ", 0) != 0) continue;
+    // Commands run as they are, or on a virtual X server (xvfb-run).
+    const std::string xvfb = "xvfb-run -a ";
+    const std::size_t at = line.rfind(xvfb, 0) == 0 ? xvfb.size() : 0;
+    if (!inShell || line.compare(at, 18, "build/bin/asmplan ") != 0) continue;
     std::string command = line.substr(0, line.find("  #"));  // drop the comment
-    command.replace(0, std::string("build/bin/asmplan").size(), ASMPLAN_BINARY);
+    command.replace(at, std::string("build/bin/asmplan").size(), ASMPLAN_BINARY);
     // The README's commands write into out/, which scripts/demo creates.
     const std::string full = "cd '" + test::sourceRoot().string() + "' && mkdir -p out && " + command + " > /dev/null 2>&1";
     const int status = std::system(full.c_str());

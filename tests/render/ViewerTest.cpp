@@ -65,6 +65,15 @@ TEST(Viewer, WindowUnderXvfbShowsTheHeadlessFrames) {
     ASSERT_EQ(a.height, b.height);
     EXPECT_EQ(a.rgba, b.rgba) << name << ": the window shows other pixels than the headless viewer draws";
   }
+  // The interactive loop on its own X server: it runs until Ctrl-C (exit 130).
+  const std::string loop = "Xvfb -displayfd 3 -screen 0 1600x1000x24 3> " + (dir / "display").string() +
+                           " 2> /dev/null & xpid=$!; for i in $(seq 50); do [ -s " + (dir / "display").string() +
+                           " ] && break; sleep 0.1; done; DISPLAY=:$(cat " + (dir / "display").string() +
+                           ") timeout --preserve-status -s INT 4 " + std::string(ASMPLAN_BINARY) + " view " +
+                           test::simpleProductDir().string() + " 2> " + (dir / "err").string() +
+                           "; code=$?; kill $xpid; exit $code";
+  EXPECT_EQ(shell("bash -c '" + loop + "'"), 130) << test::readFile(dir / "err");
+  EXPECT_EQ(test::readFile(dir / "err"), "");
   // Without an X display the window cannot open: exit 2, one clear line.
   const std::string none = "env -u DISPLAY " + std::string(ASMPLAN_BINARY) + " view " +
                            test::simpleProductDir().string() + " > /dev/null 2> " + (dir / "err").string();
