@@ -101,7 +101,7 @@ class ViewerDriver {
       try {
         const auto actions = parseViewerScript(line, "the panels");
         for (const auto& a : actions) show(a, session_.apply(a));
-      } catch (const InputError& e) {  // a panel's request cannot be done: say so, go on
+      } catch (const std::exception& e) {  // a panel's request cannot be done: say so, go on
         render::ViewerContent c = viewer_->content();
         c.info = {std::string("cannot do that: ") + e.what()};
         const double t = viewer_->time();

@@ -137,7 +137,7 @@ struct Viewer::Impl {
   std::vector<std::string> requests;
   // Sidebar fields.
   int releasePart = 0, breakBlock = 0, seed = 1;
-  std::array<char, 512> order{}, pieces{}, split{};
+  std::array<char, 4096> order{}, pieces{}, split{};
   std::uint32_t piecesFor = ~0u;
 
   Impl(const Product& prod, const AndOrGraph& graph, const ViewerOptions& opts)
@@ -241,7 +241,7 @@ struct Viewer::Impl {
   }
 
   // The frame's columns, in output pixels: sidebar, 3D view, diagram.
-  int sidebarWidth() const { return o.sidebar ? std::clamp(o.width / 4, 240, 480) : 0; }
+  int sidebarWidth() const { return o.sidebar ? std::clamp(o.width / 4, std::min(240, o.width / 3), 480) : 0; }
   int diagramWidth() const {
     if (!o.split) return 0;
     return o.sidebar ? (o.width - sidebarWidth()) / 2 : o.width * 9 / 20;
