@@ -79,7 +79,9 @@ class ViewerDriver {
         viewer_->setTime(std::stod(a.args[0]));
         break;
       case ScriptAction::Mouse:
-        mouse(a);
+      case ScriptAction::Type:
+      case ScriptAction::Key:
+        replay(inputSteps(a));
         break;
       case ScriptAction::Screenshot: {
         const render::Image img = window_ ? (frame(), window_->grab()) : (viewer_->update(input_, 0), viewer_->render());
@@ -144,15 +146,33 @@ class ViewerDriver {
     if (!storyboardChanged) viewer_->setTime(t);
   }
 
-  // The mouse action as frames of input: headless directly, in a window
-  // through the X server.
-  void mouse(const ScriptAction& a) {
+  // A mouse or keyboard action as frames of input, from the input as it is.
+  std::vector<render::ViewerInput> inputSteps(const ScriptAction& a) const {
     std::vector<render::ViewerInput> steps;
-    render::ViewerInput in;
+    render::ViewerInput in = input_;
+    in.wheel = 0;
+    in.text.clear();
     auto at = [&](double x, double y) {
       in.mouseX = x, in.mouseY = y;
       steps.push_back(in);
     };
+    if (a.kind == ScriptAction::Type) {
+      in.text = a.args[0];
+      steps.push_back(in);
+      in.text.clear();
+      steps.push_back(in);
+      return steps;
+    }
+    if (a.kind == ScriptAction::Key) {
+      const auto key = static_cast<std::size_t>(keyNamed(a.args[0]));
+      for (int n = 0; n < std::stoi(a.args[1]); ++n) {
+        in.keys[key] = true;
+        steps.push_back(in);
+        in.keys[key] = false;
+        steps.push_back(in);
+      }
+      return steps;
+    }
     const double x0 = std::stod(a.args[1]), y0 = std::stod(a.args[2]);
     if (a.args[0] == "click") {
       at(x0, y0);
@@ -177,13 +197,28 @@ class ViewerDriver {
       in.wheel = 0;
       at(x0, y0);
     }
+    return steps;
+  }
+
+  static render::ViewerKey keyNamed(const std::string& name) {
+    using K = render::ViewerKey;
+    static const std::vector<std::pair<std::string, K>> keys{
+        {"Backspace", K::Backspace}, {"Delete", K::Delete}, {"Enter", K::Enter}, {"Left", K::Left}, {"Right", K::Right},
+        {"Home", K::Home},           {"End", K::End},       {"Tab", K::Tab},     {"Escape", K::Escape}};
+    for (const auto& [n, k] : keys)
+      if (n == name) return k;
+    return K::Escape;  // the script parser accepts only the names above
+  }
+
+  // Headless, each step is a frame; in a window, each step's changes go
+  // through the X server and come back as events, a frame at a time.
+  void replay(const std::vector<render::ViewerInput>& steps) {
     if (!window_) {
       for (const auto& s : steps) frame(s, 0);
       input_ = steps.back();
       return;
     }
-    // Through the X server: each change its own frame, as a user's would be.
-    render::ViewerInput sent;
+    render::ViewerInput sent = input_;
     for (const auto& s : steps) {
       if (s.mouseX != sent.mouseX || s.mouseY != sent.mouseY)
         window_->sendMotion(static_cast<int>(s.mouseX), static_cast<int>(s.mouseY));
@@ -194,8 +229,10 @@ class ViewerDriver {
         window_->sendButton(s.wheel > 0 ? 4 : 5, true);
         window_->sendButton(s.wheel > 0 ? 4 : 5, false);
       }
+      for (std::size_t k = 0; k < s.keys.size(); ++k)
+        if (s.keys[k] != sent.keys[k]) window_->sendKey(static_cast<render::ViewerKey>(k), s.keys[k]);
+      if (!s.text.empty()) window_->sendText(s.text);
       sent = s;
-      sent.wheel = 0;
       window_->sync();
       do {
         window_->poll(input_);

@@ -1,5 +1,6 @@
 #include "app/ViewerScript.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -108,13 +109,27 @@ std::vector<ScriptAction> parseViewerScript(const std::string& text, const std::
                          std::abs(std::stod(a.args[3])) <= 50;
       need(click || drag || wheel, "mouse click X Y, mouse drag X0 Y0 X1 Y1 [left|right|middle] or mouse wheel X Y N");
       if (a.args[0] == "drag" && n == 5) a.args.push_back("left");
+    } else if (verb == "type") {
+      a.kind = ScriptAction::Type;
+      a.args = {rest};
+      need(!rest.empty() && rest.size() <= 1000, "type TEXT");
+    } else if (verb == "key") {
+      a.kind = ScriptAction::Key;
+      a.args = words();
+      static const std::vector<std::string> names{"Backspace", "Delete", "Enter", "Left", "Right",
+                                                  "Home", "End", "Tab", "Escape"};
+      const bool known = !a.args.empty() && std::find(names.begin(), names.end(), a.args[0]) != names.end();
+      need(known && (a.args.size() == 1 || (a.args.size() == 2 && wholeNumber(a.args[1]) && std::stoi(a.args[1]) >= 1 &&
+                                            std::stoi(a.args[1]) <= 200)),
+           "key Backspace|Delete|Enter|Left|Right|Home|End|Tab|Escape [TIMES]");
+      if (a.args.size() == 1) a.args.push_back("1");
     } else if (verb == "screenshot") {
       a.kind = ScriptAction::Screenshot;
       a.args = words();
       need(a.args.size() == 1 && a.args[0].find_first_of("/\\.") == std::string::npos, "screenshot NAME (no '/' or '.')");
     } else {
       throw InputError(file, place,
-                       "unknown action \"" + verb + "\" (size, plan, release, break, play, click, explain, schedule, mouse, screenshot)");
+                       "unknown action \"" + verb + "\" (size, plan, release, break, play, click, explain, schedule, mouse, type, key, screenshot)");
     }
     out.push_back(a);
   }

@@ -13,6 +13,9 @@
 //   mouse click X Y          the mouse, in pixels from the top left: a left click,
 //   mouse drag X0 Y0 X1 Y1 [left|right|middle]   a drag (left: orbit or pan),
 //   mouse wheel X Y N        N wheel notches (up positive: zoom in)
+//   type TEXT                type the rest of the line into the focused text field
+//   key NAME [N]             press a key N times (Backspace, Delete, Enter, Left,
+//                            Right, Home, End, Tab, Escape)
 //   screenshot NAME          write NAME.png into the output folder
 #pragma once
 
@@ -22,7 +25,7 @@
 namespace asmplan::app {
 
 struct ScriptAction {
-  enum Kind { Size, Plan, Release, Break, Play, Click, Explain, Schedule, Mouse, Screenshot };
+  enum Kind { Size, Plan, Release, Break, Play, Click, Explain, Schedule, Mouse, Type, Key, Screenshot };
   Kind kind = Plan;
   std::vector<std::string> args;
   int line = 0;

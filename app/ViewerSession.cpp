@@ -177,6 +177,8 @@ bool ViewerSession::apply(const ScriptAction& a) {
     case ScriptAction::Size:
     case ScriptAction::Play:
     case ScriptAction::Mouse:
+    case ScriptAction::Type:
+    case ScriptAction::Key:
     case ScriptAction::Screenshot:
       break;
   }

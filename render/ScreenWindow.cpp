@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <utility>
 #include <vector>
 
 #include <X11/XKBlib.h>
@@ -219,6 +220,35 @@ void ScreenWindow::sendButton(int button, bool down) {
   Impl& x = *impl_;
   if (!x.xtest) throw RenderError("the X server has no XTest extension to send input with");
   XTestFakeButtonEvent(x.display, static_cast<unsigned>(button), down ? True : False, CurrentTime);
+}
+
+void ScreenWindow::sendKey(ViewerKey key, bool down) {
+  Impl& x = *impl_;
+  if (!x.xtest) throw RenderError("the X server has no XTest extension to send input with");
+  static const std::pair<ViewerKey, KeySym> syms[] = {
+      {ViewerKey::Tab, XK_Tab},       {ViewerKey::Left, XK_Left},           {ViewerKey::Right, XK_Right},
+      {ViewerKey::Up, XK_Up},         {ViewerKey::Down, XK_Down},           {ViewerKey::Home, XK_Home},
+      {ViewerKey::End, XK_End},       {ViewerKey::Delete, XK_Delete},       {ViewerKey::Backspace, XK_BackSpace},
+      {ViewerKey::Enter, XK_Return},  {ViewerKey::Escape, XK_Escape}};
+  for (const auto& [k, sym] : syms)
+    if (k == key) XTestFakeKeyEvent(x.display, XKeysymToKeycode(x.display, sym), down ? True : False, CurrentTime);
+}
+
+void ScreenWindow::sendText(const std::string& text) {
+  Impl& x = *impl_;
+  if (!x.xtest) throw RenderError("the X server has no XTest extension to send input with");
+  const KeyCode shift = XKeysymToKeycode(x.display, XK_Shift_L);
+  for (unsigned char ch : text) {
+    if (ch < 32 || ch > 126) throw RenderError("only printable ASCII can be typed into the window");
+    const KeySym sym = ch;  // Latin-1 keysyms are the characters' codes
+    const KeyCode code = XKeysymToKeycode(x.display, sym);
+    if (code == 0) throw RenderError(std::string("the keyboard map has no key for '") + static_cast<char>(ch) + "'");
+    const bool shifted = XkbKeycodeToKeysym(x.display, code, 0, 0) != sym;
+    if (shifted) XTestFakeKeyEvent(x.display, shift, True, CurrentTime);
+    XTestFakeKeyEvent(x.display, code, True, CurrentTime);
+    XTestFakeKeyEvent(x.display, code, False, CurrentTime);
+    if (shifted) XTestFakeKeyEvent(x.display, shift, False, CurrentTime);
+  }
 }
 
 void ScreenWindow::sync() { XSync(impl_->display, False); }

@@ -44,6 +44,8 @@ class ScreenWindow {
   // server has handled it (its events are then queued for poll()).
   void sendMotion(int x, int y);
   void sendButton(int button, bool down);  // 1 left, 2 middle, 3 right, 4/5 wheel up/down
+  void sendKey(ViewerKey key, bool down);
+  void sendText(const std::string& text);  // printable ASCII, shifted where the keymap needs it
   void sync();
 
  private:

@@ -42,7 +42,7 @@ TEST(Viewer, MouseScriptScreenshotsMatchTheirGoldens) {
   const auto dir = test::tempDir();
   const std::string script = (test::sourceRoot() / "tests/scripts/simple-mouse.view").string();
   ASSERT_EQ(shell(view(script, dir / "shots", dir / "err")), 0) << test::readFile(dir / "err");
-  for (const std::string name : {"mouse-plan-2", "mouse-orbit", "mouse-diagram", "mouse-node", "mouse-schedule"})
+  for (const std::string name : {"mouse-plan-2", "mouse-orbit", "mouse-diagram", "mouse-node", "mouse-schedule", "keyboard-schedule"})
     EXPECT_TRUE(test::matchesGolden(render::readPng((dir / "shots" / (name + ".png")).string()), "view-" + name));
 }
 
@@ -58,7 +58,7 @@ TEST(Viewer, WindowUnderXvfbShowsTheHeadlessFrames) {
                              (dir / "window").string() + " > /dev/null 2> " + (dir / "err").string();
   ASSERT_EQ(shell(window), 0) << test::readFile(dir / "err");
   ASSERT_EQ(shell(view(script + " --antialias 1", dir / "headless", dir / "err")), 0) << test::readFile(dir / "err");
-  for (const std::string name : {"mouse-plan-2", "mouse-orbit", "mouse-diagram", "mouse-node", "mouse-schedule"}) {
+  for (const std::string name : {"mouse-plan-2", "mouse-orbit", "mouse-diagram", "mouse-node", "mouse-schedule", "keyboard-schedule"}) {
     const auto a = render::readPng((dir / "window" / (name + ".png")).string());
     const auto b = render::readPng((dir / "headless" / (name + ".png")).string());
     ASSERT_EQ(a.width, b.width);
@@ -101,6 +101,10 @@ TEST(Viewer, ScriptErrorsNameTheLine) {
   EXPECT_NE(message("mouse drag 1 2 3 4 sideways").find("line 1"), std::string::npos);
   EXPECT_NE(message("mouse wheel 1 2 999").find("mouse wheel X Y N"), std::string::npos);
   EXPECT_EQ(message("mouse click 10 20\nmouse drag 1 2 3 4\nmouse drag 1 2 3 4 right\nmouse wheel 5 5 -2\n"), "accepted");
+  EXPECT_NE(message("key Space").find("key Backspace|Delete"), std::string::npos);
+  EXPECT_NE(message("key End 0").find("line 1"), std::string::npos);
+  EXPECT_NE(message("type").find("type TEXT"), std::string::npos);
+  EXPECT_EQ(message("type a,b c\nkey Backspace 3\nkey Enter\n"), "accepted");
   EXPECT_EQ(message("# comment\nplan 2  # the second\nclick n3\nexplain a|b\n"), "accepted");
   // Errors found when the script runs name the line too, and exit 2.
   const auto dir = test::tempDir();
