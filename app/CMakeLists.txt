@@ -1,6 +1,7 @@
 add_library(asmplan_app STATIC
   AnimateCommand.cpp
   AnimationRequest.cpp
+  BlockingCommand.cpp
   CountCommand.cpp
   DiagramRequest.cpp
   ExplainCommand.cpp

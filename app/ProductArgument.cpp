@@ -12,13 +12,16 @@ void ProductArgument::addTo(CLI::App* sub) {
                   "a synthetic family instead of a product: complete:N, chain:N, star:N, random:N:DEGREE:SEED");
 }
 
-std::unique_ptr<ProductAnalysis> ProductArgument::load() const {
+Product ProductArgument::loadProductOnly() const {
   if (!path.empty() && !synthetic.empty())
     throw InputError("", "PRODUCT", "give either a product or --synthetic, not both");
   if (path.empty() && synthetic.empty())
     throw InputError("", "PRODUCT", "missing: give a product folder, a product.json or --synthetic FAMILY:N");
-  Product p = synthetic.empty() ? loadProduct(path) : syntheticProduct(synthetic);
-  return std::make_unique<ProductAnalysis>(std::move(p));
+  return synthetic.empty() ? loadProduct(path) : syntheticProduct(synthetic);
+}
+
+std::unique_ptr<ProductAnalysis> ProductArgument::load() const {
+  return std::make_unique<ProductAnalysis>(loadProductOnly());
 }
 
 }  // namespace asmplan::app

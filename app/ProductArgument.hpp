@@ -18,6 +18,8 @@ struct ProductArgument {
   void addTo(CLI::App* sub);
   // Loads and analyses the product; throws InputError on bad input.
   std::unique_ptr<ProductAnalysis> load() const;
+  // Loads the product alone (no blocking computed).
+  Product loadProductOnly() const;
 };
 
 }  // namespace asmplan::app

@@ -26,21 +26,21 @@ std::string directionName(const Eigen::Vector3d& v) {
   return "(" + shortNumber(v[0]) + "," + shortNumber(v[1]) + "," + shortNumber(v[2]) + ")";
 }
 
-void addWithOpposite(DirectionSet& set, Eigen::Vector3d v) {
+}  // namespace
+
+void DirectionSet::add(Eigen::Vector3d v) {
   v.normalize();
   for (int k = 0; k < 3; ++k)
     if (std::abs(v[k]) < 1e-12) v[k] = 0.0;  // no "-0" and no drift
-  if (set.find(v) >= 0) return;
-  const int a = set.size();
-  set.vectors.push_back(v);
-  set.names.push_back(directionName(v));
-  set.vectors.push_back(-v);
-  set.names.push_back(directionName(-v));
-  set.opposite.push_back(a + 1);
-  set.opposite.push_back(a);
+  if (find(v) >= 0) return;
+  const int a = size();
+  vectors.push_back(v);
+  names.push_back(directionName(v));
+  vectors.push_back(-v);
+  names.push_back(directionName(-v));
+  opposite.push_back(a + 1);
+  opposite.push_back(a);
 }
-
-}  // namespace
 
 int DirectionSet::find(const Eigen::Vector3d& v) const {
   for (int i = 0; i < size(); ++i)
@@ -50,14 +50,14 @@ int DirectionSet::find(const Eigen::Vector3d& v) const {
 
 DirectionSet candidateDirections(const Product& p) {
   DirectionSet set;
-  addWithOpposite(set, Eigen::Vector3d::UnitX());
-  addWithOpposite(set, Eigen::Vector3d::UnitY());
-  addWithOpposite(set, Eigen::Vector3d::UnitZ());
+  set.add(Eigen::Vector3d::UnitX());
+  set.add(Eigen::Vector3d::UnitY());
+  set.add(Eigen::Vector3d::UnitZ());
   for (const auto& l : p.liaisons)
-    if (jointHasAxis(l.joint.type)) addWithOpposite(set, l.joint.axis);
-  for (const auto& d : p.extraDirections) addWithOpposite(set, d);
+    if (jointHasAxis(l.joint.type)) set.add(l.joint.axis);
+  for (const auto& d : p.extraDirections) set.add(d);
   for (const auto& o : p.splitOverrides)
-    if (o.direction) addWithOpposite(set, *o.direction);
+    if (o.direction) set.add(*o.direction);
   return set;
 }
 

@@ -20,6 +20,8 @@ struct DirectionSet {
   int size() const { return static_cast<int>(vectors.size()); }
   // Index of the direction equal to v within 1e-9, or -1.
   int find(const Eigen::Vector3d& v) const;
+  // Adds v (normalised; not zero) and -v, unless v is there already.
+  void add(Eigen::Vector3d v);
 };
 
 DirectionSet candidateDirections(const Product& p);

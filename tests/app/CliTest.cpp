@@ -338,5 +338,56 @@ TEST(CliSchedule, SampledOrdersAreReproducible) {
   EXPECT_EQ(plain.code, 0) << plain.err;
   EXPECT_NE(plain.out.find("1000 arrival orders (sample:1000:1)"), std::string::npos) << plain.out;
 }
+// The blocking relation as the planner computes it: the JSON contract, the
+// same answer for a direction asked alone as among all the candidates, and
+// what the simple product's geometry says (the cap on top at +z, the handle
+// at the bottom, the stick inside the receptacle, seated in both).
+TEST(CliBlocking, RelationOfTheSimpleProduct) {
+  const Outcome all = run("blocking " + simple() + " --json");
+  ASSERT_EQ(all.code, 0) << all.err;
+  const auto j = nlohmann::json::parse(all.out);
+  ASSERT_EQ(j["directions"].size(), 6u);  // the six axis directions (the joints' axes are among them)
+  for (const auto& d : j["directions"]) {
+    ASSERT_EQ(d["blocked_by"].size(), 4u);
+    ASSERT_EQ(d["vector"].size(), 3u);
+  }
+  auto blockedBy = [](const nlohmann::json& doc, const std::string& dir, const std::string& part) {
+    for (const auto& d : doc["directions"])
+      if (d["name"] == dir) return d["blocked_by"][part].get<std::vector<std::string>>();
+    return std::vector<std::string>{"no such direction"};
+  };
+  using V = std::vector<std::string>;
+  EXPECT_EQ(blockedBy(j, "+z", "cap"), V{});                // nothing above the cap
+  EXPECT_EQ(blockedBy(j, "+z", "stick"), V{"cap"});         // its top end sits in the cap's socket
+  EXPECT_EQ(blockedBy(j, "-z", "handle"), V{});             // nothing below the handle
+  EXPECT_EQ(blockedBy(j, "-z", "stick"), V{"handle"});
+  EXPECT_EQ(blockedBy(j, "+z", "handle"), (V{"cap", "stick", "receptacle"}));
+  EXPECT_EQ(blockedBy(j, "+x", "stick"), (V{"cap", "receptacle", "handle"}));  // trapped sideways
+  // Asked alone, a direction gives the same relation.
+  const Outcome one = run("blocking " + simple() + " --directions \"-z,+x\" --json");
+  ASSERT_EQ(one.code, 0) << one.err;
+  const auto k = nlohmann::json::parse(one.out);
+  ASSERT_EQ(k["directions"].size(), 2u);
+  EXPECT_EQ(k["directions"][0]["name"], "-z");
+  for (const std::string part : {"cap", "stick", "receptacle", "handle"}) {
+    EXPECT_EQ(blockedBy(k, "-z", part), blockedBy(j, "-z", part)) << part;
+    EXPECT_EQ(blockedBy(k, "+x", part), blockedBy(j, "+x", part)) << part;
+  }
+  const Outcome text = run("blocking " + simple() + " --directions +z");
+  EXPECT_NE(text.out.find("  handle: blocked by cap, stick, receptacle"), std::string::npos) << text.out;
+}
+
+TEST(CliBlocking, BadDirectionsAndNoGeometryExitTwo) {
+  for (const std::string dirs : {"+w", "(1,0)", "(0,0,0)", "(1,a,0)", "+x,,+y"}) {
+    const Outcome r = run("blocking " + simple() + " --directions \"" + dirs + "\"");
+    EXPECT_EQ(r.code, 2) << dirs;
+    EXPECT_NE(r.err.find("--directions"), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty());
+  }
+  const Outcome r = run("blocking --synthetic chain:4");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("no geometry"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace asmplan
