@@ -6,6 +6,7 @@ add_library(asmplan_app STATIC
   DiagramRequest.cpp
   ExplainCommand.cpp
   GraphCommand.cpp
+  ImportCommand.cpp
   GraphSession.cpp
   PlanCommand.cpp
   PlanSelection.cpp

@@ -5,6 +5,7 @@ add_library(asmplan_core STATIC
   ArrivalOrders.cpp
   AoStarSearch.cpp
   AtomicFile.cpp
+  ContactDetection.cpp
   CostModel.cpp
   Counts.cpp
   DirectionalBlocking.cpp
@@ -30,6 +31,7 @@ add_library(asmplan_core STATIC
   PrecedenceDiagram.cpp
   Product.cpp
   ProductAnalysis.cpp
+  ProductImport.cpp
   ProductLoader.cpp
   SplitExplanation.cpp
   SplitFeasibility.cpp
@@ -39,7 +41,8 @@ add_library(asmplan_core STATIC
   Workstation.cpp
 )
 add_library(asmplan::core ALIAS asmplan_core)
+find_package(Threads REQUIRED)  # the blocking relation is computed on every core
 target_include_directories(asmplan_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(asmplan_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Boost::headers
-  PRIVATE assimp::assimp PkgConfig::FCL)
+  PRIVATE assimp::assimp PkgConfig::FCL Threads::Threads)

@@ -1,5 +1,8 @@
 #include "core/DirectionalBlocking.hpp"
 
+#include <atomic>
+#include <thread>
+
 #include "core/MeshErosion.hpp"
 
 #include <map>
@@ -32,36 +35,61 @@ std::shared_ptr<Model> makeModel(const std::vector<Eigen::Vector3d>& vs,
   return model;
 }
 
+// A mesh's edges with the faces on each side, computed once per part: the
+// silhouette for a direction is then a scan of this table.
+struct EdgeTable {
+  struct Edge {
+    std::uint32_t a, b;
+    std::int64_t left = -1, right = -1;  // faces; right -1: a boundary edge, or one of more than two faces
+  };
+  std::vector<Edge> edges;
+  std::vector<Eigen::Vector3d> faceNormal;
+};
+
+EdgeTable edgeTable(const TriangleMesh& m) {
+  EdgeTable t;
+  t.faceNormal.resize(m.triangles.size());
+  std::vector<std::pair<std::pair<std::uint32_t, std::uint32_t>, std::size_t>> all;
+  all.reserve(m.triangles.size() * 3);
+  for (std::size_t f = 0; f < m.triangles.size(); ++f) {
+    const auto& tr = m.triangles[f];
+    t.faceNormal[f] = (m.vertices[tr[1]] - m.vertices[tr[0]]).cross(m.vertices[tr[2]] - m.vertices[tr[0]]);
+    for (int k = 0; k < 3; ++k) all.push_back({std::minmax(tr[k], tr[(k + 1) % 3]), f});
+  }
+  std::sort(all.begin(), all.end());
+  for (std::size_t k = 0; k < all.size();) {
+    std::size_t e = k;
+    while (e < all.size() && all[e].first == all[k].first) ++e;
+    EdgeTable::Edge edge{all[k].first.first, all[k].first.second, static_cast<std::int64_t>(all[k].second), -1};
+    if (e - k == 2) edge.right = static_cast<std::int64_t>(all[k + 1].second);
+    t.edges.push_back(edge);
+    k = e;
+  }
+  return t;
+}
+
 // The surface swept by the silhouette edges of `m` translating by `length`
 // along d. Together with the reverse sweep of the other part, it meets the
 // other part exactly when the translation collides (a first contact is a
 // vertex of one part on a face of the other, or an edge on an edge).
-std::shared_ptr<Model> silhouetteSweep(const TriangleMesh& m, const Eigen::Vector3d& d, double length) {
-  std::vector<Eigen::Vector3d> faceNormal(m.triangles.size());
-  for (std::size_t f = 0; f < m.triangles.size(); ++f) {
-    const auto& t = m.triangles[f];
-    faceNormal[f] = (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]);
-  }
-  auto sign = [&](std::size_t f) {
-    const double s = faceNormal[f].dot(d);
-    const double eps = 1e-12 * faceNormal[f].norm();
+std::shared_ptr<Model> silhouetteSweep(const TriangleMesh& m, const EdgeTable& table, const Eigen::Vector3d& d,
+                                       double length) {
+  auto sign = [&](std::int64_t f) {
+    const Eigen::Vector3d& n = table.faceNormal[static_cast<std::size_t>(f)];
+    const double s = n.dot(d);
+    const double eps = 1e-12 * n.norm();
     return s > eps ? 1 : (s < -eps ? -1 : 0);
   };
-  std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::size_t>> edges;
-  for (std::size_t f = 0; f < m.triangles.size(); ++f) {
-    const auto& t = m.triangles[f];
-    for (int k = 0; k < 3; ++k) edges[std::minmax(t[k], t[(k + 1) % 3])].push_back(f);
-  }
   std::vector<Eigen::Vector3d> vs;
   std::vector<std::array<std::uint32_t, 3>> ts;
   const Eigen::Vector3d shift = d * length;
-  for (const auto& [e, faces] : edges) {
-    bool silhouette = faces.size() != 2;
-    if (!silhouette) silhouette = sign(faces[0]) != sign(faces[1]) || sign(faces[0]) == 0;
+  for (const auto& e : table.edges) {
+    bool silhouette = e.right < 0;
+    if (!silhouette) silhouette = sign(e.left) != sign(e.right) || sign(e.left) == 0;
     if (!silhouette) continue;
     const auto base = static_cast<std::uint32_t>(vs.size());
-    const Eigen::Vector3d& a = m.vertices[e.first];
-    const Eigen::Vector3d& b = m.vertices[e.second];
+    const Eigen::Vector3d& a = m.vertices[e.a];
+    const Eigen::Vector3d& b = m.vertices[e.b];
     vs.push_back(a);
     vs.push_back(b);
     vs.push_back(b + shift);
@@ -143,37 +171,57 @@ DirectionalBlocking DirectionalBlocking::compute(const Product& p, const Directi
     return false;
   };
 
-  // Sweeps are built lazily: many pairs are culled by their boxes.
-  std::vector<std::shared_ptr<Model>> sweeps(static_cast<std::size_t>(n) * b.dirs_);
-  std::vector<char> built(sweeps.size(), 0);
-  auto sweep = [&](int part, int d) -> const std::shared_ptr<Model>& {
-    const std::size_t k = static_cast<std::size_t>(d) * n + part;
-    if (!built[k]) {
-      sweeps[k] = silhouetteSweep(meshes[part], directions.vectors[d], length);
-      built[k] = 1;
-    }
-    return sweeps[k];
-  };
+  std::vector<EdgeTable> tables;
+  for (const auto& m : meshes) tables.push_back(edgeTable(m));
 
-  for (int d = 0; d < b.dirs_; ++d) {
-    const int od = directions.opposite[d];
-    const Eigen::Vector3d& dv = directions.vectors[d];
-    for (int i = 0; i < n; ++i) {
-      for (int j = i + 1; j < n; ++j) {
-        // i moving along d against j fixed; the same relative motion as j
-        // moving along -d against i.
-        bool blocked = overlapping(i, j);
-        if (!blocked && mayBlock(boxes[i], boxes[j], dv)) {
-          ++b.sweeps_;
-          blocked = collides(sweep(i, d), models[j]) || collides(sweep(j, od), models[i]);
+  // Each direction with its opposite is one task: i moving along d against
+  // j is the same relative motion as j moving along -d against i. The tasks
+  // share nothing but the read-only models and run on every core; each
+  // builds its sweeps lazily (many pairs are culled by their boxes) and
+  // drops them when done.
+  std::vector<int> tasks;
+  for (int d = 0; d < b.dirs_; ++d)
+    if (directions.opposite[d] < 0 || d < directions.opposite[d]) tasks.push_back(d);
+  std::atomic<std::size_t> next{0};
+  std::atomic<long long> swept{0};
+  auto work = [&] {
+    for (std::size_t t; (t = next++) < tasks.size();) {
+      const int d = tasks[t], od = directions.opposite[d];
+      std::vector<std::shared_ptr<Model>> sweeps(static_cast<std::size_t>(2 * n));
+      std::vector<char> built(sweeps.size(), 0);
+      auto sweep = [&](int part, int which) -> const std::shared_ptr<Model>& {  // which 0: along d, 1: along od
+        const std::size_t k = static_cast<std::size_t>(which) * n + part;
+        if (!built[k]) {
+          sweeps[k] = silhouetteSweep(meshes[part], tables[part], directions.vectors[which ? od : d], length);
+          built[k] = 1;
         }
-        if (blocked) {
-          b.blockers_[static_cast<std::size_t>(d) * n + i].set(j);
-          b.blockers_[static_cast<std::size_t>(od) * n + j].set(i);
+        return sweeps[k];
+      };
+      for (int pass = 0; pass < (od >= 0 && od != d ? 2 : 1); ++pass) {
+        const int dd = pass ? od : d;
+        const Eigen::Vector3d& dv = directions.vectors[dd];
+        for (int i = 0; i < n; ++i) {
+          for (int j = i + 1; j < n; ++j) {
+            bool blocked = overlapping(i, j);
+            if (!blocked && mayBlock(boxes[i], boxes[j], dv)) {
+              ++swept;
+              blocked = collides(sweep(i, pass), models[j]) || collides(sweep(j, 1 - pass), models[i]);
+            }
+            if (blocked) {
+              b.blockers_[static_cast<std::size_t>(dd) * n + i].set(j);
+              if (od >= 0) b.blockers_[static_cast<std::size_t>(pass ? d : od) * n + j].set(i);
+            }
+          }
         }
       }
     }
-  }
+  };
+  const unsigned threads = std::max(1u, std::min(std::thread::hardware_concurrency(), static_cast<unsigned>(tasks.size())));
+  std::vector<std::thread> pool;
+  for (unsigned k = 1; k < threads; ++k) pool.emplace_back(work);
+  work();
+  for (auto& th : pool) th.join();
+  b.sweeps_ = swept;
   return b;
 }
 

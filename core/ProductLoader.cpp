@@ -239,7 +239,8 @@ Product loadProduct(const std::string& path, const LoadOptions& options) {
     std::map<std::pair<int, int>, std::size_t> seen;
     for (std::size_t k = 0; k < ls->arraySize(); ++k) {
       const auto lr = ls->at(k);
-      lr.onlyKeys({"parts", "joint", "operation"});
+      lr.onlyKeys({"parts", "joint", "operation", "detected"});
+      if (auto d = lr.optionalField("detected")) d->onlyKeys({"guess", "review"});  // what import guessed, for the reader
       const auto pf = lr.field("parts");
       if (pf.arraySize() != 2) pf.fail("a liaison joins exactly two parts");
       int ends[2];
