@@ -10,6 +10,7 @@ add_executable(asmplan_core_tests
   core/AndOrGraphTest.cpp
   core/CountsTest.cpp
   core/DirectionalBlockingTest.cpp
+  core/ImportTest.cpp
   core/LargeArrayTest.cpp
   core/MeshLoaderTest.cpp
   core/MobilityTest.cpp

@@ -1,0 +1,118 @@
+// Import from meshes (core/ProductImport.hpp) on the Bourjault pens of
+// ../shared/data/aplan, with expectations from their geometry: the pen is a
+// coaxial stack along x (ink in the cartridge, the cartridge in the head,
+// the head in the body, the button and the cap on the body's ends), so
+// every contact is a cylindrical fit about the x axis, the contacts form a
+// tree, and a coaxial fit stops each part moving across the axis against
+// its neighbours. The detailed pen is the same pen: the same liaisons.
+// Smoke tests import every assembly of the data and compute its blocking.
+#include <algorithm>
+#include <filesystem>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "core/AndOrGraphBuilder.hpp"
+#include "core/DirectionalBlocking.hpp"
+#include "core/Directions.hpp"
+#include "core/InputError.hpp"
+#include "core/ProductAnalysis.hpp"
+#include "core/ProductImport.hpp"
+#include "tests/support/TestProducts.hpp"
+
+namespace asmplan {
+namespace {
+
+std::filesystem::path data(const std::string& folder) { return test::sourceRoot() / "../shared/data/aplan" / folder; }
+
+#define REQUIRE_DATA(folder)                                                                     \
+  if (!std::filesystem::exists(data(folder) / "manifest.json"))                                   \
+  GTEST_SKIP() << "no " << data(folder) << " (the shared data lives beside the repository)"
+
+std::set<std::pair<std::string, std::string>> liaisonNames(const Product& p) {
+  std::set<std::pair<std::string, std::string>> s;
+  for (const auto& l : p.liaisons) s.insert(std::minmax(p.parts[static_cast<std::size_t>(l.a)].name, p.parts[static_cast<std::size_t>(l.b)].name));
+  return s;
+}
+
+TEST(Import, PenIsACoaxialStack) {
+  REQUIRE_DATA("001_bourjault_pen_simple");
+  const ImportedProduct imp = importProduct(data("001_bourjault_pen_simple").string(), {});
+  const Product& p = imp.product;
+  ASSERT_EQ(p.partCount(), 6);
+  EXPECT_DOUBLE_EQ(p.contactTolerance, 0.1);  // a pen is far smaller than 1000 mm: the 0.1 mm floor
+  const std::set<std::pair<std::string, std::string>> expected{
+      {"cartridge_001", "ink_001"}, {"cartridge_001", "head_001"}, {"body_001", "head_001"},
+      {"body_001", "button_001"},   {"body_001", "cap_001"}};
+  EXPECT_EQ(liaisonNames(p), expected);
+  ASSERT_EQ(imp.components.size(), 1u);  // five contacts joining six parts: a tree
+  for (std::size_t k = 0; k < imp.contacts.size(); ++k) {
+    const Contact& c = imp.contacts[k];
+    EXPECT_EQ(c.kind, Contact::Cylindrical) << imp.evidence[k];
+    EXPECT_GT(std::abs(c.axis.x()), 0.9999) << imp.evidence[k];  // about x, snapped
+    EXPECT_EQ(p.liaisons[k].joint.type, JointType::Cylindrical);
+    EXPECT_EQ(p.operations[static_cast<std::size_t>(p.liaisons[k].operation)].name, "insert");
+  }
+  EXPECT_TRUE(imp.fasteners.empty());  // nothing small holds two parts: no screws in a pen
+  // Across the axis, each part is held by the parts it fits with.
+  DirectionSet dirs;
+  dirs.add(Eigen::Vector3d::UnitY());
+  dirs.add(Eigen::Vector3d::UnitZ());
+  const DirectionalBlocking b = DirectionalBlocking::compute(p, dirs);
+  for (const auto& l : p.liaisons)
+    for (int d = 0; d < dirs.size(); ++d) {
+      EXPECT_TRUE(b.blockers(d, l.a).test(l.b)) << p.parts[static_cast<std::size_t>(l.a)].name << " along " << dirs.names[static_cast<std::size_t>(d)];
+      EXPECT_TRUE(b.blockers(d, l.b).test(l.a)) << p.parts[static_cast<std::size_t>(l.b)].name << " along " << dirs.names[static_cast<std::size_t>(d)];
+    }
+  // It plans: every node is a connected subassembly of the tree (at most its
+  // 24 subtrees), and the whole pen has a plan.
+  ProductAnalysis a(p);
+  const BuildResult r = a.buildGraph();
+  EXPECT_EQ(r.status, BuildStatus::Complete);
+  EXPECT_LE(r.graph.nodeCount(), 24u);
+  EXPECT_GT(r.graph.hyperarcCount(), 0u);
+}
+
+TEST(Import, DetailedPenHasTheSameLiaisons) {
+  REQUIRE_DATA("001_bourjault_pen_simple");
+  REQUIRE_DATA("002_bourjault_pen_complex");
+  const ImportedProduct simple = importProduct(data("001_bourjault_pen_simple").string(), {});
+  const ImportedProduct complex = importProduct(data("002_bourjault_pen_complex").string(), {});
+  EXPECT_EQ(liaisonNames(simple.product), liaisonNames(complex.product));
+}
+
+TEST(Import, EveryAssemblyOfTheDataImports) {
+  for (const std::string folder : {"001_bourjault_pen_simple", "002_bourjault_pen_complex", "003_multiplate_clutch",
+                                   "004_shear_mold", "005_centrifugal_pump", "006_diaphragm_pump", "008_toy_truck"}) {
+    if (!std::filesystem::exists(data(folder) / "manifest.json")) GTEST_SKIP() << "no " << data(folder);
+    const ImportedProduct imp = importProduct(data(folder).string(), {});
+    const Product& p = imp.product;
+    EXPECT_EQ(p.liaisons.size(), imp.contacts.size()) << folder;
+    EXPECT_EQ(imp.evidence.size(), imp.contacts.size()) << folder;
+    EXPECT_GE(p.liaisons.size(), static_cast<std::size_t>(p.partCount() - 1)) << folder << ": connected needs n-1";
+    EXPECT_EQ(imp.components.size(), 1u) << folder << ": the contact graph is connected";
+    for (const auto& l : p.liaisons) EXPECT_LT(l.a, l.b);
+  }
+}
+
+TEST(Import, BadSourcesNameTheProblem) {
+  const auto dir = test::tempDir();
+  EXPECT_THROW(importProduct((dir / "missing").string(), {}), InputError);
+  std::filesystem::create_directories(dir / "empty");
+  try {
+    importProduct((dir / "empty").string(), {});
+    FAIL() << "an empty folder imported";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no meshes found"), std::string::npos) << e.what();
+  }
+  test::writeFile(dir / "m" / "manifest.json", R"({"parts": [{"name": "a"}]})");
+  try {
+    importProduct((dir / "m").string(), {});
+    FAIL() << "a part without a mesh imported";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("parts[0]"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace asmplan
