@@ -18,6 +18,10 @@ void GraphSession::addTo(CLI::App* sub) {
   sub->add_option("--max-hyperarcs", limits.maxHyperarcs, "stop when the graph has more hyperarcs than this")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{4'000'000'000}))
       ->capture_default_str();
+  sub->add_option("--max-splits", limits.maxRootSplits,
+                  "refuse at once when the whole product has more candidate splits than this (estimated)")
+      ->check(CLI::Range(1.0, 1e300))
+      ->capture_default_str();
 }
 
 int GraphSession::build() {
@@ -32,6 +36,13 @@ int GraphSession::build() {
     };
   }
   built = analysis->buildGraph(options);
+  if (built.status == BuildStatus::LimitReached && built.splitsEstimated > 0) {
+    std::cerr << "asmplan: " << analysis->product().name << ": " << built.message
+              << ". Plan a smaller product: remove parts that need no planning (fasteners, say) from product.json, "
+                 "or check its liaisons (asmplan blocking, the \"detected\" notes of an import); --max-splits "
+                 "raises the limit\n";
+    return kBadInput;
+  }
   if (built.status == BuildStatus::LimitReached) {
     std::cerr << "asmplan: " << analysis->product().name << ": " << built.message
               << " (raise --max-nodes or --max-hyperarcs if memory allows: a hyperarc takes 16 bytes)\n";

@@ -1,5 +1,8 @@
 #include "core/AndOrGraphBuilder.hpp"
 
+#include <cmath>
+#include <sstream>
+
 #include <algorithm>
 #include <numeric>
 #include <stdexcept>
@@ -49,6 +52,16 @@ class Builder {
     if (unstable_.count(all)) {
       r.status = BuildStatus::NotAssemblable;
       r.message = "the whole product is declared unstable";
+      return r;
+    }
+    if (const double splits = estimateSplits(all); splits > opt_.maxRootSplits) {
+      r.status = BuildStatus::LimitReached;
+      std::ostringstream m;
+      m.precision(2);
+      m << "the whole product has about " << splits << " candidate splits along its liaisons (estimated), more than "
+        << opt_.maxRootSplits << ": building its AND/OR graph would take hours";
+      r.message = m.str();
+      r.splitsEstimated = splits;
       return r;
     }
     const std::size_t rootSlot = table_.slot(all, zobrist(all));
@@ -161,6 +174,48 @@ class Builder {
       addArc({ic, ir}, cMoves ? 0 : 1, dir, costs_.operation<W>(kids));
     });
     if (opt_.maxArity > 2) expandMulti(s);
+  }
+
+  // How many sets enumerateConnected would emit for s, by Knuth's estimator
+  // of a search tree's size: random paths from the root, each node's
+  // branching multiplied along the way (unbiased; a fixed seed, so the same
+  // answer every run). Milliseconds, where the enumeration takes hours.
+  double estimateSplits(const Set& s) const {
+    const int v0 = s.lowest();
+    std::uint64_t state = 0x9e3779b97f4a7c15ull;
+    auto random = [&state] {  // splitmix64
+      std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+      z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+      z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+      return z ^ (z >> 31);
+    };
+    const int probes = 2000;
+    double total = 0;
+    std::vector<int> idx;
+    for (int k = 0; k < probes; ++k) {
+      Set c = Set::single(v0), excluded = c, nbrs = (adj_[v0] & s).minus(c);
+      double weight = 1, size = 1;
+      for (;;) {
+        const Set cand = nbrs.minus(excluded);
+        if (cand.none()) break;
+        idx.clear();
+        cand.forEach([&](int i) { idx.push_back(i); });
+        const int m = static_cast<int>(idx.size());
+        if (m >= 60) return 1e300;  // more than 2^60 at one step
+        weight *= std::ldexp(1.0, m) - 1;
+        size += weight;
+        std::uint64_t pick = 0;
+        while (pick == 0) pick = random() & ((std::uint64_t{1} << m) - 1);
+        Set t, tadj;
+        for (int b = 0; b < m; ++b)
+          if (pick >> b & 1) t.set(idx[static_cast<std::size_t>(b)]), tadj |= adj_[idx[static_cast<std::size_t>(b)]];
+        excluded |= cand;
+        c |= t;
+        nbrs = ((nbrs | tadj) & s).minus(c);
+      }
+      total += size;
+    }
+    return total / probes;
   }
 
   // Every connected C with c0 <= C <= s, grown from c (connected, holding

@@ -18,6 +18,10 @@ struct BuildOptions {
   // Defaults sized for a 24 GiB machine: a hyperarc takes 16 bytes.
   std::uint64_t maxNodes = 20'000'000;
   std::uint64_t maxHyperarcs = 400'000'000;
+  // Before anything is built, the number of candidate splits of the whole
+  // product (connected subassemblies holding its first part) is estimated;
+  // above this the build is refused at once: it would run for hours.
+  double maxRootSplits = 1e8;
   // Called now and then during long builds (at most every 1024 expanded
   // nodes) with the nodes expanded so far, the nodes found and the
   // hyperarcs made. Unset: no calls.
@@ -34,6 +38,7 @@ struct BuildResult {
   AndOrGraph graph;
   BuildStatus status = BuildStatus::Complete;
   std::string message;  // why, when not Complete
+  double splitsEstimated = 0;  // set when refused up front for maxRootSplits
 };
 
 // The graph of `p` under `feasibility`; weights from the default cost model.

@@ -1,5 +1,6 @@
 #include "core/AndOrGraph.hpp"
 
+#include <cmath>
 #include <map>
 #include <sstream>
 
@@ -209,6 +210,38 @@ TEST(AndOrGraph, WideProductsUseWiderBitsets) {
     for (std::size_t v = 0; v < r.graph.nodeCount(); v += 97)
       EXPECT_EQ(r.graph.findNode(r.graph.nodeParts(v)), static_cast<long long>(v));
   }
+}
+
+// The up-front estimate of the whole product's candidate splits (Knuth's
+// estimator of the enumeration): near the closed forms, and a product far
+// beyond the limit refused at once with the estimate in the message.
+TEST(BuildLimits, SplitEstimateFollowsTheClosedForms) {
+  auto estimate = [](const std::string& spec, double limit) {
+    ProductAnalysis a(syntheticProduct(spec));
+    BuildOptions o;
+    o.maxRootSplits = limit;
+    return a.buildGraph(o);
+  };
+  // complete:N: every subset holding the first part is connected: 2^(N-1)
+  // of them. Refused just below that, built just above.
+  for (int n : {10, 16, 20}) {
+    const double exact = std::ldexp(1.0, n - 1);
+    const BuildResult refused = estimate("complete:" + std::to_string(n), exact / 2);
+    ASSERT_EQ(refused.status, BuildStatus::LimitReached) << n;
+    EXPECT_NEAR(refused.splitsEstimated / exact, 1.0, 0.25) << n;
+    EXPECT_NE(refused.message.find("candidate splits"), std::string::npos);
+    if (n <= 16) {
+      EXPECT_EQ(estimate("complete:" + std::to_string(n), exact * 2).status, BuildStatus::Complete) << n;
+    }
+  }
+  // chain:N from an end: the N prefixes, exactly (the tree has one path).
+  const BuildResult chain = estimate("chain:30", 10);
+  ASSERT_EQ(chain.status, BuildStatus::LimitReached);
+  EXPECT_DOUBLE_EQ(chain.splitsEstimated, 30.0);
+  // complete:60 is refused in milliseconds, not after hours.
+  const BuildResult huge = estimate("complete:60", 1e8);
+  ASSERT_EQ(huge.status, BuildStatus::LimitReached);
+  EXPECT_GT(huge.splitsEstimated, 1e16);
 }
 
 }  // namespace
