@@ -23,6 +23,7 @@ namespace {
 struct ImportCliOptions {
   std::string source, out, name;
   double tolerance = 0;
+  bool replace = false;
 };
 
 }  // namespace
@@ -36,9 +37,13 @@ Command addImportCommand(CLI::App& app) {
   sub->add_option("--tolerance", opts->tolerance,
                   "surfaces closer than this touch, in the meshes' unit (default: 0.1 mm, or 1e-4 of the product's size)")
       ->check(CLI::PositiveNumber);
+  sub->add_flag("--replace", opts->replace, "replace --out if it is a product folder (it holds a product.json)");
   return {sub, [opts]() -> int {
             const fs::path out(opts->out);
-            if (fs::exists(out)) throw InputError(opts->out, "--out", "already exists: give a new folder (nothing was changed)");
+            if (fs::exists(out) && !opts->replace)
+              throw InputError(opts->out, "--out", "already exists: give a new folder, or --replace (nothing was changed)");
+            if (fs::exists(out) && !fs::exists(out / "product.json"))
+              throw InputError(opts->out, "--out", "is not a product folder (no product.json): not replaced");
             const auto start = std::chrono::steady_clock::now();
             ImportOptions o;
             o.name = opts->name;
@@ -64,7 +69,14 @@ Command addImportCommand(CLI::App& app) {
               writeFileAtomically((tmp / "product.json").string(),
                                   [&](std::ostream& os) { os << importedProductJson(imp, paths); });
               (void)loadProduct(tmp.string());  // what we wrote reads back
-              fs::rename(tmp, out);
+              if (fs::exists(out)) {  // the old product goes only once the new one is complete
+                const fs::path old = parent / (out.filename().string() + ".old-" + std::to_string(::getpid()));
+                fs::rename(out, old);
+                fs::rename(tmp, out);
+                fs::remove_all(old);
+              } else {
+                fs::rename(tmp, out);
+              }
             } catch (...) {
               std::error_code ec;
               fs::remove_all(tmp, ec);

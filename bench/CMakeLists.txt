@@ -25,3 +25,7 @@ target_compile_definitions(asmplan_bench_animation PRIVATE ASMPLAN_SOURCE_DIR="$
 add_executable(asmplan_bench_viewer ViewerBench.cpp)
 target_link_libraries(asmplan_bench_viewer PRIVATE asmplan::render benchmark::benchmark)
 target_compile_definitions(asmplan_bench_viewer PRIVATE ASMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(asmplan_bench_import ImportBench.cpp)
+target_link_libraries(asmplan_bench_import PRIVATE asmplan::core benchmark::benchmark)
+target_compile_definitions(asmplan_bench_import PRIVATE ASMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -2,6 +2,7 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -387,6 +388,72 @@ TEST(CliBlocking, BadDirectionsAndNoGeometryExitTwo) {
   const Outcome r = run("blocking --synthetic chain:4");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("no geometry"), std::string::npos) << r.err;
+}
+
+// A box as an ASCII STL, outward normals.
+std::string boxStl(const std::array<double, 3>& lo, const std::array<double, 3>& hi) {
+  std::string out = "solid box\n";
+  auto v = [&](int x, int y, int z) {
+    return std::array<double, 3>{x ? hi[0] : lo[0], y ? hi[1] : lo[1], z ? hi[2] : lo[2]};
+  };
+  auto tri = [&](std::array<double, 3> a, std::array<double, 3> b, std::array<double, 3> c) {
+    out += "facet normal 0 0 0\nouter loop\n";
+    for (const auto& p : {a, b, c})
+      out += "vertex " + std::to_string(p[0]) + " " + std::to_string(p[1]) + " " + std::to_string(p[2]) + "\n";
+    out += "endloop\nendfacet\n";
+  };
+  // Each face as two triangles, counter-clockwise seen from outside.
+  const int faces[6][4][3] = {{{0, 0, 0}, {0, 1, 0}, {1, 1, 0}, {1, 0, 0}}, {{0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}},
+                              {{0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1}}, {{0, 1, 0}, {0, 1, 1}, {1, 1, 1}, {1, 1, 0}},
+                              {{0, 0, 0}, {0, 0, 1}, {0, 1, 1}, {0, 1, 0}}, {{1, 0, 0}, {1, 1, 0}, {1, 1, 1}, {1, 0, 1}}};
+  for (const auto& f : faces) {
+    tri(v(f[0][0], f[0][1], f[0][2]), v(f[1][0], f[1][1], f[1][2]), v(f[2][0], f[2][1], f[2][2]));
+    tri(v(f[0][0], f[0][1], f[0][2]), v(f[2][0], f[2][1], f[2][2]), v(f[3][0], f[3][1], f[3][2]));
+  }
+  return out + "endsolid box\n";
+}
+
+// Import from a folder of meshes: two boxes side by side touch on a plane
+// across x (a planar liaison, placed), a third box far away makes a second
+// component; the product reads back and plans; errors change nothing.
+TEST(CliImport, BoxesSideBySide) {
+  const auto dir = test::tempDir();
+  test::writeFile(dir / "meshes" / "left.stl", boxStl({0, 0, 0}, {10, 10, 10}));
+  test::writeFile(dir / "meshes" / "right.stl", boxStl({10, 0, 0}, {20, 10, 10}));
+  const Outcome r = run("import " + (dir / "meshes").string() + " --out " + (dir / "p").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("2 parts, 1 liaisons"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(test::readFile(dir / "p" / "product.json"));
+  ASSERT_EQ(j["liaisons"].size(), 1u);
+  EXPECT_EQ(j["liaisons"][0]["joint"]["type"], "planar");
+  EXPECT_EQ(std::abs(j["liaisons"][0]["joint"]["normal"][0].get<double>()), 1.0);
+  EXPECT_EQ(j["liaisons"][0]["operation"], "place");
+  EXPECT_TRUE(j["liaisons"][0]["detected"]["review"].get<bool>());
+  EXPECT_TRUE(std::filesystem::exists(dir / "p" / "meshes" / "left.stl"));
+  const Outcome plan = run("plan " + (dir / "p").string() + " --json");
+  EXPECT_EQ(plan.code, 0) << plan.err;
+  // Into an existing folder: refused, the folder untouched; --replace only for a product.
+  const Outcome again = run("import " + (dir / "meshes").string() + " --out " + (dir / "p").string());
+  EXPECT_EQ(again.code, 2);
+  EXPECT_NE(again.err.find("already exists"), std::string::npos) << again.err;
+  EXPECT_EQ(run("import " + (dir / "meshes").string() + " --out " + (dir / "p").string() + " --replace").code, 0);
+  const Outcome notProduct = run("import " + (dir / "meshes").string() + " --out " + (dir / "meshes").string() + " --replace");
+  EXPECT_EQ(notProduct.code, 2);
+  EXPECT_TRUE(std::filesystem::exists(dir / "meshes" / "right.stl"));
+  // A box far away: two components, reported.
+  test::writeFile(dir / "meshes" / "far.stl", boxStl({100, 0, 0}, {110, 10, 10}));
+  const Outcome split = run("import " + (dir / "meshes").string() + " --out " + (dir / "q").string());
+  EXPECT_EQ(split.code, 0) << split.err;
+  EXPECT_NE(split.out.find("not connected: 2 components"), std::string::npos) << split.out;
+  // Bad sources: exit 2, nothing written, no temporary folder left.
+  EXPECT_EQ(run("import " + (dir / "none").string() + " --out " + (dir / "r").string()).code, 2);
+  test::writeFile(dir / "bad" / "x.stl", "solid nothing\nendsolid nothing\n");
+  const Outcome bad = run("import " + (dir / "bad").string() + " --out " + (dir / "r").string());
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("x.stl"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "r"));
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".partial-"), std::string::npos) << e.path();
 }
 
 }  // namespace

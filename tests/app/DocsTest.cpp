@@ -1,4 +1,5 @@
 // The documentation's examples are run, so that they cannot go stale.
+#include <algorithm>
 #include <regex>
 #include <sstream>
 
@@ -35,27 +36,39 @@ TEST(Docs, ProductFormatExampleLoads) {
 }
 
 TEST(Docs, ReadmeCommandsRun) {
-  // Every line of the README's shell blocks that runs build/bin/asmplan.
+  // Every line of the README's shell blocks that runs build/bin/asmplan. A
+  // block that reads ../shared/data (the real assemblies beside the
+  // repository) runs only where that folder exists.
   std::istringstream readme(test::readFile(test::sourceRoot() / "README.md"));
-  std::string line;
+  const bool haveData = std::filesystem::exists(test::sourceRoot() / "../shared/data");
+  std::vector<std::vector<std::string>> blocks;
   bool inShell = false;
-  int ran = 0;
-  while (std::getline(readme, line)) {
+  for (std::string line; std::getline(readme, line);) {
     if (line.rfind("```", 0) == 0) {
       inShell = line == "```sh";
+      if (inShell) blocks.emplace_back();
       continue;
     }
-    // Commands run as they are, or on a virtual X server (xvfb-run).
-    const std::string xvfb = "xvfb-run -a ";
-    const std::size_t at = line.rfind(xvfb, 0) == 0 ? xvfb.size() : 0;
-    if (!inShell || line.compare(at, 18, "build/bin/asmplan ") != 0) continue;
-    std::string command = line.substr(0, line.find("  #"));  // drop the comment
-    command.replace(at, std::string("build/bin/asmplan").size(), ASMPLAN_BINARY);
-    // The README's commands write into out/, which scripts/demo creates.
-    const std::string full = "cd '" + test::sourceRoot().string() + "' && mkdir -p out && " + command + " > /dev/null 2>&1";
-    const int status = std::system(full.c_str());
-    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << line;
-    ++ran;
+    if (inShell) blocks.back().push_back(line);
+  }
+  int ran = 0;
+  for (const auto& block : blocks) {
+    const bool needsData = std::any_of(block.begin(), block.end(),
+                                       [](const std::string& l) { return l.find("../shared/data") != std::string::npos; });
+    if (needsData && !haveData) continue;
+    for (const std::string& line : block) {
+      // Commands run as they are, or on a virtual X server (xvfb-run).
+      const std::string xvfb = "xvfb-run -a ";
+      const std::size_t at = line.rfind(xvfb, 0) == 0 ? xvfb.size() : 0;
+      if (line.compare(at, 18, "build/bin/asmplan ") != 0) continue;
+      std::string command = line.substr(0, line.find("  #"));  // drop the comment
+      command.replace(at, std::string("build/bin/asmplan").size(), ASMPLAN_BINARY);
+      // The README's commands write into out/, which scripts/demo creates.
+      const std::string full = "cd '" + test::sourceRoot().string() + "' && mkdir -p out && " + command + " > /dev/null 2>&1";
+      const int status = std::system(full.c_str());
+      EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << line;
+      ++ran;
+    }
   }
   EXPECT_GE(ran, 5);
 }

@@ -1,0 +1,83 @@
+// Real products from ../shared/data/aplan: import (meshes read, contacts
+// found and classified), the blocking relation over the planner's candidate
+// directions, and the AND/OR graph where it can be built (or its refusal up
+// front). Targets: the 88-part pump imported and its blocking computed in
+// under 10 s; every product that can be planned, planned in under 30 s.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include "core/DirectionalBlocking.hpp"
+#include "core/Directions.hpp"
+#include "core/PlanSearch.hpp"
+#include "core/ProductAnalysis.hpp"
+#include "core/ProductImport.hpp"
+
+namespace {
+
+using namespace asmplan;
+
+std::filesystem::path folderOf(const std::string& name) {
+  return std::filesystem::path(ASMPLAN_SOURCE_DIR) / "../shared/data/aplan" / name;
+}
+
+bool haveData(benchmark::State& state, const std::string& name) {
+  if (std::filesystem::exists(folderOf(name) / "manifest.json")) return true;
+  state.SkipWithError(("no data at " + folderOf(name).string()).c_str());
+  return false;
+}
+
+void BM_Import(benchmark::State& state, std::string name) {
+  if (!haveData(state, name)) return;
+  std::size_t liaisons = 0;
+  for (auto _ : state) liaisons = importProduct(folderOf(name).string(), {}).product.liaisons.size();
+  state.counters["liaisons"] = static_cast<double>(liaisons);
+}
+
+void BM_Blocking(benchmark::State& state, std::string name) {
+  if (!haveData(state, name)) return;
+  const Product p = importProduct(folderOf(name).string(), {}).product;
+  const DirectionSet dirs = candidateDirections(p);
+  for (auto _ : state) benchmark::DoNotOptimize(DirectionalBlocking::compute(p, dirs));
+  state.counters["directions"] = dirs.size();
+  state.counters["parts"] = p.partCount();
+}
+
+// The graph and the best plan, from the imported product (blocking included).
+void BM_Plan(benchmark::State& state, std::string name) {
+  if (!haveData(state, name)) return;
+  const Product p = importProduct(folderOf(name).string(), {}).product;
+  BuildResult r;
+  for (auto _ : state) {
+    ProductAnalysis a(p);
+    r = a.buildGraph();
+    if (r.status == BuildStatus::Complete) benchmark::DoNotOptimize(bestAssemblyPlans(r.graph, p, {}));
+  }
+  state.counters["nodes"] = static_cast<double>(r.graph.nodeCount());
+  state.counters["hyperarcs"] = static_cast<double>(r.graph.hyperarcCount());
+  state.counters["built"] = r.status == BuildStatus::Complete ? 1 : 0;
+  state.counters["est_splits"] = r.splitsEstimated;
+}
+
+#define PRODUCT(id, folder)                                                                                  \
+  BENCHMARK_CAPTURE(BM_Import, id, std::string(folder))->Unit(benchmark::kMillisecond)->Iterations(1);       \
+  BENCHMARK_CAPTURE(BM_Blocking, id, std::string(folder))->Unit(benchmark::kMillisecond)->Iterations(1);
+PRODUCT(pen_simple, "001_bourjault_pen_simple")
+PRODUCT(pen_complex, "002_bourjault_pen_complex")
+PRODUCT(clutch, "003_multiplate_clutch")
+PRODUCT(shear_mold, "004_shear_mold")
+PRODUCT(centrifugal_pump, "005_centrifugal_pump")
+PRODUCT(diaphragm_pump, "006_diaphragm_pump")
+PRODUCT(toy_truck, "008_toy_truck")
+
+BENCHMARK_CAPTURE(BM_Plan, pen_simple, std::string("001_bourjault_pen_simple"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Plan, pen_complex, std::string("002_bourjault_pen_complex"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Plan, shear_mold, std::string("004_shear_mold"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Plan, clutch_no_plan, std::string("003_multiplate_clutch"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Plan, diaphragm_pump_refused, std::string("006_diaphragm_pump"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Plan, toy_truck_refused, std::string("008_toy_truck"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Plan, centrifugal_pump_refused, std::string("005_centrifugal_pump"))->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();
