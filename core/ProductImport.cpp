@@ -241,7 +241,12 @@ std::string importedProductJson(const ImportedProduct& imported, const std::vect
   j["units"] = p.units;
   j["contact_tolerance"] = std::round(p.contactTolerance * 1e6) / 1e6;
   J parts = J::array();
-  for (std::size_t i = 0; i < p.parts.size(); ++i) parts.push_back({{"name", p.parts[i].name}, {"mesh", meshPaths[i]}});
+  // A colour each, from a palette of muted, distinct hues, so that the parts
+  // tell apart in the pictures (the meshes carry none).
+  static const char* palette[] = {"#4e79a7", "#f28e2b", "#59a14f", "#e15759", "#b07aa1",
+                                  "#76b7b2", "#edc948", "#9c755f", "#bab0ac", "#ff9da7"};
+  for (std::size_t i = 0; i < p.parts.size(); ++i)
+    parts.push_back({{"name", p.parts[i].name}, {"mesh", meshPaths[i]}, {"colour", palette[i % 10]}});
   j["parts"] = parts;
   J liaisons = J::array();
   for (std::size_t k = 0; k < p.liaisons.size(); ++k) {
