@@ -9,6 +9,8 @@
 #include <Eigen/Geometry>
 #include <fcl/fcl.h>
 
+#include "core/FclMesh.hpp"
+
 namespace asmplan {
 
 namespace {
@@ -16,26 +18,9 @@ namespace {
 // OBB-RSS trees answer both collision and distance queries.
 using Model = fcl::BVHModel<fcl::OBBRSSd>;
 
-std::shared_ptr<Model> makeModel(const TriangleMesh& m) {
-  auto model = std::make_shared<Model>();
-  std::vector<fcl::Vector3d> v(m.vertices.begin(), m.vertices.end());
-  std::vector<fcl::Triangle> t;
-  t.reserve(m.triangles.size());
-  for (const auto& x : m.triangles) t.emplace_back(x[0], x[1], x[2]);
-  model->beginModel(static_cast<int>(t.size()), static_cast<int>(v.size()));
-  model->addSubModel(v, t);
-  model->endModel();
-  return model;
-}
+std::shared_ptr<Model> makeModel(const TriangleMesh& m) { return fclModel<fcl::OBBRSSd>(m.vertices, m.triangles); }
 
-bool intersect(const std::shared_ptr<Model>& a, const std::shared_ptr<Model>& b) {
-  fcl::CollisionObjectd oa(a), ob(b);
-  fcl::CollisionRequestd request;
-  request.num_max_contacts = 1;
-  fcl::CollisionResultd result;
-  fcl::collide(&oa, &ob, request, result);
-  return result.isCollision();
-}
+bool intersect(const std::shared_ptr<Model>& a, const std::shared_ptr<Model>& b) { return fclCollide(a, b); }
 
 double distance(const std::shared_ptr<Model>& a, const std::shared_ptr<Model>& b) {
   fcl::CollisionObjectd oa(a), ob(b);

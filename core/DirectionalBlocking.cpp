@@ -3,6 +3,7 @@
 #include <atomic>
 #include <thread>
 
+#include "core/FclMesh.hpp"
 #include "core/MeshErosion.hpp"
 
 #include <map>
@@ -21,18 +22,9 @@ namespace {
 // trees it copies both models on every query.)
 using Model = fcl::BVHModel<fcl::OBBd>;
 
-// Signed volume of a closed mesh: negative when its normals point inwards.
 std::shared_ptr<Model> makeModel(const std::vector<Eigen::Vector3d>& vs,
                                  const std::vector<std::array<std::uint32_t, 3>>& ts) {
-  auto model = std::make_shared<Model>();
-  std::vector<fcl::Vector3d> v(vs.begin(), vs.end());
-  std::vector<fcl::Triangle> t;
-  t.reserve(ts.size());
-  for (const auto& x : ts) t.emplace_back(x[0], x[1], x[2]);
-  model->beginModel(static_cast<int>(t.size()), static_cast<int>(v.size()));
-  model->addSubModel(v, t);
-  model->endModel();
-  return model;
+  return fclModel<fcl::OBBd>(vs, ts);
 }
 
 // A mesh's edges with the faces on each side, computed once per part: the
@@ -101,15 +93,7 @@ std::shared_ptr<Model> silhouetteSweep(const TriangleMesh& m, const EdgeTable& t
   return makeModel(vs, ts);
 }
 
-bool collides(const std::shared_ptr<Model>& a, const std::shared_ptr<Model>& b) {
-  if (!a || !b) return false;
-  fcl::CollisionObjectd oa(a), ob(b);
-  fcl::CollisionRequestd request;
-  request.num_max_contacts = 1;
-  fcl::CollisionResultd result;
-  fcl::collide(&oa, &ob, request, result);
-  return result.isCollision();
-}
+bool collides(const std::shared_ptr<Model>& a, const std::shared_ptr<Model>& b) { return fclCollide(a, b); }
 
 // Conservative cull: j can only block i along d if their shadows on the plane
 // normal to d overlap and some of j lies ahead of i.
