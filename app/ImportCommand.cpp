@@ -1,6 +1,7 @@
 // asmplan import MESHES --out DIR: a product folder from a CAD export (a
 // folder of meshes, one part per file, or a manifest listing them), with the
 // liaisons found from contacts and marked as guesses (core/ProductImport.hpp).
+#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -11,6 +12,7 @@
 #include "app/ExitCodes.hpp"
 #include "core/AtomicFile.hpp"
 #include "core/InputError.hpp"
+#include "core/MeshWriter.hpp"
 #include "core/ProductImport.hpp"
 #include "core/ProductLoader.hpp"
 
@@ -31,7 +33,8 @@ struct ImportCliOptions {
 Command addImportCommand(CLI::App& app) {
   auto opts = std::make_shared<ImportCliOptions>();
   CLI::App* sub = app.add_subcommand("import", "make a product folder from meshes, with liaisons found from contacts");
-  sub->add_option("MESHES", opts->source, "a folder of meshes (one part per file) or a manifest.json")->required();
+  sub->add_option("MESHES", opts->source, "a folder of meshes (one part per file), a manifest.json or one multi-mesh file")
+      ->required();
   sub->add_option("--out", opts->out, "the product folder to create (it must not exist)")->required();
   sub->add_option("--name", opts->name, "the product's name (default: the folder's)");
   sub->add_option("--tolerance", opts->tolerance,
@@ -60,6 +63,16 @@ Command addImportCommand(CLI::App& app) {
               std::vector<std::string> paths;
               std::map<std::string, int> used;
               for (std::size_t i = 0; i < imp.meshFiles.size(); ++i) {
+                if (imp.meshFiles[i].empty()) {  // a part of one multi-mesh file: its own STL
+                  std::string file = imp.product.parts[i].name;
+                  for (char& ch : file)
+                    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '-' && ch != '.') ch = '_';
+                  file += ".stl";
+                  if (used[file]++) file = file.substr(0, file.size() - 4) + "_" + std::to_string(i) + ".stl";
+                  writeStl(*imp.product.parts[i].mesh, (tmp / "meshes" / file).string());
+                  paths.push_back("meshes/" + file);
+                  continue;
+                }
                 const fs::path src(imp.meshFiles[i]);
                 std::string file = src.filename().string();
                 if (used[file]++) file = src.stem().string() + "_" + std::to_string(i) + src.extension().string();

@@ -20,6 +20,7 @@ add_library(asmplan_core STATIC
   MateCompletion.cpp
   MeshErosion.cpp
   MeshLoader.cpp
+  MeshWriter.cpp
   Mobility.cpp
   ModularCounts.cpp
   NoPlanReason.cpp

@@ -1,5 +1,6 @@
 #include "core/MeshLoader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <cstring>
@@ -55,6 +56,52 @@ TriangleMesh loadMesh(const std::string& path) {
   out = weldVertices(out);
   if (out.triangles.empty()) throw InputError(path, "", "the mesh has no triangles");
   return out;
+}
+
+std::vector<std::pair<std::string, TriangleMesh>> loadMeshParts(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec) || std::filesystem::is_directory(path, ec))
+    throw InputError(path, "", "the mesh file does not exist");
+  Assimp::Importer importer;
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+  if (!scene || !scene->mRootNode) throw InputError(path, "", std::string("cannot read the mesh: ") + importer.GetErrorString());
+  const std::string stem = std::filesystem::path(path).stem().string();
+  std::vector<std::pair<std::string, TriangleMesh>> parts;
+  std::vector<std::string> taken;
+  // Depth first, each node's transform composed with its parents'.
+  std::vector<std::pair<const aiNode*, aiMatrix4x4>> stack{{scene->mRootNode, scene->mRootNode->mTransformation}};
+  while (!stack.empty()) {
+    const auto [node, toWorld] = stack.back();
+    stack.pop_back();
+    for (unsigned c = node->mNumChildren; c-- > 0;)
+      stack.push_back({node->mChildren[c], toWorld * node->mChildren[c]->mTransformation});
+    TriangleMesh mesh;
+    for (unsigned k = 0; k < node->mNumMeshes; ++k) {
+      const aiMesh* m = scene->mMeshes[node->mMeshes[k]];
+      if (!(m->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
+      const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
+      for (unsigned v = 0; v < m->mNumVertices; ++v) {
+        const aiVector3D p = toWorld * m->mVertices[v];
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+          throw InputError(path, std::string(node->mName.C_Str()), "a vertex has a non-finite coordinate");
+        mesh.vertices.emplace_back(p.x, p.y, p.z);
+      }
+      for (unsigned f = 0; f < m->mNumFaces; ++f)
+        if (m->mFaces[f].mNumIndices == 3)
+          mesh.triangles.push_back({base + m->mFaces[f].mIndices[0], base + m->mFaces[f].mIndices[1], base + m->mFaces[f].mIndices[2]});
+    }
+    mesh = weldVertices(mesh);
+    if (mesh.triangles.empty()) continue;
+    std::string name = node->mName.C_Str();
+    if (name.empty() || std::find(taken.begin(), taken.end(), name) != taken.end())
+      name = stem + "_" + std::to_string(parts.size() + 1);
+    taken.push_back(name);
+    parts.emplace_back(name, std::move(mesh));
+  }
+  if (parts.empty()) throw InputError(path, "", "the file has no triangles");
+  return parts;
 }
 
 TriangleMesh weldVertices(const TriangleMesh& in) {

@@ -35,7 +35,8 @@ std::string partName(std::string s) {
 
 struct Source {
   std::string name, units = "mm", file;  // file: what errors name
-  std::vector<std::pair<std::string, std::string>> parts;  // name, mesh path
+  std::vector<std::pair<std::string, std::string>> parts;  // name, mesh path ("" for the parts of one file)
+  std::vector<TriangleMesh> inlineMeshes;                  // the parts of a multi-mesh file
 };
 
 Source readSource(const std::string& source) {
@@ -70,17 +71,26 @@ Source readSource(const std::string& source) {
       if (e.is_regular_file() && kMeshExtensions.count(lower(e.path().extension().string()))) files.push_back(e.path());
     std::sort(files.begin(), files.end());
     for (const auto& f : files) s.parts.emplace_back(f.stem().string(), f.string());
+  } else if (kMeshExtensions.count(lower(path.extension().string()))) {
+    // One file holding every part (glTF nodes, OBJ groups, ...).
+    s.file = path.string();
+    s.name = path.stem().string();
+    for (auto& [name, mesh] : loadMeshParts(s.file)) {
+      s.parts.emplace_back(name, "");
+      s.inlineMeshes.push_back(std::move(mesh));
+    }
   } else {
-    throw InputError(source, "", "give a folder of meshes (one part per file) or a manifest.json");
+    throw InputError(source, "", "give a folder of meshes (one part per file), a manifest.json or one multi-mesh file");
   }
   if (s.parts.empty()) throw InputError(s.file, "", "no meshes found (" + std::to_string(kMeshExtensions.size()) + " formats: .stl, .obj, .ply, .gltf, ...)");
   if (s.parts.size() > 512) throw InputError(s.file, "", std::to_string(s.parts.size()) + " parts: a product has at most 512");
   std::map<std::string, std::string> seen;
   for (auto& [name, mesh] : s.parts) {
     name = partName(name);
-    if (name.empty()) throw InputError(mesh, "", "a part needs a name");
-    if (auto [it, fresh] = seen.emplace(name, mesh); !fresh)
-      throw InputError(mesh, "", "two parts would be named \"" + name + "\" (also " + it->second + ")");
+    const std::string where = mesh.empty() ? s.file : mesh;
+    if (name.empty()) throw InputError(where, "", "a part needs a name");
+    if (auto [it, fresh] = seen.emplace(name, where); !fresh)
+      throw InputError(where, "", "two parts would be named \"" + name + "\" (also " + it->second + ")");
   }
   return s;
 }
@@ -111,11 +121,12 @@ ImportedProduct importProduct(const std::string& sourcePath, const ImportOptions
   p.operations = {{"screw", 4, 4}, {"insert", 2, 2}, {"place", 1, 1}};
   std::vector<TriangleMesh> meshes;
   Eigen::AlignedBox3d all;
-  for (const auto& [name, mesh] : src.parts) {
+  for (std::size_t k = 0; k < src.parts.size(); ++k) {
+    const auto& [name, mesh] = src.parts[k];
     Part part;
     part.name = name;
     part.meshPath = mesh;
-    part.mesh = std::make_shared<const TriangleMesh>(loadMesh(mesh));
+    part.mesh = std::make_shared<const TriangleMesh>(mesh.empty() ? src.inlineMeshes[k] : loadMesh(mesh));
     all.extend(part.mesh->bounds());
     meshes.push_back(*part.mesh);
     p.parts.push_back(std::move(part));

@@ -1,5 +1,6 @@
 // A product from a CAD export: a folder of meshes (one part per file, named
-// after the file) or a manifest listing them (like those of ../shared/data),
+// after the file), a manifest listing them (like those of ../shared/data) or
+// one multi-mesh file (a part per node: glTF nodes, OBJ groups),
 // in the assembled pose, in one frame. The liaisons come from contacts
 // (core/ContactDetection.hpp); each becomes a joint and an operation:
 //   planar contact        -> planar joint, "place"
@@ -27,7 +28,7 @@ struct ImportOptions {
 
 struct ImportedProduct {
   Product product;                     // parts with meshes and liaisons, ready to plan
-  std::vector<std::string> meshFiles;  // per part: the source mesh file
+  std::vector<std::string> meshFiles;  // per part: the source mesh file ("": a part of one multi-mesh file)
   std::vector<Contact> contacts;       // per liaison, in order
   std::vector<std::string> evidence;   // per liaison: the guess, in words
   std::vector<int> fasteners;          // parts taken for fasteners

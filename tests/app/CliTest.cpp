@@ -413,6 +413,41 @@ std::string boxStl(const std::array<double, 3>& lo, const std::array<double, 3>&
   return out + "endsolid box\n";
 }
 
+// Two boxes as the groups of one OBJ file.
+std::string twoBoxObj() {
+  std::string out;
+  int base = 0;
+  for (const auto& [name, x0] : std::vector<std::pair<std::string, double>>{{"left", 0}, {"right", 10}}) {
+    out += "o " + name + "\n";
+    for (int k = 0; k < 8; ++k)
+      out += "v " + std::to_string(x0 + (k & 1 ? 10 : 0)) + " " + std::to_string(k & 2 ? 10 : 0) + " " +
+             std::to_string(k & 4 ? 10 : 0) + "\n";
+    // Faces as quads, counter-clockwise from outside (vertex k: x bit 1, y bit 2, z bit 4).
+    const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    for (const auto& q : quads) {
+      out += "f";
+      for (int v : q) out += " " + std::to_string(base + v + 1);
+      out += "\n";
+    }
+    base += 8;
+  }
+  return out;
+}
+
+TEST(CliImport, OneFileWithAPartPerGroup) {
+  const auto dir = test::tempDir();
+  test::writeFile(dir / "boxes.obj", twoBoxObj());
+  const Outcome r = run("import " + (dir / "boxes.obj").string() + " --out " + (dir / "p").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(test::readFile(dir / "p" / "product.json"));
+  ASSERT_EQ(j["parts"].size(), 2u);
+  EXPECT_EQ(j["parts"][0]["name"], "left");
+  EXPECT_EQ(j["parts"][1]["mesh"], "meshes/right.stl");
+  ASSERT_EQ(j["liaisons"].size(), 1u);
+  EXPECT_EQ(j["liaisons"][0]["joint"]["type"], "planar");
+  EXPECT_EQ(run("plan " + (dir / "p").string()).code, 0);  // the written STL files load back and plan
+}
+
 // Import from a folder of meshes: two boxes side by side touch on a plane
 // across x (a planar liaison, placed), a third box far away makes a second
 // component; the product reads back and plans; errors change nothing.
