@@ -103,17 +103,25 @@ class ViewerDriver {
       try {
         const auto actions = parseViewerScript(line, "the panels");
         for (const auto& a : actions) show(a, session_.apply(a));
-      } catch (const std::exception& e) {  // a panel's request cannot be done: say so, go on
-        render::ViewerContent c = viewer_->content();
-        c.info = {std::string("cannot do that: ") + e.what()};
-        const double t = viewer_->time();
-        viewer_->setContent(c);
-        viewer_->setTime(t);
+      } catch (const InputError& e) {  // a panel's request cannot be done: say so, go on
+        refuse(e.reason());
+      } catch (const std::exception& e) {
+        refuse(e.what());
       }
     }
     if (window_) window_->show(viewer_->render());
   }
   void frame() { frame(input_, 0); }
+
+  // What the panels asked for cannot be done: the sidebar says why, the
+  // view stays as it was.
+  void refuse(const std::string& why) {
+    render::ViewerContent c = viewer_->content();
+    c.info = {"cannot do that: " + why};
+    const double t = viewer_->time();
+    viewer_->setContent(c);
+    viewer_->setTime(t);
+  }
 
   // The interactive loop: until the window is closed or a signal asks.
   void loop() {

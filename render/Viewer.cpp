@@ -345,7 +345,6 @@ struct Viewer::Impl {
     // The error panel offers the plan's subassemblies.
     const auto blocks = breakableBlocks();
     breakBlock = std::clamp(breakBlock, 0, std::max(0, static_cast<int>(blocks.size()) - 1));
-    piecesFor = ~0u;
   }
 
   // Every corner of every part at sampled moments: the camera keeps them

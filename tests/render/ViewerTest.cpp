@@ -42,7 +42,7 @@ TEST(Viewer, MouseScriptScreenshotsMatchTheirGoldens) {
   const auto dir = test::tempDir();
   const std::string script = (test::sourceRoot() / "tests/scripts/simple-mouse.view").string();
   ASSERT_EQ(shell(view(script, dir / "shots", dir / "err")), 0) << test::readFile(dir / "err");
-  for (const std::string name : {"mouse-plan-2", "mouse-orbit", "mouse-diagram", "mouse-node", "mouse-schedule", "keyboard-schedule"})
+  for (const std::string name : {"mouse-plan-2", "mouse-orbit", "mouse-diagram", "mouse-node", "mouse-schedule", "keyboard-schedule", "keyboard-bad-break"})
     EXPECT_TRUE(test::matchesGolden(render::readPng((dir / "shots" / (name + ".png")).string()), "view-" + name));
 }
 
@@ -58,7 +58,7 @@ TEST(Viewer, WindowUnderXvfbShowsTheHeadlessFrames) {
                              (dir / "window").string() + " > /dev/null 2> " + (dir / "err").string();
   ASSERT_EQ(shell(window), 0) << test::readFile(dir / "err");
   ASSERT_EQ(shell(view(script + " --antialias 1", dir / "headless", dir / "err")), 0) << test::readFile(dir / "err");
-  for (const std::string name : {"mouse-plan-2", "mouse-orbit", "mouse-diagram", "mouse-node", "mouse-schedule", "keyboard-schedule"}) {
+  for (const std::string name : {"mouse-plan-2", "mouse-orbit", "mouse-diagram", "mouse-node", "mouse-schedule", "keyboard-schedule", "keyboard-bad-break"}) {
     const auto a = render::readPng((dir / "window" / (name + ".png")).string());
     const auto b = render::readPng((dir / "headless" / (name + ".png")).string());
     ASSERT_EQ(a.width, b.width);
