@@ -53,8 +53,20 @@ class AndOrGraph {
   }
   int arcWeight(std::size_t h) const { return weight_[h]; }
   int arcOperation(std::size_t h) const { return operation_[h]; }
-  // The child that moves away from the others, as an index into arcChildren(h).
-  int arcMovingChild(std::size_t h) const { return moving_[h]; }
+  // The child that moves away from the others, as an index into arcChildren(h)
+  // (for a hyperarc that moves together, the first child but the base).
+  int arcMovingChild(std::size_t h) const {
+    const int m = moving_[h];
+    if (!(m & kMovesTogether)) return m;
+    return (m & ~kMovesTogether) == 0 ? 1 : 0;
+  }
+  // Whether every child but the base arcBaseChild(h) leaves at once along
+  // the hyperarc's direction: a group of interchangeable parts put in place
+  // by one operation.
+  bool arcMovesTogether(std::size_t h) const { return (moving_[h] & kMovesTogether) != 0; }
+  int arcBaseChild(std::size_t h) const { return moving_[h] & ~kMovesTogether; }
+  // Flag in the stored moving index (children indices stay below it).
+  static constexpr int kMovesTogether = 0x80;
   // Index into directions, or kNoDirection when the split is feasible without
   // a geometric direction (synthetic families, overrides without direction).
   std::uint16_t arcDirection(std::size_t h) const { return direction_[h]; }

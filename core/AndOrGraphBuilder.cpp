@@ -10,6 +10,7 @@
 
 #include "core/AndOrGraphAssembler.hpp"
 #include "core/Connectivity.hpp"
+#include "core/Hierarchy.hpp"
 #include "core/Mobility.hpp"
 #include "core/SubsetTable.hpp"
 
@@ -32,9 +33,11 @@ class Builder {
 
   Builder(const Product& p, const SplitFeasibility& f, const BuildOptions& o)
       : p_(p), feas_(f), costs_(p), opt_(o), n_(p.partCount()), table_(p.partCount()),
-        zob_(zobristKeys(p.partCount())) {
+        zob_(zobristKeys(p.partCount())), hierarchy_(p) {
     const auto adj = p.adjacency();
     for (const auto& a : adj) adj_.push_back(widen<W>(a));
+    if (!hierarchy_.flat())
+      for (const auto& l : hierarchy_.levels()) levels_.push_back(unitsOf(l));
     for (const auto& u : p.unstable) unstable_.insert(widen<W>(u));
     for (const auto& l : p.liaisons) allRigid_ = allRigid_ && l.joint.type == JointType::Rigid;
     bySize_.resize(n_ + 1);
@@ -54,12 +57,20 @@ class Builder {
       r.message = "the whole product is declared unstable";
       return r;
     }
-    if (const double splits = estimateSplits(all); splits > opt_.maxRootSplits) {
+    std::size_t worst = 0;
+    double splits = levels_.empty() ? estimateSplits(all, adj_) : 0;
+    for (std::size_t l = 0; l < levels_.size(); ++l)
+      if (const double e = estimateSplits(Set::firstN(static_cast<int>(levels_[l].mask.size())), levels_[l].adj);
+          e > splits)
+        splits = e, worst = l;
+    if (splits > opt_.maxRootSplits) {
       r.status = BuildStatus::LimitReached;
       std::ostringstream m;
       m.precision(2);
-      m << "the whole product has about " << splits << " candidate splits along its liaisons (estimated), more than "
-        << opt_.maxRootSplits << ": building its AND/OR graph would take hours";
+      const std::string& name = hierarchy_.levels()[worst].name;
+      m << (name.empty() ? "the whole product" : "the subassembly \"" + name + "\"") << " has about " << splits
+        << (levels_.empty() ? " candidate splits along its liaisons" : " candidate splits of its units")
+        << " (estimated), more than " << opt_.maxRootSplits << ": building its AND/OR graph would take hours";
       r.message = m.str();
       r.splitsEstimated = splits;
       return r;
@@ -76,7 +87,7 @@ class Builder {
           finalOf_[tmp] = static_cast<std::uint32_t>(order_.size());
           order_.push_back(tmp);
           arcBegin_.push_back(static_cast<std::uint32_t>(weight_.size()));
-          if (size > 1) expand(masks_[tmp]);
+          if (size > 1) levels_.empty() ? expand(masks_[tmp]) : expandLevel(masks_[tmp]);
           if (opt_.progress && (order_.size() & 1023) == 0) opt_.progress(order_.size(), masks_.size(), weight_.size());
         }
       }
@@ -159,7 +170,7 @@ class Builder {
     const int v0 = s.lowest();
     Set c0 = Set::single(v0);
     Set n0 = (adj_[v0] & s).minus(c0);
-    enumerateConnected(s, c0, zob_[v0], n0, c0, 0, [&](const Set& c, std::uint64_t zc) {
+    enumerateConnected(s, c0, zob_[v0], n0, c0, 0, adj_, zob_, [&](const Set& c, std::uint64_t zc) {
       const Set r = s.minus(c);
       std::size_t slotR, slotC;
       if (cspState(r, zs ^ zc, false, slotR) == kNotCsp) return;
@@ -176,11 +187,98 @@ class Builder {
     if (opt_.maxArity > 2) expandMulti(s);
   }
 
+  // A level of the hierarchy as the builder plans over it: each unit's parts,
+  // key and neighbouring units.
+  struct Level {
+    std::vector<Set> mask, adj;  // adj: over unit indices
+    std::vector<std::uint64_t> zob;
+    std::vector<int> group;  // index into the product's interchangeable groups, or -1
+    bool hasGroups = false;
+  };
+
+  Level unitsOf(const HierarchyLevel& h) const {
+    Level l;
+    std::vector<Set> touches;
+    for (const auto& u : h.units) {
+      const Set m = widen<W>(u.parts);
+      Set t;
+      std::uint64_t z = 0;
+      m.forEach([&](int i) { t |= adj_[i], z ^= zob_[i]; });
+      l.mask.push_back(m);
+      l.zob.push_back(z);
+      l.group.push_back(u.group);
+      l.hasGroups = l.hasGroups || u.group >= 0;
+      touches.push_back(t);
+    }
+    l.adj.resize(l.mask.size());
+    for (std::size_t a = 0; a < l.mask.size(); ++a)
+      for (std::size_t b = 0; b < l.mask.size(); ++b)
+        if (a != b && touches[a].intersects(l.mask[b])) l.adj[a].set(static_cast<int>(b));
+    return l;
+  }
+
+  // Splits of s over the units of its level (a declared subassembly is one
+  // unit of the level above it, a group of interchangeable parts one unit
+  // that is put in place by its own hyperarc).
+  void expandLevel(const Set s) {  // by value: makeNode grows masks_
+    const Level& l = levels_[static_cast<std::size_t>(hierarchy_.levelOf(widen<kMaxParts / 64>(s)))];
+    Set su;
+    for (std::size_t u = 0; u < l.mask.size(); ++u)
+      if (l.mask[u].intersects(s)) su.set(static_cast<int>(u));
+    if (su.count() < 2) return;
+    const std::uint64_t zs = zobrist(s);
+    auto groupAlone = [&](const Set& units) { return units.count() == 1 && l.group[units.lowest()] >= 0; };
+    const int u0 = su.lowest();
+    const Set c0 = Set::single(u0);
+    const Set n0 = (l.adj[u0] & su).minus(c0);
+    enumerateConnected(su, c0, l.zob[u0], n0, c0, 0, l.adj, l.zob, [&](const Set& cu, std::uint64_t zc) {
+      if (groupAlone(cu) || groupAlone(su.minus(cu))) return;
+      Set c;
+      cu.forEach([&](int u) { c |= l.mask[u]; });
+      const Set r = s.minus(c);
+      std::size_t slotR, slotC;
+      if (cspState(r, zs ^ zc, false, slotR) == kNotCsp) return;
+      if (cspState(c, zc, !l.hasGroups, slotC) == kNotCsp) return;
+      const bool cMoves = c.count() < r.count();
+      const int dir = cMoves ? feas_.check(c, r) : feas_.check(r, c);
+      if (dir == kInfeasible) return;
+      const std::uint32_t ic = makeNode(c, slotC);
+      const std::uint32_t ir = makeNode(r, slotR);
+      const Set kids[2] = {c, r};
+      addArc({ic, ir}, cMoves ? 0 : 1, dir, costs_.operation<W>(kids));
+    });
+    // Each group put in place at once: the rest is the base, the group's
+    // parts leave it together along one direction.
+    su.forEach([&](int u) {
+      if (l.group[u] < 0) return;
+      const Set g = l.mask[u];
+      const Set r = s.minus(g);
+      std::size_t slotR;
+      if (cspState(r, zs ^ l.zob[u], false, slotR) == kNotCsp) return;
+      const int dir = feas_.check(g, r);
+      if (dir == kInfeasible) return;
+      std::vector<Set> kids{r};
+      std::vector<std::uint32_t> ids{makeNode(r, slotR)};
+      g.forEach([&](int i) {
+        const Set one = Set::single(i);
+        std::size_t slot;
+        cspState(one, zob_[i], true, slot);
+        kids.push_back(one);
+        ids.push_back(makeNode(one, slot));
+      });
+      checkArcLimit();
+      const int op = costs_.operation<W>(std::span<const Set>(kids));
+      int w = op >= 0 ? costs_.complexity(op) : 0;
+      for (auto id : ids) w += dof_[id];
+      appendArc(ids, w, dir, op, AndOrGraph::kMovesTogether);  // base: child 0
+    });
+  }
+
   // How many sets enumerateConnected would emit for s, by Knuth's estimator
   // of a search tree's size: random paths from the root, each node's
   // branching multiplied along the way (unbiased; a fixed seed, so the same
   // answer every run). Milliseconds, where the enumeration takes hours.
-  double estimateSplits(const Set& s) const {
+  double estimateSplits(const Set& s, const std::vector<Set>& adj) const {
     const int v0 = s.lowest();
     std::uint64_t state = 0x9e3779b97f4a7c15ull;
     auto random = [&state] {  // splitmix64
@@ -193,7 +291,7 @@ class Builder {
     double total = 0;
     std::vector<int> idx;
     for (int k = 0; k < probes; ++k) {
-      Set c = Set::single(v0), excluded = c, nbrs = (adj_[v0] & s).minus(c);
+      Set c = Set::single(v0), excluded = c, nbrs = (adj[v0] & s).minus(c);
       double weight = 1, size = 1;
       for (;;) {
         const Set cand = nbrs.minus(excluded);
@@ -208,7 +306,7 @@ class Builder {
         while (pick == 0) pick = random() & ((std::uint64_t{1} << m) - 1);
         Set t, tadj;
         for (int b = 0; b < m; ++b)
-          if (pick >> b & 1) t.set(idx[static_cast<std::size_t>(b)]), tadj |= adj_[idx[static_cast<std::size_t>(b)]];
+          if (pick >> b & 1) t.set(idx[static_cast<std::size_t>(b)]), tadj |= adj[idx[static_cast<std::size_t>(b)]];
         excluded |= cand;
         c |= t;
         nbrs = ((nbrs | tadj) & s).minus(c);
@@ -223,7 +321,7 @@ class Builder {
   // each connected set once). Emits every C but s itself.
   template <typename Emit>
   void enumerateConnected(const Set& s, const Set& c, std::uint64_t zc, const Set& nbrs, const Set& excluded,
-                          int depth, Emit&& emit) {
+                          int depth, const std::vector<Set>& adj, const std::vector<std::uint64_t>& zob, Emit&& emit) {
     if (!(c == s)) emit(c, zc);
     const Set cand = nbrs.minus(excluded);
     if (cand.none()) return;
@@ -256,8 +354,8 @@ class Builder {
         const std::size_t rest = t & (t - 1);
         tset = setOf[rest];
         tset.set(idx[b]);
-        tadj = adjOf[rest] | adj_[idx[b]];
-        tz = zOf[rest] ^ zob_[idx[b]];
+        tadj = adjOf[rest] | adj[idx[b]];
+        tz = zOf[rest] ^ zob[idx[b]];
         setOf[t] = tset;
         adjOf[t] = tadj;
         zOf[t] = tz;
@@ -265,13 +363,13 @@ class Builder {
         for (int b = 0; b < k; ++b)
           if (t >> b & 1) {
             tset.set(idx[b]);
-            tadj |= adj_[idx[b]];
-            tz ^= zob_[idx[b]];
+            tadj |= adj[idx[b]];
+            tz ^= zob[idx[b]];
           }
       }
       const Set c2 = c | tset;
       const Set n2 = ((nbrs | tadj) & s).minus(c2);
-      enumerateConnected(s, c2, zc ^ tz, n2, excluded2, depth + 1, emit);
+      enumerateConnected(s, c2, zc ^ tz, n2, excluded2, depth + 1, adj, zob, emit);
     }
   }
 
@@ -351,10 +449,11 @@ class Builder {
     for (std::size_t h = 0; h < arcs; ++h) {
       std::uint32_t* b = children_.data() + (binary ? 2 * h : childBegin_[h]);
       std::uint32_t* e = children_.data() + (binary ? 2 * h + 2 : childBegin_[h + 1]);
-      const std::uint32_t movingFinal = finalOf_[b[moving_[h]]];
+      const int flag = moving_[h] & AndOrGraph::kMovesTogether;
+      const std::uint32_t movingFinal = finalOf_[b[moving_[h] & ~AndOrGraph::kMovesTogether]];
       for (std::uint32_t* c = b; c != e; ++c) *c = finalOf_[*c];
       std::sort(b, e);
-      moving_[h] = static_cast<std::uint8_t>(std::find(b, e, movingFinal) - b);
+      moving_[h] = static_cast<std::uint8_t>((std::find(b, e, movingFinal) - b) | flag);
     }
     childBegin_.shrinkToFit();
     children_.shrinkToFit();
@@ -387,6 +486,8 @@ class Builder {
   std::vector<Set> adj_;
   std::unordered_set<Set, PartSetHash> unstable_;
   bool allRigid_ = true;
+  Hierarchy hierarchy_;
+  std::vector<Level> levels_;  // empty for a flat product
 
   std::vector<Set> masks_;  // by temporary id
   std::vector<std::int16_t> dof_;
@@ -415,6 +516,10 @@ BuildResult run(const Product& p, const SplitFeasibility& f, const BuildOptions&
 BuildResult buildAndOrGraph(const Product& p, const SplitFeasibility& feasibility, const DirectionSet& directions,
                             const BuildOptions& options) {
   if (options.maxArity < 2) throw std::invalid_argument("buildAndOrGraph: maxArity must be at least 2");
+  if (options.maxArity > 2 && (!p.subassemblies.empty() || !p.interchangeable.empty()))
+    throw std::invalid_argument(
+        "k-connectors (a maximum arity above 2) are not generated for a product with declared subassemblies or "
+        "interchangeable parts");
   if (p.partCount() < 1) throw std::invalid_argument("buildAndOrGraph: the product has no parts");
   if (p.operations.size() > 255) throw std::invalid_argument("buildAndOrGraph: more than 255 operation types");
   if (directions.size() >= kNoDirection) throw std::invalid_argument("buildAndOrGraph: too many directions");

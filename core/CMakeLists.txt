@@ -12,6 +12,7 @@ add_library(asmplan_core STATIC
   ExhaustiveSearch.cpp
   FixedSequence.cpp
   GraphJson.cpp
+  Hierarchy.cpp
   JoinIndex.cpp
   Directions.cpp
   Joint.cpp

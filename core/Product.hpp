@@ -47,6 +47,13 @@ struct SplitOverride {
   std::optional<Eigen::Vector3d> direction;  // for allowed splits: how `first` leaves
 };
 
+// A named set of parts the model declares (product.json "subassemblies" and
+// "interchangeable").
+struct NamedPartSet {
+  std::string name;
+  PartSet parts;
+};
+
 struct Product {
   std::string name;
   std::string units = "mm";
@@ -57,6 +64,12 @@ struct Product {
   std::vector<Eigen::Vector3d> extraDirections;  // unit vectors
   std::vector<PartSet> unstable;
   std::vector<SplitOverride> splitOverrides;
+  // Hierarchical clustering: each declared subassembly is planned as one
+  // part among the rest and on its own below (nested or disjoint, each
+  // connected). Interchangeable parts (same mesh, same role) are always
+  // held together and put in place by one operation. See core/Hierarchy.
+  std::vector<NamedPartSet> subassemblies;
+  std::vector<NamedPartSet> interchangeable;
   double contactTolerance = 0.1;
   bool hasGeometry = true;  // false: every split is feasible (synthetic families)
   bool hasDisassemblyWeights = false;

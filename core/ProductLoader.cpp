@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 
+#include "core/Hierarchy.hpp"
 #include "core/InputError.hpp"
 #include "core/JsonReader.hpp"
 #include "core/MeshLoader.hpp"
@@ -153,6 +154,31 @@ double defaultTolerance(const std::string& units) {
   return 0.004;  // in
 }
 
+// "subassemblies" or "interchangeable": [{"name": ..., "parts": [names]}],
+// each checked by `problem` against the ones before it.
+void parseNamedSets(const JsonReader& root, std::string_view key, const Product& p, std::vector<NamedPartSet>& out,
+                    std::string (*problem)(const Product&, std::size_t)) {
+  const auto list = root.optionalField(key);
+  if (!list) return;
+  for (std::size_t k = 0; k < list->arraySize(); ++k) {
+    const auto e = list->at(k);
+    e.onlyKeys({"name", "parts", "detected"});
+    if (auto d = e.optionalField("detected")) d->onlyKeys({"guess", "review"});
+    NamedPartSet s;
+    s.name = e.field("name").string();
+    const auto pf = e.field("parts");
+    for (std::size_t j = 0; j < pf.arraySize(); ++j) {
+      const auto nm = pf.at(j);
+      const int i = p.partIndex(nm.string());
+      if (i < 0) nm.fail("unknown part \"" + nm.string() + "\"");
+      if (s.parts.test(i)) nm.fail("part \"" + nm.string() + "\" is listed twice");
+      s.parts.set(i);
+    }
+    out.push_back(std::move(s));
+    if (const std::string why = problem(p, out.size() - 1); !why.empty()) e.fail(why);
+  }
+}
+
 }  // namespace
 
 Product loadProduct(const std::string& path, const LoadOptions& options) {
@@ -168,7 +194,7 @@ Product loadProduct(const std::string& path, const LoadOptions& options) {
   const nlohmann::json doc = parseJsonFile(fname);
   const JsonReader root(doc, fname);
   root.onlyKeys({"name", "units", "contact_tolerance", "parts", "liaisons", "operations", "disassembly",
-                 "directions", "unstable", "splits", "format"});
+                 "directions", "unstable", "splits", "subassemblies", "interchangeable", "format"});
 
   Product p;
   p.sourceFile = fname;
@@ -310,6 +336,9 @@ Product loadProduct(const std::string& path, const LoadOptions& options) {
       p.splitOverrides.push_back(std::move(o));
     }
   }
+
+  parseNamedSets(root, "subassemblies", p, p.subassemblies, subassemblyProblem);
+  parseNamedSets(root, "interchangeable", p, p.interchangeable, interchangeableProblem);
   return p;
 }
 

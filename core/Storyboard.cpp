@@ -61,8 +61,9 @@ StoryStep stepOf(const AndOrGraph& g, const Product& p, std::uint32_t h, double 
   s.hyperarc = h;
   const auto kids = g.arcChildren(h);
   const std::uint32_t movingNode = kids[static_cast<std::size_t>(g.arcMovingChild(h))];
-  s.moving = g.nodeParts(movingNode);
   const PartSet parent = g.nodeParts(g.arcParent(h));
+  s.moving = g.arcMovesTogether(h) ? parent.minus(g.nodeParts(kids[static_cast<std::size_t>(g.arcBaseChild(h))]))
+                                   : g.nodeParts(movingNode);
   const auto movingPts = corners(p, s.moving), parentPts = corners(p, parent),
              restPts = corners(p, parent.minus(s.moving));
   if (g.arcDirection(h) != kNoDirection) {

@@ -8,6 +8,7 @@ target_compile_definitions(asmplan_test_support PUBLIC ASMPLAN_SOURCE_DIR="${PRO
 # Core tests: no GL, no binaries; the sanitizer build runs these (label core).
 add_executable(asmplan_core_tests
   core/AndOrGraphTest.cpp
+  core/HierarchyTest.cpp
   core/CountsTest.cpp
   core/DirectionalBlockingTest.cpp
   core/ImportTest.cpp
