@@ -121,6 +121,11 @@ Command addBlockingCommand(CLI::App& app) {
             for (auto [i, k] : b.overlaps())
               ov.push_back({p.parts[static_cast<std::size_t>(i)].name, p.parts[static_cast<std::size_t>(k)].name});
             j["overlaps"] = ov;
+            nlohmann::ordered_json sh = nlohmann::ordered_json::array();
+            for (const auto& o : b.shallowOverlaps())
+              sh.push_back({{"parts", {p.parts[static_cast<std::size_t>(o.a)].name, p.parts[static_cast<std::size_t>(o.b)].name}},
+                            {"depth", o.depth}});
+            j["shallow_overlaps"] = sh;
             if (opts->json) {
               std::cout << j.dump(2) << "\n";
               return kOk;
@@ -143,6 +148,10 @@ Command addBlockingCommand(CLI::App& app) {
             for (const auto& pair : ov)
               std::cout << pair[0].get<std::string>() << " and " << pair[1].get<std::string>()
                         << " interpenetrate in the assembled pose: they block each other in every direction\n";
+            for (const auto& o : b.shallowOverlaps())
+              std::cout << p.parts[static_cast<std::size_t>(o.a)].name << " and " << p.parts[static_cast<std::size_t>(o.b)].name
+                        << " interpenetrate by less than " << o.depth << " " << p.units
+                        << " (modelled interference): tested as a zero-clearance fit\n";
             return kOk;
           }};
 }

@@ -2,6 +2,7 @@ add_library(asmplan_app STATIC
   AnimateCommand.cpp
   AnimationRequest.cpp
   BlockingCommand.cpp
+  ClusterCommand.cpp
   CountCommand.cpp
   DiagramRequest.cpp
   ExplainCommand.cpp

@@ -17,6 +17,7 @@ Command addGraphCommand(CLI::App& app);
 Command addCountCommand(CLI::App& app);
 Command addExplainCommand(CLI::App& app);
 Command addBlockingCommand(CLI::App& app);
+Command addClusterCommand(CLI::App& app);
 Command addImportCommand(CLI::App& app);
 Command addPlanCommand(CLI::App& app);
 Command addScheduleCommand(CLI::App& app);

@@ -12,7 +12,7 @@ int main(int argc, char** argv) {
   cli.name("asmplan");
   cli.require_subcommand(1);
   std::vector<app::Command> commands{app::addGraphCommand(cli), app::addCountCommand(cli),
-                                     app::addExplainCommand(cli), app::addBlockingCommand(cli), app::addImportCommand(cli), app::addPlanCommand(cli),
+                                     app::addExplainCommand(cli), app::addBlockingCommand(cli), app::addClusterCommand(cli), app::addImportCommand(cli), app::addPlanCommand(cli),
                                      app::addScheduleCommand(cli), app::addRenderCommand(cli),
                                      app::addAnimateCommand(cli), app::addViewCommand(cli)};
   try {

@@ -53,18 +53,13 @@ class AndOrGraph {
   }
   int arcWeight(std::size_t h) const { return weight_[h]; }
   int arcOperation(std::size_t h) const { return operation_[h]; }
-  // The child that moves away from the others, as an index into arcChildren(h)
-  // (for a hyperarc that moves together, the first child but the base).
-  int arcMovingChild(std::size_t h) const {
-    const int m = moving_[h];
-    if (!(m & kMovesTogether)) return m;
-    return (m & ~kMovesTogether) == 0 ? 1 : 0;
-  }
-  // Whether every child but the base arcBaseChild(h) leaves at once along
-  // the hyperarc's direction: a group of interchangeable parts put in place
-  // by one operation.
+  // The child that moves away from the others, as an index into arcChildren(h).
+  int arcMovingChild(std::size_t h) const { return moving_[h] & ~kMovesTogether; }
+  // Whether the moving child is one part of a group of interchangeable parts
+  // (Product::interchangeable) that leave together along the hyperarc's
+  // direction: the group is put in place by one operation, and its parts
+  // are the hyperarc's single-part children of that group.
   bool arcMovesTogether(std::size_t h) const { return (moving_[h] & kMovesTogether) != 0; }
-  int arcBaseChild(std::size_t h) const { return moving_[h] & ~kMovesTogether; }
   // Flag in the stored moving index (children indices stay below it).
   static constexpr int kMovesTogether = 0x80;
   // Index into directions, or kNoDirection when the split is feasible without

@@ -44,6 +44,11 @@ class Builder {
     scratch_.resize(n_ + 1);  // one level per recursion depth; never reallocated
   }
 
+  SplitEstimate estimate() const {
+    const auto [splits, worst] = largestEstimate();
+    return {splits, hierarchy_.levels()[worst].name};
+  }
+
   BuildResult run() {
     BuildResult r;
     const Set all = Set::firstN(n_);
@@ -57,12 +62,7 @@ class Builder {
       r.message = "the whole product is declared unstable";
       return r;
     }
-    std::size_t worst = 0;
-    double splits = levels_.empty() ? estimateSplits(all, adj_) : 0;
-    for (std::size_t l = 0; l < levels_.size(); ++l)
-      if (const double e = estimateSplits(Set::firstN(static_cast<int>(levels_[l].mask.size())), levels_[l].adj);
-          e > splits)
-        splits = e, worst = l;
+    const auto [splits, worst] = largestEstimate();
     if (splits > opt_.maxRootSplits) {
       r.status = BuildStatus::LimitReached;
       std::ostringstream m;
@@ -247,18 +247,33 @@ class Builder {
       const Set kids[2] = {c, r};
       addArc({ic, ir}, cMoves ? 0 : 1, dir, costs_.operation<W>(kids));
     });
-    // Each group put in place at once: the rest is the base, the group's
-    // parts leave it together along one direction.
+    // Each group put in place at once: its parts leave the rest together
+    // along one direction; the rest is one subassembly, or several that the
+    // group joins (the races of a bearing and its rollers).
     su.forEach([&](int u) {
       if (l.group[u] < 0) return;
       const Set g = l.mask[u];
       const Set r = s.minus(g);
-      std::size_t slotR;
-      if (cspState(r, zs ^ l.zob[u], false, slotR) == kNotCsp) return;
       const int dir = feas_.check(g, r);
       if (dir == kInfeasible) return;
-      std::vector<Set> kids{r};
-      std::vector<std::uint32_t> ids{makeNode(r, slotR)};
+      std::vector<Set> kids;
+      std::vector<std::uint32_t> ids;
+      for (Set left = r; left.any();) {
+        const Set comp = reachable(adj_, left, left.lowest());
+        left = left.minus(comp);
+        std::size_t slot;
+        if (cspState(comp, zobrist(comp), true, slot) == kNotCsp) return;
+        for (std::size_t v = 0; v < l.mask.size(); ++v)  // another group is never cut
+          if (l.group[v] >= 0 && l.mask[v].intersects(comp) && !((l.mask[v] & comp) == l.mask[v]) && comp.count() > 1)
+            return;
+        kids.push_back(comp);
+      }
+      for (const Set& k : kids) {
+        std::size_t slot;
+        cspState(k, zobrist(k), true, slot);
+        ids.push_back(makeNode(k, slot));
+      }
+      const int moving = static_cast<int>(ids.size());  // the group's first part
       g.forEach([&](int i) {
         const Set one = Set::single(i);
         std::size_t slot;
@@ -270,8 +285,19 @@ class Builder {
       const int op = costs_.operation<W>(std::span<const Set>(kids));
       int w = op >= 0 ? costs_.complexity(op) : 0;
       for (auto id : ids) w += dof_[id];
-      appendArc(ids, w, dir, op, AndOrGraph::kMovesTogether);  // base: child 0
+      appendArc(ids, w, dir, op, moving | AndOrGraph::kMovesTogether);
     });
+  }
+
+  // The largest level's estimated splits, and that level.
+  std::pair<double, std::size_t> largestEstimate() const {
+    std::size_t worst = 0;
+    double splits = levels_.empty() ? estimateSplits(Set::firstN(n_), adj_) : 0;
+    for (std::size_t l = 0; l < levels_.size(); ++l)
+      if (const double e = estimateSplits(Set::firstN(static_cast<int>(levels_[l].mask.size())), levels_[l].adj);
+          e > splits)
+        splits = e, worst = l;
+    return {splits, worst};
   }
 
   // How many sets enumerateConnected would emit for s, by Knuth's estimator
@@ -511,7 +537,21 @@ BuildResult run(const Product& p, const SplitFeasibility& f, const BuildOptions&
   return b.run();
 }
 
+template <int W, bool Direct>
+SplitEstimate estimateWith(const Product& p) {
+  const SplitFeasibility everySplit(p, DirectionSet{}, nullptr);
+  return Builder<W, Direct>(p, everySplit, BuildOptions{}).estimate();
+}
+
 }  // namespace
+
+SplitEstimate estimateCandidateSplits(const Product& p) {
+  const int n = p.partCount();
+  if (n < 1) return {};
+  return n <= 64 ? estimateWith<1, false>(p) : n <= 128 ? estimateWith<2, false>(p)
+                                               : n <= 256 ? estimateWith<4, false>(p)
+                                                          : estimateWith<8, false>(p);
+}
 
 BuildResult buildAndOrGraph(const Product& p, const SplitFeasibility& feasibility, const DirectionSet& directions,
                             const BuildOptions& options) {

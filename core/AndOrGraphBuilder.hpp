@@ -41,6 +41,15 @@ struct BuildResult {
   double splitsEstimated = 0;  // set when refused up front for maxRootSplits
 };
 
+// The estimate behind maxRootSplits: the candidate splits of the whole
+// product (flat) or of its largest level (with declared subassemblies or
+// interchangeable parts), and the name of that level ("" for the product).
+struct SplitEstimate {
+  double splits = 0;
+  std::string level;
+};
+SplitEstimate estimateCandidateSplits(const Product& p);
+
 // The graph of `p` under `feasibility`; weights from the default cost model.
 // Directions in the result are those of `directions` (may be empty for
 // products without geometry).

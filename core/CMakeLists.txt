@@ -5,6 +5,7 @@ add_library(asmplan_core STATIC
   ArrivalOrders.cpp
   AoStarSearch.cpp
   AtomicFile.cpp
+  ClusterProposal.cpp
   ContactDetection.cpp
   CostModel.cpp
   Counts.cpp

@@ -144,11 +144,47 @@ DirectionalBlocking DirectionalBlocking::compute(const Product& p, const Directi
   const double length = 2.0 * scene.diagonal().norm() + 1.0;  // past everything
 
   const int n = b.parts_;
+  // Interpenetrating pairs. A shallow one (modelled interference: a thread,
+  // a press fit, a mesh a little too big) is tested as a zero-clearance fit:
+  // both meshes shrunk until they no longer meet, at most kShallowShare of
+  // the smaller part's least extent. A deeper one blocks in every direction.
+  struct Shrunk {
+    TriangleMesh mesh;
+    EdgeTable table;
+    std::shared_ptr<Model> model;
+  };
+  std::map<std::pair<int, double>, std::shared_ptr<Shrunk>> shrunkCache;  // (part, depth)
+  auto shrunk = [&](int i, double depth) {
+    auto& slot = shrunkCache[{i, depth}];
+    if (!slot) {
+      auto s = std::make_shared<Shrunk>();
+      s->mesh = erode(p.parts[i].mesh->transformed(p.parts[i].pose), depth / 2);
+      s->model = makeModel(s->mesh.vertices, s->mesh.triangles);
+      slot = s;
+    }
+    return std::shared_ptr<const Shrunk>(slot);
+  };
+  struct PairMeshes {
+    std::shared_ptr<const Shrunk> a, b;
+  };
+  std::map<std::pair<int, int>, PairMeshes> shallow;
   for (int i = 0; i < n; ++i) {
     for (int j = i + 1; j < n; ++j) {
-      if (boxes[i].intersects(boxes[j]) && collides(models[i], models[j])) b.overlaps_.push_back({i, j});
+      if (!boxes[i].intersects(boxes[j]) || !collides(models[i], models[j])) continue;
+      const double least = std::min(boxes[i].sizes().minCoeff(), boxes[j].sizes().minCoeff());
+      bool separated = false;
+      for (double depth = 4 * p.contactTolerance; !separated && depth <= kShallowShare * least; depth *= 2) {
+        const PairMeshes pm{shrunk(i, depth), shrunk(j, depth)};
+        if (collides(pm.a->model, pm.b->model)) continue;
+        b.shallow_.push_back({i, j, depth});
+        shallow.emplace(std::pair{i, j}, pm);
+        separated = true;
+      }
+      if (!separated) b.overlaps_.push_back({i, j});
     }
   }
+  for (auto& [key, s] : shrunkCache)  // the edge tables of the shrunk meshes in use
+    if (s.use_count() > 1) s->table = edgeTable(s->mesh);
   auto overlapping = [&](int i, int j) {
     for (auto [a, c] : b.overlaps_)
       if ((a == i && c == j) || (a == j && c == i)) return true;
@@ -173,6 +209,7 @@ DirectionalBlocking DirectionalBlocking::compute(const Product& p, const Directi
       const int d = tasks[t], od = directions.opposite[d];
       std::vector<std::shared_ptr<Model>> sweeps(static_cast<std::size_t>(2 * n));
       std::vector<char> built(sweeps.size(), 0);
+      std::map<std::pair<const Shrunk*, const Eigen::Vector3d*>, std::shared_ptr<Model>> shrunkSweeps;
       auto sweep = [&](int part, int which) -> const std::shared_ptr<Model>& {  // which 0: along d, 1: along od
         const std::size_t k = static_cast<std::size_t>(which) * n + part;
         if (!built[k]) {
@@ -187,7 +224,18 @@ DirectionalBlocking DirectionalBlocking::compute(const Product& p, const Directi
         for (int i = 0; i < n; ++i) {
           for (int j = i + 1; j < n; ++j) {
             bool blocked = overlapping(i, j);
-            if (!blocked && mayBlock(boxes[i], boxes[j], dv)) {
+            if (auto it = shallow.find({i, j}); it != shallow.end()) {
+              const PairMeshes& pm = it->second;
+              const Eigen::Vector3d& back = directions.vectors[pass ? d : (od >= 0 ? od : d)];
+              auto sweepShrunk = [&](const std::shared_ptr<const Shrunk>& m, const Eigen::Vector3d& v) {
+                auto& slot = shrunkSweeps[{m.get(), &v}];
+                if (!slot) slot = silhouetteSweep(m->mesh, m->table, v, length);
+                return slot;
+              };
+              blocked = collides(sweepShrunk(pm.a, dv), pm.b->model) ||
+                        (od >= 0 && collides(sweepShrunk(pm.b, back), pm.a->model));
+              ++swept;
+            } else if (!blocked && mayBlock(boxes[i], boxes[j], dv)) {
               ++swept;
               blocked = collides(sweep(i, pass), models[j]) || collides(sweep(j, 1 - pass), models[i]);
             }

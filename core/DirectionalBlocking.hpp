@@ -12,6 +12,10 @@
 
 namespace asmplan {
 
+// How deep an interpenetration may be, as a share of the smaller part's
+// least extent, to count as modelled interference rather than a real overlap.
+inline constexpr double kShallowShare = 0.1;
+
 class DirectionalBlocking {
  public:
   // Every part needs a mesh. Touching within p.contactTolerance does not block.
@@ -24,6 +28,14 @@ class DirectionalBlocking {
   // Pairs (i < j) that interpenetrate in the assembled pose by more than the
   // tolerance; such pairs block each other in every direction.
   const std::vector<std::pair<int, int>>& overlaps() const { return overlaps_; }
+  // Pairs (i < j) that interpenetrate a little (modelled interference such
+  // as threads or press fits): they are tested as fitting with zero
+  // clearance, each mesh shrunk by half of `depth`.
+  struct ShallowOverlap {
+    int a, b;
+    double depth;
+  };
+  const std::vector<ShallowOverlap>& shallowOverlaps() const { return shallow_; }
   // Number of pair-direction sweeps that reached FCL (the others were culled).
   long long sweepsTested() const { return sweeps_; }
 
@@ -43,6 +55,7 @@ class DirectionalBlocking {
   int parts_ = 0, dirs_ = 0;
   std::vector<PartSet> blockers_;
   std::vector<std::pair<int, int>> overlaps_;
+  std::vector<ShallowOverlap> shallow_;
   long long sweeps_ = 0;
 };
 

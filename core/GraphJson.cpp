@@ -70,8 +70,8 @@ void writeGraphJson(std::ostream& out, const AndOrGraph& g, const GraphCounts& c
       const auto d = g.arcDirection(h);
       if (d == kNoDirection) out << "null";
       else out << vectorJson(g.directions[d]);
-      if (g.arcMovesTogether(h)) out << ", \"base\": " << kids[g.arcBaseChild(h)] << ", \"moving_together\": true";
-      else out << ", \"moving\": " << kids[g.arcMovingChild(h)];
+      out << ", \"moving\": " << kids[g.arcMovingChild(h)];
+      if (g.arcMovesTogether(h)) out << ", \"moving_together\": true";
       if (!product.splitOverrides.empty() && kids.size() == 2) {
         const PartSet a = g.nodeParts(kids[0]), b = g.nodeParts(kids[1]);
         for (const auto& o : product.splitOverrides)

@@ -62,8 +62,10 @@ StoryStep stepOf(const AndOrGraph& g, const Product& p, std::uint32_t h, double 
   const auto kids = g.arcChildren(h);
   const std::uint32_t movingNode = kids[static_cast<std::size_t>(g.arcMovingChild(h))];
   const PartSet parent = g.nodeParts(g.arcParent(h));
-  s.moving = g.arcMovesTogether(h) ? parent.minus(g.nodeParts(kids[static_cast<std::size_t>(g.arcBaseChild(h))]))
-                                   : g.nodeParts(movingNode);
+  s.moving = g.nodeParts(movingNode);
+  if (g.arcMovesTogether(h))  // the whole group of the moving part
+    for (const auto& grp : p.interchangeable)
+      if (grp.parts.intersects(s.moving)) s.moving = grp.parts & parent;
   const auto movingPts = corners(p, s.moving), parentPts = corners(p, parent),
              restPts = corners(p, parent.minus(s.moving));
   if (g.arcDirection(h) != kNoDirection) {
@@ -132,7 +134,8 @@ Eigen::Vector3d sideways(const Eigen::Vector3d& d, int k) {
 }
 
 double durationOf(const AndOrGraph& g, std::uint32_t h, const StoryboardOptions& o) {
-  return std::max(o.minimumStep, o.secondsPerWeight * g.arcWeight(h)) * o.durationScale;
+  return std::clamp(o.secondsPerWeight * g.arcWeight(h), o.minimumStep, std::max(o.minimumStep, o.maximumStep)) *
+         o.durationScale;
 }
 
 // Joins, children before parents, each as soon as its children exist. The

@@ -24,6 +24,7 @@ namespace asmplan {
 struct StoryboardOptions {
   double secondsPerWeight = 0.3;  // a step lasts its weight times this ...
   double minimumStep = 0.8;       // ... but at least this long
+  double maximumStep = 4.0;       // ... and at most this long (large subassemblies weigh 90 and more)
   double durationScale = 1.0;     // every duration multiplied by this
   double pause = 0.25;            // between a step and the one that uses its result
   double hold = 1.0;              // the still at the start and at the end
