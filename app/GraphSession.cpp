@@ -38,9 +38,9 @@ int GraphSession::build() {
   built = analysis->buildGraph(options);
   if (built.status == BuildStatus::LimitReached && built.splitsEstimated > 0) {
     std::cerr << "asmplan: " << analysis->product().name << ": " << built.message
-              << ". Plan a smaller product: remove parts that need no planning (fasteners, say) from product.json, "
-                 "or check its liaisons (asmplan blocking, the \"detected\" notes of an import); --max-splits "
-                 "raises the limit\n";
+              << ". Plan it in subassemblies: asmplan cluster PRODUCT --write declares subassemblies and groups of "
+                 "interchangeable parts in product.json; or check its liaisons (asmplan blocking, the \"detected\" "
+                 "notes of an import); --max-splits raises the limit\n";
     return kBadInput;
   }
   if (built.status == BuildStatus::LimitReached) {

@@ -52,6 +52,25 @@ TEST(DirectionalBlocking, StackedBlocksBlockOnlyDownwards) {
   EXPECT_FALSE(k.blocks("bottom", "top", "-z"));
 }
 
+// Interpenetration by 0.2 mm (a modelled interference, under a tenth of the
+// 5 mm box's height) is tested as a fit with
+// zero clearance: the top box still rests on the bottom one. An overlap of
+// 3 mm is real and blocks in every direction.
+TEST(DirectionalBlocking, ShallowOverlapIsAZeroClearanceFit) {
+  Blocking k(test::meshProduct({{"bottom", box({0, 0, 0}, {10, 10, 5})}, {"top", box({0, 0, 4.8}, {10, 10, 10})}}));
+  ASSERT_EQ(k.b.shallowOverlaps().size(), 1u);
+  EXPECT_TRUE(k.b.overlaps().empty());
+  EXPECT_DOUBLE_EQ(k.b.shallowOverlaps()[0].depth, 0.4);  // four tolerances: the first depth tried
+  EXPECT_FALSE(k.blocks("top", "bottom", "+z"));
+  EXPECT_TRUE(k.blocks("top", "bottom", "-z"));
+  EXPECT_FALSE(k.blocks("top", "bottom", "+x"));
+
+  Blocking deep(test::meshProduct({{"bottom", box({0, 0, 0}, {10, 10, 5})}, {"top", box({0, 0, 2}, {10, 10, 10})}}));
+  EXPECT_TRUE(deep.b.shallowOverlaps().empty());
+  ASSERT_EQ(deep.b.overlaps().size(), 1u);
+  for (const char* d : {"+x", "-x", "+y", "-y", "+z", "-z"}) EXPECT_TRUE(deep.blocks("top", "bottom", d)) << d;
+}
+
 TEST(DirectionalBlocking, PartTrappedBetweenTwoOthers) {
   // A slider in a channel closed at both ends along x: blocked along +-x by
   // the end walls and along -z by the floor, free upwards.

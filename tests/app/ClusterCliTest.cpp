@@ -1,0 +1,112 @@
+// The cluster command (app/ClusterCommand), and every real assembly of
+// ../shared/data taken from its meshes to a plan, as a user runs them.
+#include <filesystem>
+#include <map>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/app/CliRun.hpp"
+
+namespace asmplan {
+namespace {
+
+using test::boxStl;
+using test::Outcome;
+using test::run;
+
+// Four identical pins standing on a base are proposed as one group; --write
+// adds it to product.json and keeps the rest; the group is then put in
+// place by one step.
+TEST(CliCluster, PinsOnABaseBecomeOneGroup) {
+  const auto dir = test::tempDir();
+  test::writeFile(dir / "meshes" / "base.stl", boxStl({0, 0, 0}, {20, 20, 2}));
+  for (int k = 0; k < 4; ++k)
+    test::writeFile(dir / "meshes" / ("pin" + std::to_string(k) + ".stl"), boxStl({2.0 + 4 * k, 2, 2}, {4.0 + 4 * k, 4, 8}));
+  ASSERT_EQ(run("import " + (dir / "meshes").string() + " --out " + (dir / "p").string()).code, 0);
+  const std::string product = (dir / "p").string();
+  const Outcome proposal = run("cluster " + product);
+  ASSERT_EQ(proposal.code, 0) << proposal.err;
+  EXPECT_NE(proposal.out.find("pin0_x4: 4 parts of the same mesh, each joined to base"), std::string::npos)
+      << proposal.out;
+  EXPECT_NE(proposal.out.find("--write"), std::string::npos);
+  const std::string before = test::readFile(dir / "p" / "product.json");
+  EXPECT_EQ(before.find("interchangeable"), std::string::npos);  // only proposed
+  const Outcome wrote = run("cluster " + product + " --write --json");
+  ASSERT_EQ(wrote.code, 0) << wrote.err;
+  EXPECT_EQ(nlohmann::json::parse(wrote.out)["interchangeable"].size(), 1u);
+  const auto j = nlohmann::json::parse(test::readFile(dir / "p" / "product.json"));
+  ASSERT_EQ(j["interchangeable"].size(), 1u);
+  EXPECT_EQ(j["interchangeable"][0]["parts"].size(), 4u);
+  EXPECT_TRUE(j["interchangeable"][0]["detected"]["review"].get<bool>());
+  EXPECT_EQ(j["liaisons"], nlohmann::json::parse(before)["liaisons"]);
+  EXPECT_EQ(j["parts"], nlohmann::json::parse(before)["parts"]);
+  const Outcome plan = run("plan " + product + " --json");
+  ASSERT_EQ(plan.code, 0) << plan.err;
+  const auto pj = nlohmann::json::parse(plan.out);
+  ASSERT_EQ(pj["plans"][0]["steps"].size(), 1u);  // four pins, one operation
+  EXPECT_EQ(pj["plans"][0]["steps"][0]["children"].size(), 5u);
+  const Outcome graph = run("graph " + product + " --json");
+  EXPECT_NE(graph.out.find("\"moving_together\": true"), std::string::npos);
+}
+
+TEST(CliCluster, BadRequestsExitTwo) {
+  const Outcome synthetic = run("cluster --synthetic chain:4");
+  EXPECT_EQ(synthetic.code, 2);
+  EXPECT_NE(synthetic.err.find("no geometry"), std::string::npos) << synthetic.err;
+  EXPECT_EQ(run("cluster " + test::simpleProductDir().string() + " --max-units 2").code, 2);
+  // A declaration the loader refuses, named by its place.
+  const auto dir = test::tempDir();
+  std::filesystem::copy(test::simpleProductDir() / "meshes", dir / "meshes");
+  std::string json = test::readFile(test::simpleProductDir() / "product.json");
+  json.insert(json.rfind('}'), R"(, "subassemblies": [{"name": "ends", "parts": ["cap", "handle"]}])");
+  test::writeFile(dir / "product.json", json);
+  const Outcome load = run("plan " + dir.string());
+  EXPECT_EQ(load.code, 2);
+  EXPECT_NE(load.err.find("subassemblies[0]: \"ends\" is not connected"), std::string::npos) << load.err;
+  const Outcome write = run("cluster " + dir.string() + " --write");
+  EXPECT_EQ(write.code, 2);
+  EXPECT_EQ(test::readFile(dir / "product.json"), json);  // untouched
+}
+
+// Smoke test on every assembly of ../shared/data: it imports, its proposed
+// clusters are written, and it plans (and its best tree renders) or says
+// why not: the clutch and the centrifugal pump, as modelled, have parts that
+// cannot be separated (overlaps of 2 mm and more; bolts trapped by the
+// casing they screw into).
+TEST(CliRealProducts, EveryAssemblyPlansOrSaysWhy) {
+  const auto data = test::sourceRoot() / "../shared/data/aplan";
+  if (!std::filesystem::exists(data)) GTEST_SKIP() << "no " << data;
+  const std::map<std::string, std::string> noPlan{{"003_multiplate_clutch", "1_001+2_001+4_001 has no feasible split"},
+                                                  {"005_centrifugal_pump", "has no feasible split"}};
+  const auto dir = test::tempDir();
+  int products = 0;
+  for (const auto& e : std::filesystem::directory_iterator(data)) {
+    if (!std::filesystem::exists(e.path() / "manifest.json")) continue;
+    ++products;
+    const std::string name = e.path().filename().string();
+    const std::string out = (dir / name).string();
+    const Outcome imported = run("import " + e.path().string() + " --out " + out);
+    ASSERT_EQ(imported.code, 0) << name << ": " << imported.err;
+    const Outcome clustered = run("cluster " + out + " --write");
+    ASSERT_EQ(clustered.code, 0) << name << ": " << clustered.err;
+    const Outcome graph = run("graph " + out);
+    const Outcome plan = run("plan " + out);
+    if (auto it = noPlan.find(name); it != noPlan.end()) {
+      EXPECT_EQ(graph.code, 3) << name << ": " << graph.err;
+      EXPECT_NE(graph.err.find(it->second), std::string::npos) << name << ": " << graph.err;
+      EXPECT_EQ(plan.code, 3) << name;
+      continue;
+    }
+    ASSERT_EQ(graph.code, 0) << name << ": " << graph.err;
+    ASSERT_EQ(plan.code, 0) << name << ": " << plan.err;
+    EXPECT_NE(plan.out.find("best assembly plan: cost"), std::string::npos) << name;
+    const Outcome render = run("render " + out + " --tree best --width 800 --height 600 --out " + out + "/best.png");
+    EXPECT_EQ(render.code, 0) << name << ": " << render.err;
+    EXPECT_TRUE(std::filesystem::exists(out + "/best.png")) << name;
+  }
+  EXPECT_EQ(products, 7);
+}
+
+}  // namespace
+}  // namespace asmplan
