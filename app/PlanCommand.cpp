@@ -9,6 +9,7 @@
 #include "app/GraphSession.hpp"
 #include "app/PlanSelection.hpp"
 #include "core/InputError.hpp"
+#include "core/NoPlanReason.hpp"
 #include "core/PartSetSyntax.hpp"
 #include "core/PlanSearch.hpp"
 
@@ -87,6 +88,9 @@ Command addPlanCommand(CLI::App& app) {
               what = "cheapest completion from " + opts->from;
             } else {
               r = bestAssemblyPlans(g, p, po);
+              // Say which subassembly is stuck, as graph does.
+              if (r.status != PlanStatus::Solved)
+                if (const std::string why = noPlanReason(p, s.built); !why.empty()) r.reason = why;
             }
             const auto costs = hyperarcCosts(g, p, opts->release.empty() ? CostKind::Assembly : CostKind::Disassembly);
             if (opts->json) {

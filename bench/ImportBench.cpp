@@ -7,6 +7,7 @@
 
 #include <filesystem>
 
+#include "core/ClusterProposal.hpp"
 #include "core/DirectionalBlocking.hpp"
 #include "core/Directions.hpp"
 #include "core/PlanSearch.hpp"
@@ -43,6 +44,42 @@ void BM_Blocking(benchmark::State& state, std::string name) {
   state.counters["parts"] = p.partCount();
 }
 
+// The proposed clusters of the imported product (blocking included).
+ClusterProposal proposal(const Product& p) {
+  const ProductAnalysis a(p);
+  return proposeClusters(a.product(), a.directions(), *a.blocking());
+}
+
+void BM_Cluster(benchmark::State& state, std::string name) {
+  if (!haveData(state, name)) return;
+  const Product p = importProduct(folderOf(name).string(), {}).product;
+  ClusterProposal c;
+  for (auto _ : state) c = proposal(p);
+  state.counters["groups"] = static_cast<double>(c.interchangeable.size());
+  state.counters["subassemblies"] = static_cast<double>(c.subassemblies.size());
+}
+
+// The graph and the best plan with the proposed clusters declared, from the
+// imported product (blocking included).
+void BM_PlanClustered(benchmark::State& state, std::string name) {
+  if (!haveData(state, name)) return;
+  Product p = importProduct(folderOf(name).string(), {}).product;
+  const ClusterProposal c = proposal(p);
+  for (const auto& s : c.subassemblies) p.subassemblies.push_back(s.set);
+  for (const auto& g : c.interchangeable) p.interchangeable.push_back(g.set);
+  BuildResult r;
+  PlanResult best;
+  for (auto _ : state) {
+    ProductAnalysis a(p);
+    r = a.buildGraph();
+    if (r.status == BuildStatus::Complete) best = bestAssemblyPlans(r.graph, p, {});
+  }
+  state.counters["nodes"] = static_cast<double>(r.graph.nodeCount());
+  state.counters["hyperarcs"] = static_cast<double>(r.graph.hyperarcCount());
+  state.counters["planned"] = r.status == BuildStatus::Complete && best.status == PlanStatus::Solved ? 1 : 0;
+  state.counters["cost"] = best.status == PlanStatus::Solved ? static_cast<double>(best.cost) : 0;
+}
+
 // The graph and the best plan, from the imported product (blocking included).
 void BM_Plan(benchmark::State& state, std::string name) {
   if (!haveData(state, name)) return;
@@ -61,7 +98,9 @@ void BM_Plan(benchmark::State& state, std::string name) {
 
 #define PRODUCT(id, folder)                                                                                  \
   BENCHMARK_CAPTURE(BM_Import, id, std::string(folder))->Unit(benchmark::kMillisecond)->Iterations(1);       \
-  BENCHMARK_CAPTURE(BM_Blocking, id, std::string(folder))->Unit(benchmark::kMillisecond)->Iterations(1);
+  BENCHMARK_CAPTURE(BM_Blocking, id, std::string(folder))->Unit(benchmark::kMillisecond)->Iterations(1);     \
+  BENCHMARK_CAPTURE(BM_Cluster, id, std::string(folder))->Unit(benchmark::kMillisecond)->Iterations(1);      \
+  BENCHMARK_CAPTURE(BM_PlanClustered, id, std::string(folder))->Unit(benchmark::kMillisecond)->Iterations(1);
 PRODUCT(pen_simple, "001_bourjault_pen_simple")
 PRODUCT(pen_complex, "002_bourjault_pen_complex")
 PRODUCT(clutch, "003_multiplate_clutch")

@@ -49,7 +49,11 @@ std::string noPlanReason(const Product& p, const BuildResult& r) {
       ++listed;
     }
   }
-  return m + (listed ? " has no feasible split" : "");
+  if (listed) m += " has no feasible split (asmplan explain --split A|B shows what blocks a split)";
+  if (!p.subassemblies.empty() || !p.interchangeable.empty())
+    m += "; only splits that keep the declared subassemblies and groups of interchangeable parts whole are "
+         "considered: review them in product.json";
+  return m;
 }
 
 }  // namespace asmplan
