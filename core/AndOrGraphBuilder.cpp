@@ -170,21 +170,26 @@ class Builder {
     const int v0 = s.lowest();
     Set c0 = Set::single(v0);
     Set n0 = (adj_[v0] & s).minus(c0);
-    enumerateConnected(s, c0, zob_[v0], n0, c0, 0, adj_, zob_, [&](const Set& c, std::uint64_t zc) {
-      const Set r = s.minus(c);
-      std::size_t slotR, slotC;
-      if (cspState(r, zs ^ zc, false, slotR) == kNotCsp) return;
-      if (cspState(c, zc, true, slotC) == kNotCsp) return;
-      // The smaller side moves; with equal sides, the one without s's lowest part.
-      const bool cMoves = c.count() < r.count();
-      const int dir = cMoves ? feas_.check(c, r) : feas_.check(r, c);
-      if (dir == kInfeasible) return;
-      const std::uint32_t ic = makeNode(c, slotC);
-      const std::uint32_t ir = makeNode(r, slotR);
-      const Set kids[2] = {c, r};
-      addArc({ic, ir}, cMoves ? 0 : 1, dir, costs_.operation<W>(kids));
-    });
+    enumerateConnected(s, c0, zob_[v0], n0, c0, 0, adj_, zob_,
+                       [&](const Set& c, std::uint64_t zc) { trySplit(s, zs, c, zc, true); });
     if (opt_.maxArity > 2) expandMulti(s);
+  }
+
+  // The binary split of s (key zs) into c (key zc) and the rest, when both
+  // sides are csp and one can leave the other.
+  void trySplit(const Set& s, std::uint64_t zs, const Set& c, std::uint64_t zc, bool cKnownConnected) {
+    const Set r = s.minus(c);
+    std::size_t slotR, slotC;
+    if (cspState(r, zs ^ zc, false, slotR) == kNotCsp) return;
+    if (cspState(c, zc, cKnownConnected, slotC) == kNotCsp) return;
+    // The smaller side moves; with equal sides, the one without s's lowest part.
+    const bool cMoves = c.count() < r.count();
+    const int dir = cMoves ? feas_.check(c, r) : feas_.check(r, c);
+    if (dir == kInfeasible) return;
+    const std::uint32_t ic = makeNode(c, slotC);
+    const std::uint32_t ir = makeNode(r, slotR);
+    const Set kids[2] = {c, r};
+    addArc({ic, ir}, cMoves ? 0 : 1, dir, costs_.operation<W>(kids));
   }
 
   // A level of the hierarchy as the builder plans over it: each unit's parts,
@@ -235,17 +240,7 @@ class Builder {
       if (groupAlone(cu) || groupAlone(su.minus(cu))) return;
       Set c;
       cu.forEach([&](int u) { c |= l.mask[u]; });
-      const Set r = s.minus(c);
-      std::size_t slotR, slotC;
-      if (cspState(r, zs ^ zc, false, slotR) == kNotCsp) return;
-      if (cspState(c, zc, !l.hasGroups, slotC) == kNotCsp) return;
-      const bool cMoves = c.count() < r.count();
-      const int dir = cMoves ? feas_.check(c, r) : feas_.check(r, c);
-      if (dir == kInfeasible) return;
-      const std::uint32_t ic = makeNode(c, slotC);
-      const std::uint32_t ir = makeNode(r, slotR);
-      const Set kids[2] = {c, r};
-      addArc({ic, ir}, cMoves ? 0 : 1, dir, costs_.operation<W>(kids));
+      trySplit(s, zs, c, zc, !l.hasGroups);  // whole units are connected, groups need not be
     });
     // Each group put in place at once: its parts leave the rest together
     // along one direction; the rest is one subassembly, or several that the

@@ -6,35 +6,12 @@
 #include <set>
 
 #include "core/Connectivity.hpp"
+#include "core/MeshShape.hpp"
 #include "core/Hierarchy.hpp"
 
 namespace asmplan {
 
 namespace {
-
-struct ShapeKey {
-  std::size_t triangles;
-  double area, volume;
-};
-
-ShapeKey shapeKey(const Part& part) {
-  ShapeKey k{0, 0, 0};
-  if (!part.mesh) return k;
-  const TriangleMesh& m = *part.mesh;
-  k.triangles = m.triangles.size();
-  for (const auto& t : m.triangles) {
-    const Eigen::Vector3d &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
-    k.area += 0.5 * (b - a).cross(c - a).norm();
-    k.volume += a.dot(b.cross(c)) / 6.0;
-  }
-  k.volume = std::abs(k.volume);
-  return k;
-}
-
-bool sameShape(const ShapeKey& x, const ShapeKey& y) {
-  auto close = [](double a, double b) { return std::abs(a - b) <= 1e-3 * std::max(std::abs(a), std::abs(b)) + 1e-9; };
-  return x.triangles == y.triangles && close(x.area, y.area) && close(x.volume, y.volume);
-}
 
 // The direction along which `moving` leaves `fixed`, or -1.
 int freeDirection(const DirectionalBlocking& b, const PartSet& moving, const PartSet& fixed) {
@@ -56,8 +33,8 @@ std::string largestPart(const Product& p, const PartSet& s) {
 
 std::vector<ProposedSet> proposeGroups(const Product& p, const DirectionSet& dirs, const DirectionalBlocking& b) {
   const int n = p.partCount();
-  std::vector<ShapeKey> keys;
-  for (const auto& part : p.parts) keys.push_back(shapeKey(part));
+  std::vector<MeshShape> keys;
+  for (const auto& part : p.parts) keys.push_back(part.mesh ? meshShape(*part.mesh) : MeshShape{});
   std::vector<int> shapeClass(static_cast<std::size_t>(n), -1);
   std::vector<PartSet> classes;
   for (int i = 0; i < n; ++i) {

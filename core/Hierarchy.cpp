@@ -8,29 +8,11 @@
 #include <stdexcept>
 
 #include "core/Connectivity.hpp"
+#include "core/MeshShape.hpp"
 
 namespace asmplan {
 
 namespace {
-
-struct Shape {
-  std::size_t triangles = 0;
-  double area = 0, volume = 0;
-};
-
-Shape shapeOf(const TriangleMesh& m) {
-  Shape s;
-  s.triangles = m.triangles.size();
-  for (const auto& t : m.triangles) {
-    const Eigen::Vector3d &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
-    s.area += 0.5 * (b - a).cross(c - a).norm();
-    s.volume += a.dot(b.cross(c)) / 6.0;
-  }
-  s.volume = std::abs(s.volume);
-  return s;
-}
-
-bool close(double x, double y) { return std::abs(x - y) <= 1e-3 * std::max(std::abs(x), std::abs(y)) + 1e-9; }
 
 // The liaison partners of part i outside `group`, with the operation of each.
 std::set<std::pair<int, int>> roleOf(const Product& p, int i, const PartSet& group) {
@@ -85,14 +67,14 @@ std::string interchangeableProblem(const Product& p, std::size_t k) {
   const auto role = roleOf(p, first, g.parts);
   const Part& a = p.parts[static_cast<std::size_t>(first)];
   const bool meshes = a.mesh != nullptr;
-  const Shape shape = meshes ? shapeOf(*a.mesh) : Shape{};
+  const MeshShape shape = meshes ? meshShape(*a.mesh) : MeshShape{};
   std::string problem;
   g.parts.forEach([&](int i) {
     if (!problem.empty() || i == first) return;
     const Part& b = p.parts[static_cast<std::size_t>(i)];
     if (meshes && b.mesh) {
-      const Shape t = shapeOf(*b.mesh);
-      if (t.triangles != shape.triangles || !close(t.area, shape.area) || !close(t.volume, shape.volume))
+      const MeshShape t = meshShape(*b.mesh);
+      if (!sameShape(t, shape))
         problem = "\"" + b.name + "\" and \"" + a.name + "\" have different meshes (" + std::to_string(t.triangles) +
                   " and " + std::to_string(shape.triangles) + " triangles): interchangeable parts are the same part";
     }
