@@ -103,6 +103,28 @@ int operationIndex(Product& p, const std::string& name, int complexity) {
 }
 
 // Extent of a mesh along a unit axis.
+// Whether the contact's axis, at the contact, runs through m's solid (a pin
+// or a bolt in a hole) rather than through a bore of it (a sleeve on a
+// shaft): the parity of a ray across the axis through m's triangles.
+bool axisInsideSolid(const TriangleMesh& m, const Contact& c) {
+  const Eigen::Vector3d o = c.point, d = c.axis.unitOrthogonal();
+  int crossings = 0;
+  for (const auto& t : m.triangles) {
+    const Eigen::Vector3d &a = m.vertices[t[0]], e1 = m.vertices[t[1]] - a, e2 = m.vertices[t[2]] - a;
+    const Eigen::Vector3d h = d.cross(e2);
+    const double det = e1.dot(h);
+    if (std::abs(det) < 1e-12) continue;
+    const Eigen::Vector3d q = o - a;
+    const double u = q.dot(h) / det;
+    if (u < 0 || u > 1) continue;
+    const Eigen::Vector3d r = q.cross(e1);
+    const double v = d.dot(r) / det;
+    if (v < 0 || u + v > 1) continue;
+    if (e2.dot(r) / det > 0) ++crossings;
+  }
+  return crossings % 2 == 1;
+}
+
 double extent(const TriangleMesh& m, const Eigen::Vector3d& axis) {
   double lo = 1e300, hi = -1e300;
   for (const auto& v : m.vertices) lo = std::min(lo, v.dot(axis)), hi = std::max(hi, v.dot(axis));
@@ -182,7 +204,9 @@ ImportedProduct importProduct(const std::string& sourcePath, const ImportOptions
         const int other = c->a == i ? c->b : c->a;
         small = small && m.bounds().diagonal().norm() < 0.5 * meshes[static_cast<std::size_t>(other)].bounds().diagonal().norm();
       }
-    for (const Contact* c : cyl) inHoles = inHoles || c->radius > 0.3 * width;
+    // The contact is on its own outer surface: its axis runs through it (a
+    // bolt whose head is far wider than its shank counts too).
+    for (const Contact* c : cyl) inHoles = inHoles || c->radius > 0.3 * width || axisInsideSolid(m, *c);
     if (coaxial && small && inHoles && along >= 1.5 * width) {
       fastener[static_cast<std::size_t>(i)] = 1;
       fastenerAxis[static_cast<std::size_t>(i)] = axis;

@@ -16,6 +16,7 @@
 #include "core/DirectionalBlocking.hpp"
 #include "core/Directions.hpp"
 #include "core/InputError.hpp"
+#include "core/MeshWriter.hpp"
 #include "core/ProductAnalysis.hpp"
 #include "core/ProductImport.hpp"
 #include "tests/support/TestProducts.hpp"
@@ -92,6 +93,27 @@ TEST(Import, EveryAssemblyOfTheDataImports) {
     EXPECT_GE(p.liaisons.size(), static_cast<std::size_t>(p.partCount() - 1)) << folder << ": connected needs n-1";
     EXPECT_EQ(imp.components.size(), 1u) << folder << ": the contact graph is connected";
     for (const auto& l : p.liaisons) EXPECT_LT(l.a, l.b);
+  }
+}
+
+// A bolt whose head is far wider than its shank (head radius 8, shank 3),
+// through a plate into a block: its shank fits both holes, its head rests on
+// the plate. It is a fastener, and its two liaisons are screwed; the plate
+// resting on the block is placed.
+TEST(Import, BoltWithAWideHeadIsAFastener) {
+  const auto dir = test::tempDir() / "bolt";
+  std::filesystem::create_directories(dir);
+  writeStl(test::lathe({{0, 0}, {3, 0}, {3, 20}, {8, 20}, {8, 24}, {0, 24}}), (dir / "bolt.stl").string());
+  writeStl(test::lathe({{3, 15}, {30, 15}, {30, 20}, {3, 20}}), (dir / "plate.stl").string());
+  writeStl(test::lathe({{3, -5}, {30, -5}, {30, 15}, {3, 15}}), (dir / "block.stl").string());
+  const ImportedProduct imp = importProduct(dir.string(), {});
+  const Product& p = imp.product;
+  ASSERT_EQ(imp.fasteners.size(), 1u);
+  EXPECT_EQ(p.parts[static_cast<std::size_t>(imp.fasteners[0])].name, "bolt");
+  ASSERT_EQ(p.liaisons.size(), 3u);
+  for (const auto& l : p.liaisons) {
+    const bool bolt = p.parts[static_cast<std::size_t>(l.a)].name == "bolt" || p.parts[static_cast<std::size_t>(l.b)].name == "bolt";
+    EXPECT_EQ(p.operations[static_cast<std::size_t>(l.operation)].name, bolt ? "screw" : "place");
   }
 }
 
