@@ -5,16 +5,18 @@
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
 #include "core/InputError.hpp"
+#include "core/WorkerThreads.hpp"
 
 int main(int argc, char** argv) {
   using namespace asmplan;
   CLI::App cli{"asmplan: the AND/OR graph of a product's assembly plans and its exact counts and searches"};
   cli.name("asmplan");
   cli.require_subcommand(1);
-  std::vector<app::Command> commands{app::addGraphCommand(cli), app::addCountCommand(cli),
-                                     app::addExplainCommand(cli), app::addBlockingCommand(cli), app::addClusterCommand(cli), app::addImportCommand(cli), app::addPlanCommand(cli),
-                                     app::addScheduleCommand(cli), app::addRenderCommand(cli),
-                                     app::addAnimateCommand(cli), app::addViewCommand(cli)};
+  std::vector<app::Command> commands{
+      app::addGraphCommand(cli),    app::addCountCommand(cli),   app::addExplainCommand(cli),
+      app::addBlockingCommand(cli), app::addClusterCommand(cli), app::addImportCommand(cli),
+      app::addPlanCommand(cli),     app::addScheduleCommand(cli), app::addRenderCommand(cli),
+      app::addAnimateCommand(cli),  app::addViewCommand(cli)};
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -23,6 +25,10 @@ int main(int argc, char** argv) {
     return cli.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "asmplan: " << e.what() << " (see asmplan --help)\n";
+    return app::kBadInput;
+  }
+  if (const std::string why = workerThreadsProblem(); !why.empty()) {
+    std::cerr << "asmplan: " << why << "\n";
     return app::kBadInput;
   }
   try {

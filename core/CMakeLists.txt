@@ -42,6 +42,7 @@ add_library(asmplan_core STATIC
   StateGraph.cpp
   Storyboard.cpp
   Synthetic.cpp
+  WorkerThreads.cpp
   Workstation.cpp
 )
 add_library(asmplan::core ALIAS asmplan_core)

@@ -5,6 +5,7 @@
 
 #include "core/FclMesh.hpp"
 #include "core/MeshErosion.hpp"
+#include "core/WorkerThreads.hpp"
 
 #include <map>
 #include <memory>
@@ -248,7 +249,7 @@ DirectionalBlocking DirectionalBlocking::compute(const Product& p, const Directi
       }
     }
   };
-  const unsigned threads = std::max(1u, std::min(std::thread::hardware_concurrency(), static_cast<unsigned>(tasks.size())));
+  const unsigned threads = std::max(1u, std::min(workerThreads(), static_cast<unsigned>(tasks.size())));
   std::vector<std::thread> pool;
   for (unsigned k = 1; k < threads; ++k) pool.emplace_back(work);
   work();

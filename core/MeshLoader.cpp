@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
+#include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <unordered_map>
 
@@ -15,15 +16,61 @@
 
 namespace asmplan {
 
-TriangleMesh loadMesh(const std::string& path) {
+namespace {
+
+std::string number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
+std::string sizeText(std::uintmax_t bytes) {
+  if (bytes < (1u << 20)) return std::to_string(bytes) + " bytes";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f MiB", static_cast<double>(bytes) / (1u << 20));
+  return buf;
+}
+
+// Before anything is read: the file exists, is a file, opens, and is not
+// larger than the limit.
+void checkFile(const std::string& path, const MeshLimits& limits) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw InputError(path, "", "the mesh file does not exist");
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(path, "", "is a folder, not a mesh file");
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a folder, not a mesh file");
   {
     std::ifstream probe(path, std::ios::binary);
     if (!probe) throw InputError(path, "", "cannot open the mesh file for reading");
   }
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > limits.maxFileBytes)
+    throw InputError(path, "", "the mesh file has " + sizeText(bytes) + ", more than the limit of " +
+                                   sizeText(limits.maxFileBytes) +
+                                   ": simplify the mesh (a part rarely needs more than a million triangles)");
+}
+
+void checkVertex(const std::string& path, const std::string& place, unsigned index, const aiVector3D& p,
+                 const MeshLimits& limits) {
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+    throw InputError(path, place, "vertex " + std::to_string(index) + " has a non-finite coordinate");
+  const double m = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  if (m > limits.maxCoordinate)
+    throw InputError(path, place, "vertex " + std::to_string(index) + " has a coordinate of " + number(m) +
+                                      ", beyond " + number(limits.maxCoordinate) +
+                                      " (in the product's units): a unit or export error");
+}
+
+void checkTriangles(const std::string& path, const aiScene* scene, const MeshLimits& limits) {
+  std::size_t faces = 0;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) faces += scene->mMeshes[m]->mNumFaces;
+  if (faces > limits.maxTriangles)
+    throw InputError(path, "", "the mesh has " + std::to_string(faces) + " triangles, more than the limit of " +
+                                   std::to_string(limits.maxTriangles) + ": simplify it");
+}
+
+}  // namespace
+
+TriangleMesh loadMesh(const std::string& path, const MeshLimits& limits) {
+  checkFile(path, limits);
 
   Assimp::Importer importer;
   // Points and lines are dropped; node transforms are applied so that a
@@ -35,6 +82,7 @@ TriangleMesh loadMesh(const std::string& path) {
   if (!scene) {
     throw InputError(path, "", std::string("cannot read the mesh: ") + importer.GetErrorString());
   }
+  checkTriangles(path, scene, limits);
 
   TriangleMesh out;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
@@ -43,8 +91,7 @@ TriangleMesh loadMesh(const std::string& path) {
     const auto base = static_cast<std::uint32_t>(out.vertices.size());
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       const aiVector3D& p = mesh->mVertices[v];
-      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-        throw InputError(path, "", "vertex " + std::to_string(v) + " has a non-finite coordinate");
+      checkVertex(path, "", v, p, limits);
       out.vertices.emplace_back(p.x, p.y, p.z);
     }
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
@@ -58,15 +105,14 @@ TriangleMesh loadMesh(const std::string& path) {
   return out;
 }
 
-std::vector<std::pair<std::string, TriangleMesh>> loadMeshParts(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec) || std::filesystem::is_directory(path, ec))
-    throw InputError(path, "", "the mesh file does not exist");
+std::vector<std::pair<std::string, TriangleMesh>> loadMeshParts(const std::string& path, const MeshLimits& limits) {
+  checkFile(path, limits);
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const aiScene* scene =
       importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
   if (!scene || !scene->mRootNode) throw InputError(path, "", std::string("cannot read the mesh: ") + importer.GetErrorString());
+  checkTriangles(path, scene, limits);
   const std::string stem = std::filesystem::path(path).stem().string();
   std::vector<std::pair<std::string, TriangleMesh>> parts;
   std::vector<std::string> taken;
@@ -84,8 +130,7 @@ std::vector<std::pair<std::string, TriangleMesh>> loadMeshParts(const std::strin
       const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
       for (unsigned v = 0; v < m->mNumVertices; ++v) {
         const aiVector3D p = toWorld * m->mVertices[v];
-        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-          throw InputError(path, std::string(node->mName.C_Str()), "a vertex has a non-finite coordinate");
+        checkVertex(path, std::string(node->mName.C_Str()), v, p, limits);
         mesh.vertices.emplace_back(p.x, p.y, p.z);
       }
       for (unsigned f = 0; f < m->mNumFaces; ++f)

@@ -17,10 +17,11 @@ struct Outcome {
   std::string out, err;
 };
 
-inline Outcome run(const std::string& args) {
+// `env`: variable assignments for the command ("ASMPLAN_THREADS=2").
+inline Outcome run(const std::string& args, const std::string& env = "") {
   const auto dir = tempDir();
-  const std::string cmd = std::string(ASMPLAN_BINARY) + " " + args + " > " + (dir / "out").string() + " 2> " +
-                          (dir / "err").string();
+  const std::string cmd = (env.empty() ? "" : "env " + env + " ") + std::string(ASMPLAN_BINARY) + " " + args + " > " +
+                          (dir / "out").string() + " 2> " + (dir / "err").string();
   const int status = std::system(cmd.c_str());
   Outcome r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -54,5 +54,41 @@ TEST(MeshLoader, RejectsWhatIsNotAMesh) {
   }
 }
 
+
+std::string loadError(const std::filesystem::path& file, const MeshLimits& limits = {}) {
+  try {
+    loadMesh(file.string(), limits);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Coordinates beyond a billion units, NaN, a file or a mesh beyond the
+// limits: each refused with the file and the reason, before it can break
+// the geometry or exhaust memory (the limits are lowered here so that the
+// test files stay small; the defaults are 512 MiB and 5 million triangles).
+TEST(MeshLoader, RefusesHugeOrNonFiniteCoordinatesAndMeshesBeyondTheLimits) {
+  const auto d = test::tempDir();
+  test::writeFile(d / "far.obj", "v 0 0 0\nv 1e30 0 0\nv 0 1 0\nf 1 2 3\n");
+  const std::string far = loadError(d / "far.obj");
+  EXPECT_NE(far.find("far.obj: vertex 1 has a coordinate of 1e+30, beyond 1e+09"), std::string::npos) << far;
+  test::writeFile(d / "nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_NE(loadError(d / "nan.obj").find("non-finite"), std::string::npos) << loadError(d / "nan.obj");
+  test::writeFile(d / "cube.stl", cubeStl());
+  MeshLimits small;
+  small.maxTriangles = 11;
+  const std::string many = loadError(d / "cube.stl", small);
+  EXPECT_NE(many.find("the mesh has 12 triangles, more than the limit of 11"), std::string::npos) << many;
+  MeshLimits tiny;
+  tiny.maxFileBytes = 100;
+  const std::string big = loadError(d / "cube.stl", tiny);
+  EXPECT_NE(big.find("more than the limit"), std::string::npos) << big;
+  EXPECT_EQ(loadError(d / "cube.stl"), "");
+  // The multi-mesh reader applies the same limits.
+  EXPECT_THROW(loadMeshParts((d / "cube.stl").string(), small), InputError);
+  EXPECT_THROW(loadMeshParts((d / "far.obj").string()), InputError);
+}
+
 }  // namespace
 }  // namespace asmplan
