@@ -15,6 +15,7 @@
 #include "core/MeshWriter.hpp"
 #include "core/ProductImport.hpp"
 #include "core/ProductLoader.hpp"
+#include "core/TemporaryOutput.hpp"
 
 namespace asmplan::app {
 
@@ -56,9 +57,10 @@ Command addImportCommand(CLI::App& app) {
             // by loading it back, then renamed: no half-written product.
             const fs::path parent = out.has_parent_path() ? out.parent_path() : fs::path(".");
             fs::create_directories(parent);
-            const fs::path tmp = parent / (out.filename().string() + ".partial-" + std::to_string(::getpid()));
-            fs::remove_all(tmp);
-            try {
+            fs::remove_all(parent / (out.filename().string() + ".partial-" + std::to_string(::getpid())));
+            TemporaryOutput staged(parent / (out.filename().string() + ".partial-" + std::to_string(::getpid())));
+            const fs::path& tmp = staged.path();
+            {
               fs::create_directories(tmp / "meshes");
               std::vector<std::string> paths;
               std::map<std::string, int> used;
@@ -82,18 +84,16 @@ Command addImportCommand(CLI::App& app) {
               writeFileAtomically((tmp / "product.json").string(),
                                   [&](std::ostream& os) { os << importedProductJson(imp, paths); });
               (void)loadProduct(tmp.string());  // what we wrote reads back
-              if (fs::exists(out)) {  // the old product goes only once the new one is complete
-                const fs::path old = parent / (out.filename().string() + ".old-" + std::to_string(::getpid()));
-                fs::rename(out, old);
-                fs::rename(tmp, out);
-                fs::remove_all(old);
-              } else {
-                fs::rename(tmp, out);
-              }
-            } catch (...) {
-              std::error_code ec;
-              fs::remove_all(tmp, ec);
-              throw;
+              staged.commit([&] {  // never cut in two by Ctrl-C: the old product goes once the new one is in place
+                if (fs::exists(out)) {
+                  const fs::path old = parent / (out.filename().string() + ".old-" + std::to_string(::getpid()));
+                  fs::rename(out, old);
+                  fs::rename(tmp, out);
+                  fs::remove_all(old);
+                } else {
+                  fs::rename(tmp, out);
+                }
+              });
             }
             const Product& p = imp.product;
             std::map<std::string, int> kinds;

@@ -4,11 +4,13 @@
 
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
+#include "app/StopSignal.hpp"
 #include "core/InputError.hpp"
 #include "core/WorkerThreads.hpp"
 
 int main(int argc, char** argv) {
   using namespace asmplan;
+  app::installStopHandling();
   CLI::App cli{"asmplan: the AND/OR graph of a product's assembly plans and its exact counts and searches"};
   cli.name("asmplan");
   cli.require_subcommand(1);

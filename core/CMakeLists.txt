@@ -42,6 +42,7 @@ add_library(asmplan_core STATIC
   StateGraph.cpp
   Storyboard.cpp
   Synthetic.cpp
+  TemporaryOutput.cpp
   WorkerThreads.cpp
   Workstation.cpp
 )

@@ -10,6 +10,7 @@
 #include <mutex>
 #include <thread>
 
+#include "core/TemporaryOutput.hpp"
 #include "render/RenderError.hpp"
 #include "render/VideoWriter.hpp"
 
@@ -18,17 +19,6 @@ namespace asmplan::render {
 namespace fs = std::filesystem;
 
 namespace {
-
-// Removes the temporary file or folder unless the export succeeded.
-struct Temporary {
-  fs::path path;
-  bool keep = false;
-  ~Temporary() {
-    if (keep) return;
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
 
 // Frames are drawn on the calling thread and encoded on this one, through a
 // queue of a few frames, so that drawing and encoding share the two cores.
@@ -114,20 +104,19 @@ ExportResult exportAnimation(AnimationRenderer& a, const std::string& out, Anima
   const int n = a.frameCount();
   ExportResult r;
   r.frames = n;
-  Temporary tmp{temporaryBeside(target)};
+  TemporaryOutput tmp(temporaryBeside(target));  // removed unless the export succeeds
   if (kind == AnimationOutput::Frames) {
-    fs::create_directory(tmp.path);
+    fs::create_directory(tmp.path());
     r.codec = "png";
     for (int k = 0; k < n; ++k) {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%05d.png", k);
       const std::string bytes = encodePng(a.frame(a.timeOf(k)));
-      std::FILE* f = std::fopen((tmp.path / name).c_str(), "wb");
+      std::FILE* f = std::fopen((tmp.path() / name).c_str(), "wb");
       if (!f || std::fwrite(bytes.data(), 1, bytes.size(), f) != bytes.size() || std::fclose(f) != 0)
-        throw RenderError("cannot write frames into " + tmp.path.string());
+        throw RenderError("cannot write frames into " + tmp.path().string());
       if (progress) progress(k + 1, n);
     }
-    if (fs::exists(target)) fs::remove(target);  // an empty folder
   } else {
     std::vector<std::array<std::uint8_t, 3>> palette;
     if (kind == AnimationOutput::Gif) {  // one palette for the clip, from every few frames
@@ -136,7 +125,7 @@ ExportResult exportAnimation(AnimationRenderer& a, const std::string& out, Anima
       palette = fitPalette(samples);
     }
     const Image first = a.frame(a.timeOf(0));
-    VideoWriter w(tmp.path.string(), kind == AnimationOutput::Mp4 ? VideoFormat::Mp4 : VideoFormat::Gif, first.width,
+    VideoWriter w(tmp.path().string(), kind == AnimationOutput::Mp4 ? VideoFormat::Mp4 : VideoFormat::Gif, first.width,
                   first.height, 1.0 / std::max(a.timeOf(1), 1e-9), palette);
     r.codec = w.codecName();
     EncoderThread encoder(w);
@@ -148,10 +137,12 @@ ExportResult exportAnimation(AnimationRenderer& a, const std::string& out, Anima
     }
     encoder.finish();
   }
-  std::error_code ec;
-  fs::rename(tmp.path, target, ec);
-  if (ec) throw RenderError("cannot rename " + tmp.path.string() + " to " + target.string() + ": " + ec.message());
-  tmp.keep = true;
+  tmp.commit([&] {
+    if (kind == AnimationOutput::Frames && fs::exists(target)) fs::remove(target);  // an empty folder
+    std::error_code ec;
+    fs::rename(tmp.path(), target, ec);
+    if (ec) throw RenderError("cannot rename " + tmp.path().string() + " to " + target.string() + ": " + ec.message());
+  });
   return r;
 }
 
