@@ -116,8 +116,8 @@ class Clusterer {
   void split(const std::string& name, const PartSet& level, std::vector<Unit> units) {
     std::vector<std::pair<std::string, std::vector<Unit>>> inner;
     while (static_cast<int>(units.size()) > o_.maxUnits) {
-      const auto best = bestCandidate(level, units);
-      if (best.empty()) {
+      const Candidate best = bestCandidate(level, units);
+      if (best.units.empty()) {
         out_.unresolved.push_back((name.empty() ? std::string("the whole product") : "\"" + name + "\"") + " keeps " +
                                   std::to_string(units.size()) +
                                   " units: no connected set of them leaves the rest in one piece");
@@ -126,7 +126,7 @@ class Clusterer {
       Unit merged;
       std::vector<Unit> members, rest;
       for (std::size_t u = 0; u < units.size(); ++u) {
-        if (std::find(best.begin(), best.end(), u) != best.end()) {
+        if (std::find(best.units.begin(), best.units.end(), u) != best.units.end()) {
           merged.parts |= units[u].parts;
           members.push_back(units[u]);
         } else {
@@ -136,8 +136,10 @@ class Clusterer {
       ProposedSet s;
       s.set.parts = merged.parts;
       s.set.name = "sub" + std::to_string(++count_) + "_" + largestPart(p_, merged.parts);
-      s.evidence = std::to_string(merged.parts.count()) + " parts that leave the rest of " +
-                   (name.empty() ? std::string("the product") : name) + " in one piece along " + lastDirection_;
+      const std::string of = name.empty() ? std::string("the product") : name;
+      s.evidence = std::to_string(merged.parts.count()) + " parts that " +
+                   (best.restLeaves ? "the rest of " + of + " leaves" : "leave the rest of " + of) +
+                   " in one piece along " + dirs_.names[static_cast<std::size_t>(best.direction)];
       out_.subassemblies.push_back(s);
       inner.emplace_back(s.set.name, std::move(members));
       rest.push_back(merged);
@@ -151,13 +153,19 @@ class Clusterer {
   }
 
  private:
-  // The unit indices of the most balanced candidate, or empty.
-  std::vector<std::size_t> bestCandidate(const PartSet& level, const std::vector<Unit>& units) {
+  struct Candidate {
+    std::vector<std::size_t> units;  // empty: none
+    int direction = 0;
+    bool restLeaves = false;  // the rest of the level leaves these units (along the direction)
+  };
+
+  // The most balanced candidate of the level.
+  Candidate bestCandidate(const PartSet& level, const std::vector<Unit>& units) {
     const std::size_t m = units.size();
     std::vector<int> unitOf(static_cast<std::size_t>(p_.partCount()), -1);
     for (std::size_t u = 0; u < m; ++u) units[u].parts.forEach([&](int i) { unitOf[static_cast<std::size_t>(i)] = static_cast<int>(u); });
     std::set<std::vector<std::size_t>> seen;
-    std::vector<std::size_t> best;
+    Candidate best;
     std::size_t bestScore = 0;
     for (int d = 0; d < b_.directionCount(); ++d) {
       for (std::size_t start = 0; start < m; ++start) {
@@ -190,16 +198,13 @@ class Clusterer {
           for (std::size_t u : cand) cp |= units[u].parts, allGroups = allGroups && units[u].group;
           const PartSet rest = level.minus(cp);
           if (allGroups || !connectedSet(adj_, cp) || !connectedSet(adj_, rest)) continue;
-          for (const auto& u : p_.unstable)
-            if (u == cp) allGroups = true;
-          if (allGroups) continue;
-          // Balanced in units: the larger of the two levels it leaves.
+          if (std::find(p_.unstable.begin(), p_.unstable.end(), cp) != p_.unstable.end()) continue;
+          // Balanced in units: the smaller of the two unit counts it leaves
+          // (the new subassembly's, and the level's with it as one unit).
           const std::size_t score = std::min(cand.size(), m - cand.size() + 1);
           if (score > bestScore) {
             bestScore = score;
-            best = cand;
-            lastDirection_ = dirs_.names[static_cast<std::size_t>(side == 0 ? d : d)] +
-                             (side == 0 ? "" : " (the rest leaves it)");
+            best = {cand, d, side == 1};
           }
         }
       }
@@ -214,7 +219,6 @@ class Clusterer {
   ClusterProposal& out_;
   std::vector<PartSet> adj_;
   int count_ = 0;
-  std::string lastDirection_;
 };
 
 }  // namespace
