@@ -41,3 +41,25 @@ target_link_libraries(asmplan_render_tests PRIVATE asmplan_test_support asmplan_
 target_compile_definitions(asmplan_render_tests PRIVATE ASMPLAN_BINARY="$<TARGET_FILE:asmplan>")
 add_dependencies(asmplan_render_tests asmplan)
 gtest_discover_tests(asmplan_render_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
+
+# The fuzz targets' seeds and every input a fuzzing run ever crashed on,
+# replayed without libFuzzer (label core: the sanitizer build runs them too).
+set(ASMPLAN_FUZZ_TARGETS ProductLoader:product Syntax:syntax ViewerScript:script MeshImport:mesh)
+add_custom_target(asmplan_core_checks)
+add_dependencies(asmplan_core_checks asmplan_core_tests)
+foreach(pair ${ASMPLAN_FUZZ_TARGETS})
+  string(REPLACE ":" ";" parts ${pair})
+  list(GET parts 0 target)
+  list(GET parts 1 name)
+  add_executable(asmplan_fuzz_replay_${name} fuzz/Fuzz${target}.cpp fuzz/ReplayMain.cpp)
+  target_link_libraries(asmplan_fuzz_replay_${name} PRIVATE asmplan::core)
+  add_dependencies(asmplan_core_checks asmplan_fuzz_replay_${name})
+  set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${name})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${name})
+    list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${name})
+  endif()
+  add_test(NAME FuzzReplay.${name} COMMAND asmplan_fuzz_replay_${name} ${inputs})
+  set_tests_properties(FuzzReplay.${name} PROPERTIES LABELS core ENVIRONMENT
+                       LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/lsan.supp)
+endforeach()
+target_sources(asmplan_fuzz_replay_script PRIVATE ${PROJECT_SOURCE_DIR}/app/ViewerScript.cpp)
