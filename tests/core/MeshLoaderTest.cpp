@@ -90,5 +90,18 @@ TEST(MeshLoader, RefusesHugeOrNonFiniteCoordinatesAndMeshesBeyondTheLimits) {
   EXPECT_THROW(loadMeshParts((d / "far.obj").string()), InputError);
 }
 
+
+// Found by fuzzing (tests/fuzz/regressions/mesh): an OFF file with a
+// malformed face made assimp abort in its post-processing; with assimp's
+// own validation first, it loads or is refused, and never stops the process.
+TEST(MeshLoader, MalformedOffFaceDoesNotAbort) {
+  const std::string input = test::readFile(test::sourceRoot() / "tests/fuzz/regressions/mesh/off-face-index-out-of-range");
+  ASSERT_FALSE(input.empty());
+  const auto d = test::tempDir();
+  test::writeFile(d / "bad.off", input.substr(1));  // the first byte chose the format
+  const std::string why = loadError(d / "bad.off");
+  EXPECT_TRUE(why.empty() || why.find("bad.off") != std::string::npos) << why;
+}
+
 }  // namespace
 }  // namespace asmplan
