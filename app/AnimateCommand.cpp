@@ -1,6 +1,7 @@
 // asmplan animate PRODUCT --plan best|release:PART|recover:CONFIG|tree:IDS --out FILE.mp4|FILE.gif|DIR/
 //                 [--fps N] [--width W] [--height H] [--duration-scale X] [--orbit] [--no-overlay] [--antialias N]
 //                 [--layout 3d|split]
+#include <cctype>
 #include <filesystem>
 #include <iostream>
 
@@ -33,7 +34,8 @@ struct Interrupted {};
 
 render::AnimationOutput outputOf(const std::string& out) {
   const std::filesystem::path p(out);
-  const std::string ext = p.extension().string();
+  std::string ext = p.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));  // .MP4 too
   if (ext == ".mp4") return render::AnimationOutput::Mp4;
   if (ext == ".gif") return render::AnimationOutput::Gif;
   if (!out.empty() && (out.back() == '/' || ext.empty())) return render::AnimationOutput::Frames;

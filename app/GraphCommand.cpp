@@ -63,6 +63,7 @@ Command addGraphCommand(CLI::App& app) {
   sub->add_option("--max-states", opts->maxStates, "refuse --states beyond this many configurations")
       ->check(CLI::Range(std::size_t{1}, std::size_t{10'000'000}));
   return {sub, [opts]() -> int {
+            if (!opts->out.empty()) checkOutputFile(opts->out);  // before the build, which can take long
             GraphSession& s = opts->session;
             if (int rc = s.build(); rc != kOk) return rc;
             const GraphCounts counts = countAll(s.built.graph);

@@ -1,12 +1,28 @@
 #include "app/GraphSession.hpp"
 
+#include <cmath>
 #include <iostream>
+#include <sstream>
+
+#include <unistd.h>
 
 #include "app/ExitCodes.hpp"
 #include "app/ProgressLine.hpp"
+#include "core/ByteSize.hpp"
 #include "core/NoPlanReason.hpp"
 
 namespace asmplan::app {
+
+namespace {
+
+// Three quarters of this machine's memory: the default budget of a build.
+double defaultMemoryBudget() {
+  const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);
+  if (pages <= 0 || size <= 0) return 0;
+  return 0.75 * static_cast<double>(pages) * static_cast<double>(size);
+}
+
+}  // namespace
 
 void GraphSession::addTo(CLI::App* sub) {
   product.addTo(sub);
@@ -20,14 +36,33 @@ void GraphSession::addTo(CLI::App* sub) {
       ->capture_default_str();
   sub->add_option("--max-splits", limits.maxRootSplits,
                   "refuse at once when the whole product has more candidate splits than this (estimated)")
-      ->check(CLI::Range(1.0, 1e300))
+      ->check([](const std::string& text) -> std::string {
+        try {
+          const double v = std::stod(text);
+          return std::isfinite(v) && v >= 1 ? "" : "the limit is a number of at least 1, got " + text;
+        } catch (const std::exception&) {
+          return "the limit is a number of at least 1, got " + text;
+        }
+      })
       ->capture_default_str();
+  limits.maxBytes = defaultMemoryBudget();
+  sub->add_option("--max-memory", memoryBytes,
+                  "the memory the AND/OR graph may take, as 8G, 512M... (default: 3/4 of this machine's, " +
+                      byteSizeText(limits.maxBytes) + ")")
+      ->transform(CLI::AsSizeValue(false))
+      ->check(CLI::Range(std::uint64_t{1} << 20, std::uint64_t{1} << 50));
+  sub->add_option("--time-limit", timeLimit,
+                  "stop building the AND/OR graph after this many seconds and report how far it got")
+      ->check(CLI::Range(0.001, 1e7));
 }
 
 int GraphSession::build() {
   analysis = product.load();
   BuildOptions options = limits;
   options.maxArity = maxArity;
+  if (memoryBytes > 0) options.maxBytes = static_cast<double>(memoryBytes);
+  deadline = Deadline::in(timeLimit);
+  options.deadline = deadline;
   ProgressLine line("building the AND/OR graph");
   if (line.enabled()) {
     options.progress = [&line](std::uint64_t expanded, std::uint64_t found, std::uint64_t arcs) {
@@ -36,16 +71,40 @@ int GraphSession::build() {
     };
   }
   built = analysis->buildGraph(options);
+  const std::string& name = analysis->product().name;
+  // A synthetic family has no product.json to cluster: only its size to
+  // change; a clustered product has its declarations to refine.
+  const Product& prod = analysis->product();
+  const bool clustered = !prod.subassemblies.empty() || !prod.interchangeable.empty();
+  const std::string clusterHint =
+      !product.synthetic.empty() ? ": choose a smaller N"
+      : clustered ? ". Declare smaller subassemblies inside that level (\"subassemblies\" in product.json): fewer units "
+                    "per level plan faster"
+                  : ". Plan it in subassemblies: asmplan cluster PRODUCT --write declares subassemblies and groups of "
+                    "interchangeable parts in product.json; or check its liaisons (asmplan blocking, the "
+                    "\"detected\" notes of an import)";
   if (built.status == BuildStatus::LimitReached && built.splitsEstimated > 0) {
-    std::cerr << "asmplan: " << analysis->product().name << ": " << built.message
-              << ". Plan it in subassemblies: asmplan cluster PRODUCT --write declares subassemblies and groups of "
-                 "interchangeable parts in product.json; or check its liaisons (asmplan blocking, the \"detected\" "
-                 "notes of an import); --max-splits raises the limit\n";
+    std::cerr << "asmplan: " << name << ": " << built.message << clusterHint << "; --max-splits raises the limit\n";
     return kBadInput;
   }
+  if (built.status == BuildStatus::LimitReached && built.nodesEstimated > 0) {
+    std::cerr << "asmplan: " << name << ": " << built.message << clusterHint
+              << "; or raise --max-nodes or --max-memory\n";
+    return kBadInput;
+  }
+  const std::string reached = std::to_string(built.nodesFound) + " nodes found (" +
+                              std::to_string(built.nodesExpanded) + " of them expanded) and " +
+                              std::to_string(built.hyperarcsMade) + " hyperarcs";
   if (built.status == BuildStatus::LimitReached) {
-    std::cerr << "asmplan: " << analysis->product().name << ": " << built.message
-              << " (raise --max-nodes or --max-hyperarcs if memory allows: a hyperarc takes 16 bytes)\n";
+    std::cerr << "asmplan: " << name << ": " << built.message << " (partial: " << reached
+              << "; raise --max-nodes, --max-hyperarcs or --max-memory if memory allows)\n";
+    return kBadInput;
+  }
+  if (built.status == BuildStatus::TimeLimit) {
+    std::cerr << "asmplan: " << name << ": " << built.message << " while building the AND/OR graph (partial: "
+              << reached << "; no count or plan comes from a part of the graph). Raise --time-limit"
+              << (product.synthetic.empty() ? ", or plan it in subassemblies (asmplan cluster PRODUCT --write)" : "")
+              << "\n";
     return kBadInput;
   }
   if (built.status != BuildStatus::Complete) {

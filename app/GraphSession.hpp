@@ -16,6 +16,9 @@ struct GraphSession {
   ProductArgument product;
   int maxArity = 2;
   BuildOptions limits;
+  std::uint64_t memoryBytes = 0;  // --max-memory; 0: the default budget
+  double timeLimit = 0;           // --time-limit in seconds; 0: none
+  Deadline deadline;              // from the start of build(): for the searches after it too
 
   void addTo(CLI::App* sub);
 

@@ -9,7 +9,6 @@
 #include "app/GraphSession.hpp"
 #include "app/PlanSelection.hpp"
 #include "core/InputError.hpp"
-#include "core/NoPlanReason.hpp"
 #include "core/PartSetSyntax.hpp"
 #include "core/PlanSearch.hpp"
 
@@ -68,7 +67,7 @@ Command addPlanCommand(CLI::App& app) {
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   sub->add_flag("--json", opts->json, "print the result as JSON");
-  return {sub, [opts]() -> int {
+  return {sub, [opts, rel, from]() -> int {
             GraphSession& s = opts->session;
             if (int rc = s.build(); rc != kOk) return rc;
             const AndOrGraph& g = s.built.graph;
@@ -78,21 +77,18 @@ Command addPlanCommand(CLI::App& app) {
             po.k = opts->k;
             PlanResult r;
             std::string what = "best assembly plan";
-            if (!opts->release.empty()) {
+            if (rel->count() > 0) {  // given, even empty: an empty set is an error
               const PartSet parts = parsePartSet(p, opts->release, "--release", "\"" + opts->release + "\"");
               r = releasePlans(g, p, parts, po);
               what = "cheapest disassembly releasing " + p.partSetName(parts);
-            } else if (!opts->from.empty()) {
+            } else if (from->count() > 0) {
               const auto ids = configurationNodes(g, p, opts->from, "--from", "\"" + opts->from + "\"");
               r = recoveryPlans(g, p, ids, po);
               what = "cheapest completion from " + opts->from;
             } else {
               r = bestAssemblyPlans(g, p, po);
-              // Say which subassembly is stuck, as graph does.
-              if (r.status != PlanStatus::Solved)
-                if (const std::string why = noPlanReason(p, s.built); !why.empty()) r.reason = why;
             }
-            const auto costs = hyperarcCosts(g, p, opts->release.empty() ? CostKind::Assembly : CostKind::Disassembly);
+            const auto costs = hyperarcCosts(g, p, rel->count() == 0 ? CostKind::Assembly : CostKind::Disassembly);
             if (opts->json) {
               nlohmann::ordered_json j;
               j["status"] = r.status == PlanStatus::Solved ? "solved" : "no-plan";

@@ -1,5 +1,6 @@
 // asmplan render PRODUCT --out FILE [--highlight SPEC]... [--tree SPEC]
 //                [--width W] [--height H] [--format png|svg|dot] [--no-thumbnails] [--title T]
+#include <cctype>
 #include <filesystem>
 #include <iostream>
 
@@ -30,6 +31,7 @@ render::DiagramFormat formatOf(const std::string& format, const std::string& out
     const std::string ext = std::filesystem::path(out).extension().string();
     f = ext.empty() ? "png" : ext.substr(1);
   }
+  for (char& c : f) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));  // .PNG too
   if (f == "png") return render::DiagramFormat::Png;
   if (f == "svg") return render::DiagramFormat::Svg;
   if (f == "dot") return render::DiagramFormat::Dot;
@@ -57,6 +59,7 @@ Command addRenderCommand(CLI::App& app) {
   sub->add_option("--title", opts->title, "the diagram's title");
   return {sub, [opts]() -> int {
             const render::DiagramFormat format = formatOf(opts->format, opts->out);
+            checkOutputFile(opts->out);  // before building and drawing, which can take long
             GraphSession& s = opts->session;
             if (int rc = s.build(); rc != kOk) return rc;
             const AndOrGraph& g = s.built.graph;

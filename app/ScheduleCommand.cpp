@@ -97,7 +97,7 @@ Command addScheduleCommand(CLI::App& app) {
                                                      std::to_string(p.partCount()));
             const std::string ordersText =
                 opts->orders.empty() ? (p.partCount() <= 8 ? "all" : "sample:1000:1") : opts->orders;
-            const auto orders = arrivalOrders(p, ordersText, "--orders");
+            auto orders = arrivalOrders(p, ordersText, "--orders");
             const JoinIndex joins(g);
 
             FixedSequence seq;
@@ -132,7 +132,9 @@ Command addScheduleCommand(CLI::App& app) {
             // exact[o][r], online[o][r]
             std::vector<std::vector<Figure>> exact(orders.size(), std::vector<Figure>(3)),
                 online(orders.size(), std::vector<Figure>(3));
-            for (std::size_t o = 0; o < orders.size(); ++o)
+            // With --time-limit: the orders done when it runs out are the result.
+            std::size_t done = 0;
+            for (std::size_t o = 0; o < orders.size() && !s.deadline.expired(); ++o, ++done)
               for (std::size_t r = 0; r < 3; ++r) {
                 if (!reps[r].obstacle.empty()) continue;
                 try {
@@ -152,6 +154,20 @@ Command addScheduleCommand(CLI::App& app) {
                 }
               }
 
+            const std::size_t requested = orders.size();
+            std::string partial;
+            if (done < requested) {
+              if (done == 0)
+                throw InputError("--time-limit", "",
+                                 "the time limit ran out before the first arrival order was scheduled");
+              std::ostringstream m;
+              m << "the time limit of " << s.deadline.seconds() << " s ran out after " << done << " of " << requested
+                << " arrival orders: the figures are for those";
+              partial = m.str();
+              orders.resize(done);
+              exact.resize(done);
+              online.resize(done);
+            }
             const char* names[3] = {"fixed", "precedence", "andor"};
             auto average = [&](const std::vector<std::vector<Figure>>& f, std::size_t r) -> std::optional<double> {
               long long sum = 0, count = 0;
@@ -177,6 +193,7 @@ Command addScheduleCommand(CLI::App& app) {
                 return a;
               };
               J j;
+              if (!partial.empty()) j["partial"] = {{"orders_done", done}, {"orders_requested", requested}, {"reason", partial}};
               j["arms"] = opts->arms;
               j["product"] = p.name;
               j["fixed_sequence"] = fixedSequenceText(g, seq);
@@ -218,6 +235,7 @@ Command addScheduleCommand(CLI::App& app) {
                       << " arrival order" << (orders.size() == 1 ? "" : "s") << " ("
                       << (ordersText == "all" || ordersText.rfind("sample:", 0) == 0 ? ordersText : "listed")
                       << "); least actions (acquire, buffer, retrieve, mate: one each)\n";
+            if (!partial.empty()) std::cout << "  partial result: " << partial << "\n";
             std::cout << "  fixed sequence:     " << fixedSequenceText(g, seq) << "\n";
             std::cout << "  precedence diagram: " << precedenceDiagramText(p, diagram) << "\n";
             for (std::size_t r = 0; r < 3; ++r)

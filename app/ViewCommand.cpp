@@ -34,12 +34,24 @@ struct ViewOptions {
 };
 
 std::string readText(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a folder, not a script");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot read the script");
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
 }
+
+// The --out folder this run created, removed on the way out if it holds
+// nothing (the run failed before its first screenshot).
+struct RemovedIfEmpty {
+  std::string dir;
+  ~RemovedIfEmpty() {
+    std::error_code ec;
+    if (!dir.empty() && std::filesystem::is_empty(dir, ec)) std::filesystem::remove(dir, ec);
+  }
+};
 
 // Runs the viewer: actions from a script or from the panels, frames to the
 // window or to screenshots.
@@ -285,11 +297,20 @@ Command addViewCommand(CLI::App& app) {
               std::cerr << "asmplan: " << p.name << ": no assembly plan: " << session.noPlanReason() << "\n";
               return kNoPlan;
             }
-            if (scripted) std::filesystem::create_directories(opts->out);
             const int antialias = opts->antialias ? opts->antialias : windowed ? 1 : 2;
+            RemovedIfEmpty createdOut;
             try {
               std::optional<render::ScreenWindow> window;
               if (windowed) window.emplace(opts->width, opts->height, "asmplan view: " + p.name);
+              // Only once the window is open: a failure before leaves nothing
+              // behind; a script that fails before its first screenshot leaves
+              // no empty folder either.
+              if (std::error_code ec; scripted && !std::filesystem::is_directory(opts->out, ec)) {
+                if (!std::filesystem::create_directories(opts->out, ec) || ec)
+                  throw InputError("--out", "", "cannot create the folder " + opts->out + ": " +
+                                                    (ec ? ec.message() : "a file of that name exists"));
+                createdOut.dir = opts->out;
+              }
               ViewerDriver driver(p, g, session, opts->width, opts->height, antialias, window ? &*window : nullptr);
               if (!scripted) {
                 catchStopSignals();
@@ -303,6 +324,7 @@ Command addViewCommand(CLI::App& app) {
                 shots += a.kind == ScriptAction::Screenshot;
               }
               std::cout << "wrote " << shots << " screenshot" << (shots == 1 ? "" : "s") << " into " << opts->out << "\n";
+              createdOut.dir.clear();  // kept
             } catch (const render::RenderError& e) {
               std::cerr << "asmplan: view: " << e.what() << "\n";
               return kBadInput;

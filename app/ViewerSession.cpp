@@ -83,8 +83,24 @@ bool ViewerSession::apply(const ScriptAction& a) {
     case ScriptAction::Break: {
       const PartSet block = parsePartSet(p, a.args[0], file, place);
       if (g.findNode(block) < 0) throw InputError(file, place, a.args[0] + " is not a subassembly of the AND/OR graph");
-      // The pieces, and the rest of the product as it stood.
-      std::string config = a.args[1];
+      // The pieces: the block, cut in two or more; then the rest of the
+      // product as it stood.
+      const std::string& pieces = a.args[1];
+      PartSet seen;
+      const auto texts = splitTrimmed(pieces, ',');
+      for (const std::string& t : texts) {
+        const PartSet piece = parsePartSet(p, t, file, place);
+        if (!piece.subsetOf(block))
+          throw InputError(file, place, "the piece " + t + " is not inside the block " + p.partSetName(block));
+        if (piece.intersects(seen))
+          throw InputError(file, place, p.partSetName(piece & seen) + " is in more than one piece of \"" + pieces + "\"");
+        seen |= piece;
+      }
+      if (!(seen == block))
+        throw InputError(file, place, "the pieces leave out " + p.partSetName(block.minus(seen)) + " of the block");
+      if (texts.size() < 2)
+        throw InputError(file, place, "a block falls into two pieces or more, got \"" + pieces + "\"");
+      std::string config = pieces;
       const PartSet rest = p.allParts().minus(block);
       if (rest.any()) config += "," + p.partSetName(rest);
       const auto ids = configurationNodes(g, p, config, file, place);

@@ -1,5 +1,6 @@
 // asmplan: assembly planning with AND/OR graphs.
 #include <iostream>
+#include <string>
 #include <vector>
 
 #include "app/Command.hpp"
@@ -19,6 +20,22 @@ int main(int argc, char** argv) {
       app::addBlockingCommand(cli), app::addClusterCommand(cli), app::addImportCommand(cli),
       app::addPlanCommand(cli),     app::addScheduleCommand(cli), app::addRenderCommand(cli),
       app::addAnimateCommand(cli),  app::addViewCommand(cli)};
+  // The first word names a command: say so when it does not, and list them.
+  std::string known;
+  for (const auto& c : commands) known += (known.empty() ? "" : ", ") + c.parser->get_name();
+  if (argc == 1) {
+    std::cerr << "asmplan: give a command: " << known << " (see asmplan --help)\n";
+    return app::kBadInput;
+  }
+  if (argv[1][0] != '-') {
+    bool found = false;
+    for (const auto& c : commands) found = found || c.parser->get_name() == argv[1];
+    if (!found) {
+      std::cerr << "asmplan: unknown command \"" << argv[1] << "\" (the commands: " << known
+                << "; see asmplan --help)\n";
+      return app::kBadInput;
+    }
+  }
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -9,6 +9,7 @@
 #include <unordered_set>
 
 #include "core/AndOrGraphAssembler.hpp"
+#include "core/ByteSize.hpp"
 #include "core/Connectivity.hpp"
 #include "core/Hierarchy.hpp"
 #include "core/Mobility.hpp"
@@ -24,7 +25,15 @@ constexpr std::int32_t kCspNotNode = -3;
 
 struct LimitHit {
   std::string why;
+  BuildStatus status = BuildStatus::LimitReached;
 };
+
+// What the builder keeps per node and per hyperarc while building and in
+// the assembled graph, for the memory budget (the table is counted apart).
+template <int W>
+constexpr double kNodeBytes = 2.0 * sizeof(BasicPartSet<W>) + 24;
+constexpr double kHyperarcBytes = 36;
+
 
 template <int W, bool Direct>
 class Builder {
@@ -46,7 +55,7 @@ class Builder {
 
   SplitEstimate estimate() const {
     const auto [splits, worst] = largestEstimate();
-    return {splits, hierarchy_.levels()[worst].name};
+    return {splits, hierarchy_.levels()[worst].name, estimateNodes()};
   }
 
   BuildResult run() {
@@ -70,9 +79,26 @@ class Builder {
       const std::string& name = hierarchy_.levels()[worst].name;
       m << (name.empty() ? "the whole product" : "the subassembly \"" + name + "\"") << " has about " << splits
         << (levels_.empty() ? " candidate splits along its liaisons" : " candidate splits of its units")
-        << " (estimated), more than " << opt_.maxRootSplits << ": building its AND/OR graph would take hours";
+        << " (estimated), more than the limit of " << opt_.maxRootSplits << " (--max-splits)";
       r.message = m.str();
       r.splitsEstimated = splits;
+      return r;
+    }
+    // The nodes, bounded by the connected subassemblies: refused when that
+    // bound is clearly beyond the limits (twice: it is an estimate, and
+    // geometry removes some); otherwise the build stops if it gets there.
+    const double nodes = estimateNodes();
+    const double bytes = nodes * kNodeBytes<W>;
+    if (nodes > 2.0 * static_cast<double>(opt_.maxNodes) || (opt_.maxBytes > 0 && bytes > 2.0 * opt_.maxBytes)) {
+      r.status = BuildStatus::LimitReached;
+      std::ostringstream m;
+      m.precision(3);
+      m << "the graph may have up to about " << nodes << " nodes (its connected subassemblies, estimated before "
+        << "geometry rules any out), " << byteSizeText(bytes) << " for the nodes alone: far more than ";
+      if (nodes > 2.0 * static_cast<double>(opt_.maxNodes)) m << "the limit of " << opt_.maxNodes << " nodes (--max-nodes)";
+      else m << "the memory budget of " << byteSizeText(opt_.maxBytes) << " (--max-memory)";
+      r.message = m.str();
+      r.nodesEstimated = nodes;
       return r;
     }
     const std::size_t rootSlot = table_.slot(all, zobrist(all));
@@ -89,11 +115,15 @@ class Builder {
           arcBegin_.push_back(static_cast<std::uint32_t>(weight_.size()));
           if (size > 1) levels_.empty() ? expand(masks_[tmp]) : expandLevel(masks_[tmp]);
           if (opt_.progress && (order_.size() & 1023) == 0) opt_.progress(order_.size(), masks_.size(), weight_.size());
+          checkDeadline();
         }
       }
     } catch (const LimitHit& e) {
-      r.status = BuildStatus::LimitReached;
+      r.status = e.status;
       r.message = e.why;
+      r.nodesFound = masks_.size();
+      r.nodesExpanded = order_.size();
+      r.hyperarcsMade = weight_.size();
       return r;
     }
     arcBegin_.push_back(static_cast<std::uint32_t>(weight_.size()));
@@ -127,6 +157,7 @@ class Builder {
     if (st >= 0) return static_cast<std::uint32_t>(st);
     if (masks_.size() >= opt_.maxNodes)
       throw LimitHit{"the graph has more than " + std::to_string(opt_.maxNodes) + " nodes"};
+    checkMemory();
     const auto id = static_cast<std::uint32_t>(masks_.size());
     st = static_cast<std::int32_t>(id);
     masks_.push_back(s);
@@ -161,6 +192,23 @@ class Builder {
   void checkArcLimit() const {
     if (weight_.size() >= opt_.maxHyperarcs)
       throw LimitHit{"the graph has more than " + std::to_string(opt_.maxHyperarcs) + " hyperarcs"};
+    if ((weight_.size() & 1023) == 0) checkMemory();
+  }
+
+  void checkDeadline() const {
+    if (!opt_.deadline.expired()) return;
+    std::ostringstream m;
+    m << "the time limit of " << opt_.deadline.seconds() << " s ran out";
+    throw LimitHit{m.str(), BuildStatus::TimeLimit};
+  }
+
+  double bytesInUse() const {
+    return static_cast<double>(masks_.size()) * kNodeBytes<W> + static_cast<double>(weight_.size()) * kHyperarcBytes +
+           static_cast<double>(table_.bytes());
+  }
+  void checkMemory() const {
+    if (opt_.maxBytes > 0 && bytesInUse() > opt_.maxBytes)
+      throw LimitHit{"the graph outgrew the memory budget of " + byteSizeText(opt_.maxBytes) + " (--max-memory)"};
   }
 
   // Binary splits of s: every connected C holding s's lowest part whose
@@ -178,6 +226,7 @@ class Builder {
   // The binary split of s (key zs) into c (key zc) and the rest, when both
   // sides are csp and one can leave the other.
   void trySplit(const Set& s, std::uint64_t zs, const Set& c, std::uint64_t zc, bool cKnownConnected) {
+    if ((++candidates_ & 4095) == 0) checkDeadline();  // one node can have millions of candidates
     const Set r = s.minus(c);
     std::size_t slotR, slotC;
     if (cspState(r, zs ^ zc, false, slotR) == kNotCsp) return;
@@ -295,11 +344,31 @@ class Builder {
     return {splits, worst};
   }
 
+  // The connected subassemblies of every level (the nodes, before geometry
+  // and stability remove some): single parts, and at each level the
+  // connected sets of two or more of its units.
+  double estimateNodes() const {
+    if (levels_.empty()) return estimateConnectedSets(n_, adj_);
+    double total = n_;
+    for (const auto& l : levels_) {
+      const int m = static_cast<int>(l.mask.size());
+      total += estimateConnectedSets(m, l.adj) - m;
+    }
+    return total;
+  }
+  // Connected sets of the graph `adj` over 0..m-1: those whose lowest
+  // vertex is v, summed over v.
+  double estimateConnectedSets(int m, const std::vector<Set>& adj) const {
+    double total = 0;
+    for (int v = 0; v < m; ++v) total += estimateSplits(Set::firstN(m).minus(Set::firstN(v)), adj, 200);
+    return total;
+  }
+
   // How many sets enumerateConnected would emit for s, by Knuth's estimator
   // of a search tree's size: random paths from the root, each node's
   // branching multiplied along the way (unbiased; a fixed seed, so the same
   // answer every run). Milliseconds, where the enumeration takes hours.
-  double estimateSplits(const Set& s, const std::vector<Set>& adj) const {
+  double estimateSplits(const Set& s, const std::vector<Set>& adj, int probes = 2000) const {
     const int v0 = s.lowest();
     std::uint64_t state = 0x9e3779b97f4a7c15ull;
     auto random = [&state] {  // splitmix64
@@ -308,7 +377,6 @@ class Builder {
       z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
       return z ^ (z >> 31);
     };
-    const int probes = 2000;
     double total = 0;
     std::vector<int> idx;
     for (int k = 0; k < probes; ++k) {
@@ -524,6 +592,7 @@ class Builder {
   LargeArray<std::uint8_t> operation_;
   LargeArray<std::uint8_t> moving_;
   std::vector<Scratch> scratch_;
+  std::uint64_t candidates_ = 0;  // splits tried
 };
 
 template <int W, bool Direct>

@@ -8,6 +8,7 @@
 
 #include "core/AndOrGraph.hpp"
 #include "core/CostModel.hpp"
+#include "core/Deadline.hpp"
 #include "core/Product.hpp"
 #include "core/SplitFeasibility.hpp"
 
@@ -22,6 +23,14 @@ struct BuildOptions {
   // product (connected subassemblies holding its first part) is estimated;
   // above this the build is refused at once: it would run for hours.
   double maxRootSplits = 1e8;
+  // The memory the build may use, in bytes (nodes, hyperarcs and the
+  // memoisation table, as counted by the builder); 0: no limit. Before the
+  // build, the graph's nodes are estimated from the liaison graph (its
+  // connected subassemblies, an upper bound): a product whose estimate
+  // exceeds maxNodes or this budget is refused at once.
+  double maxBytes = 0;
+  // When it expires the build stops and reports what it had built.
+  Deadline deadline;
   // Called now and then during long builds (at most every 1024 expanded
   // nodes) with the nodes expanded so far, the nodes found and the
   // hyperarcs made. Unset: no calls.
@@ -31,7 +40,8 @@ struct BuildOptions {
 enum class BuildStatus {
   Complete,
   NotAssemblable,  // the whole product is not a connected, stable subassembly
-  LimitReached,    // maxNodes or maxHyperarcs hit: the graph is partial
+  LimitReached,    // a limit (nodes, hyperarcs, memory, splits) hit or foreseen: no graph
+  TimeLimit,       // the deadline expired: no graph, the sizes reached are in the result
 };
 
 struct BuildResult {
@@ -39,6 +49,9 @@ struct BuildResult {
   BuildStatus status = BuildStatus::Complete;
   std::string message;  // why, when not Complete
   double splitsEstimated = 0;  // set when refused up front for maxRootSplits
+  double nodesEstimated = 0;   // the estimate of the nodes, when refused up front for it
+  // How far the build got (when stopped by a limit or the deadline).
+  std::uint64_t nodesFound = 0, nodesExpanded = 0, hyperarcsMade = 0;
 };
 
 // The estimate behind maxRootSplits: the candidate splits of the whole
@@ -47,6 +60,9 @@ struct BuildResult {
 struct SplitEstimate {
   double splits = 0;
   std::string level;
+  // The connected subassemblies of every level, estimated the same way: an
+  // upper bound of the graph's nodes (geometry removes some).
+  double nodes = 0;
 };
 SplitEstimate estimateCandidateSplits(const Product& p);
 

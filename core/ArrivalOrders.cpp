@@ -1,6 +1,7 @@
 #include "core/ArrivalOrders.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <numeric>
 #include <set>
 
@@ -24,9 +25,13 @@ std::uint64_t factorialCapped(int n, std::uint64_t cap) {
 
 std::uint64_t parseCount(const std::string& text, const std::string& source, const std::string& place,
                          const std::string& what) {
-  if (text.empty() || text.size() > 19 || text.find_first_not_of("0123456789") != std::string::npos)
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
     throw InputError(source, place, what + " must be a whole number, got \"" + text + "\"");
-  return std::stoull(text);
+  std::uint64_t v = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (r.ec != std::errc())
+    throw InputError(source, place, what + " must be at most 18446744073709551615, got " + text);
+  return v;
 }
 
 }  // namespace

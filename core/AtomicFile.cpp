@@ -13,11 +13,19 @@ namespace asmplan {
 
 namespace fs = std::filesystem;
 
-void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
+void checkOutputFile(const std::string& path) {
   const fs::path target(path);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw InputError(path, "", "the folder " + dir.string() + " does not exist");
+  if (fs::is_directory(target, ec)) throw InputError(path, "", "is a folder: give a file name");
+}
+
+void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
+  checkOutputFile(path);
+  const fs::path target(path);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::error_code ec;
   TemporaryOutput tmp(dir / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid())));
   {
     std::ofstream out(tmp.path(), std::ios::binary | std::ios::trunc);

@@ -12,4 +12,9 @@ namespace asmplan {
 // temporary is removed. Exceptions from `write` remove it too, then propagate.
 void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write);
 
+// The checks writeFileAtomically makes before writing (its folder exists,
+// the path is not a folder), for commands that compute long before they
+// write: they fail at once instead.
+void checkOutputFile(const std::string& path);
+
 }  // namespace asmplan

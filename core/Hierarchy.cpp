@@ -75,8 +75,8 @@ std::string interchangeableProblem(const Product& p, std::size_t k) {
     if (meshes && b.mesh) {
       const MeshShape t = meshShape(*b.mesh);
       if (!sameShape(t, shape))
-        problem = "\"" + b.name + "\" and \"" + a.name + "\" have different meshes (" + std::to_string(t.triangles) +
-                  " and " + std::to_string(shape.triangles) + " triangles): interchangeable parts are the same part";
+        problem = "\"" + b.name + "\" and \"" + a.name + "\" have different meshes (" + shapeText(t) + " against " +
+                  shapeText(shape) + "): interchangeable parts are the same part";
     }
     if (problem.empty() && roleOf(p, i, g.parts) != role)
       problem = "\"" + b.name + "\" and \"" + a.name +

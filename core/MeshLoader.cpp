@@ -12,6 +12,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include "core/ByteSize.hpp"
 #include "core/InputError.hpp"
 
 namespace asmplan {
@@ -21,13 +22,6 @@ namespace {
 std::string number(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", x);
-  return buf;
-}
-
-std::string sizeText(std::uintmax_t bytes) {
-  if (bytes < (1u << 20)) return std::to_string(bytes) + " bytes";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f MiB", static_cast<double>(bytes) / (1u << 20));
   return buf;
 }
 
@@ -43,8 +37,8 @@ void checkFile(const std::string& path, const MeshLimits& limits) {
   }
   const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
   if (!ec && bytes > limits.maxFileBytes)
-    throw InputError(path, "", "the mesh file has " + sizeText(bytes) + ", more than the limit of " +
-                                   sizeText(limits.maxFileBytes) +
+    throw InputError(path, "", "the mesh file has " + byteSizeText(static_cast<double>(bytes)) + ", more than the limit of " +
+                                   byteSizeText(static_cast<double>(limits.maxFileBytes)) +
                                    ": simplify the mesh (a part rarely needs more than a million triangles)");
 }
 
@@ -67,6 +61,17 @@ void checkTriangles(const std::string& path, const aiScene* scene, const MeshLim
                                    std::to_string(limits.maxTriangles) + ": simplify it");
 }
 
+// Why assimp gave no scene, in our words where we know its wording: a file
+// whose only primitives are points or lines ends with no mesh at all.
+InputError readError(const std::string& path, const Assimp::Importer& importer) {
+  const std::string why = importer.GetErrorString();
+  for (const char* empty : {"No meshes remaining", "contains no faces", "mNumMeshes is 0"})
+    if (why.find(empty) != std::string::npos)
+      return InputError(path, "", "the mesh has no triangles (only points or lines, or nothing)");
+  const std::size_t end = why.find_last_not_of(" \t\r\n");
+  return InputError(path, "", "cannot read the mesh: " + why.substr(0, end == std::string::npos ? 0 : end + 1));
+}
+
 }  // namespace
 
 TriangleMesh loadMesh(const std::string& path, const MeshLimits& limits) {
@@ -79,9 +84,7 @@ TriangleMesh loadMesh(const std::string& path, const MeshLimits& limits) {
   const aiScene* scene = importer.ReadFile(
       path, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
                 aiProcess_PreTransformVertices);
-  if (!scene) {
-    throw InputError(path, "", std::string("cannot read the mesh: ") + importer.GetErrorString());
-  }
+  if (!scene) throw readError(path, importer);
   checkTriangles(path, scene, limits);
 
   TriangleMesh out;
@@ -111,7 +114,7 @@ std::vector<std::pair<std::string, TriangleMesh>> loadMeshParts(const std::strin
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const aiScene* scene =
       importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
-  if (!scene || !scene->mRootNode) throw InputError(path, "", std::string("cannot read the mesh: ") + importer.GetErrorString());
+  if (!scene || !scene->mRootNode) throw readError(path, importer);
   checkTriangles(path, scene, limits);
   const std::string stem = std::filesystem::path(path).stem().string();
   std::vector<std::pair<std::string, TriangleMesh>> parts;

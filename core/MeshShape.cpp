@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace asmplan {
 
@@ -20,6 +21,12 @@ MeshShape meshShape(const TriangleMesh& m) {
 bool sameShape(const MeshShape& a, const MeshShape& b) {
   auto close = [](double x, double y) { return std::abs(x - y) <= 1e-3 * std::max(std::abs(x), std::abs(y)) + 1e-9; };
   return a.triangles == b.triangles && close(a.area, b.area) && close(a.volume, b.volume);
+}
+
+std::string shapeText(const MeshShape& s) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%zu triangles, area %.4g, volume %.4g", s.triangles, s.area, s.volume);
+  return buf;
 }
 
 }  // namespace asmplan

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 
 #include "core/Mesh.hpp"
 
@@ -17,5 +18,7 @@ struct MeshShape {
 MeshShape meshShape(const TriangleMesh& m);
 // Same triangle count, area and volume within 1e-3 of each other.
 bool sameShape(const MeshShape& a, const MeshShape& b);
+// "192 triangles, area 1.2e+03, volume 4.5e+03", for messages.
+std::string shapeText(const MeshShape& s);
 
 }  // namespace asmplan

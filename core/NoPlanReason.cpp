@@ -34,8 +34,11 @@ std::string noPlanReason(const Product& p, const BuildResult& r) {
     }
     return r.message;
   }
-  if (r.status == BuildStatus::LimitReached) return r.message;
-  const AndOrGraph& g = r.graph;
+  if (r.status == BuildStatus::LimitReached || r.status == BuildStatus::TimeLimit) return r.message;
+  return noPlanReason(p, r.graph);
+}
+
+std::string noPlanReason(const Product& p, const AndOrGraph& g) {
   if (g.nodeCount() == 0) return "the graph is empty";
   const auto ok = completableNodes(g);
   if (ok[0]) return "";

@@ -13,5 +13,7 @@ std::vector<bool> completableNodes(const AndOrGraph& g);
 
 // Empty when a plan exists; otherwise one sentence (or a few) saying why not.
 std::string noPlanReason(const Product& p, const BuildResult& r);
+// The same for a built graph: which subassemblies cannot be taken apart.
+std::string noPlanReason(const Product& p, const AndOrGraph& g);
 
 }  // namespace asmplan

@@ -25,11 +25,13 @@ std::vector<std::string> splitTrimmed(const std::string& text, char separator) {
 PartSet parsePartSet(const Product& p, const std::string& text, const std::string& source,
                      const std::string& place) {
   PartSet s;
-  if (text.empty()) throw InputError(source, place, "empty part set");
+  if (trimmed(text).empty()) throw InputError(source, place, "empty part set: name one part or more, as a+b");
   std::size_t start = 0;
   while (true) {
     const std::size_t end = text.find('+', start);
-    const std::string name = text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    // Spaces around a name are ignored ("cap + stick"), unless they are part of it.
+    const std::string written = text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    const std::string name = p.partIndex(written) >= 0 ? written : trimmed(written);
     if (name.empty()) throw InputError(source, place, "empty part name in \"" + text + "\"");
     const int i = p.partIndex(name);
     if (i < 0) throw InputError(source, place, "unknown part \"" + name + "\" in \"" + text + "\"");
@@ -46,6 +48,8 @@ std::pair<PartSet, PartSet> parseSplit(const Product& p, const std::string& text
   const std::size_t bar = text.find('|');
   if (bar == std::string::npos || text.find('|', bar + 1) != std::string::npos)
     throw InputError(source, place, "a split is written A|B with exactly one '|', got \"" + text + "\"");
+  if (trimmed(text.substr(0, bar)).empty() || trimmed(text.substr(bar + 1)).empty())
+    throw InputError(source, place, "a side of the split \"" + text + "\" is empty");
   const PartSet a = parsePartSet(p, text.substr(0, bar), source, place);
   const PartSet b = parsePartSet(p, text.substr(bar + 1), source, place);
   if (a.intersects(b))
@@ -61,7 +65,7 @@ std::vector<PartSet> parseConfiguration(const Product& p, const std::string& tex
   while (true) {
     const std::size_t end = text.find(',', start);
     const std::string block = text.substr(start, end == std::string::npos ? std::string::npos : end - start);
-    if (block.empty()) throw InputError(source, place, "empty block in \"" + text + "\"");
+    if (trimmed(block).empty()) throw InputError(source, place, "empty block in \"" + text + "\"");
     const PartSet b = parsePartSet(p, block, source, place);
     if (b.intersects(seen))
       throw InputError(source, place, p.partSetName(b & seen) + " appears in more than one block of \"" + text + "\"");

@@ -5,6 +5,7 @@
 #include "core/AoStarSearch.hpp"
 #include "core/ExhaustiveSearch.hpp"
 #include "core/KBestTrees.hpp"
+#include "core/NoPlanReason.hpp"
 
 namespace asmplan {
 
@@ -152,8 +153,12 @@ PlanResult bestAssemblyPlans(const AndOrGraph& g, const Product& p, const PlanOp
   for (std::size_t v = 0; v < g.nodeCount(); ++v) goal[v] = g.nodeSize(v) == 1;
   const PlanHeuristic bound(g, p, CostKind::Assembly, true);
   const AoStarSearch::Heuristic h = [&bound](std::size_t v) { return bound(v); };
-  return search(g, costs, goal, &h, PlanDirection::Assembly, o,
-                "no tree of feasible operations takes the product down to single parts");
+  PlanResult r = search(g, costs, goal, &h, PlanDirection::Assembly, o,
+                        "no tree of feasible operations takes the product down to single parts");
+  // Say which subassembly is stuck.
+  if (r.status != PlanStatus::Solved)
+    if (const std::string why = noPlanReason(p, g); !why.empty()) r.reason = why;
+  return r;
 }
 
 PlanResult releasePlans(const AndOrGraph& g, const Product& p, const PartSet& release, const PlanOptions& o) {

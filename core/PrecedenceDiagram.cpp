@@ -81,7 +81,7 @@ PrecedenceDiagram parsePrecedenceDiagram(const Product& p, const std::string& te
         std::string cycle = liaisonName(p, d.liaisons[j]);
         for (auto it = stack.end(); it != from + 1;) cycle += " < " + liaisonName(p, d.liaisons[*--it]);
         throw InputError(source, "\"" + text + "\"",
-                         "the order has a cycle: " + cycle + " < " + liaisonName(p, d.liaisons[j]));
+                         "the precedence diagram has a cycle: " + cycle + " < " + liaisonName(p, d.liaisons[j]));
       }
       if (state[j] == 0) visit(j);
     }

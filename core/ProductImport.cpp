@@ -37,6 +37,7 @@ struct Source {
   std::string name, units = "mm", file;  // file: what errors name
   std::vector<std::pair<std::string, std::string>> parts;  // name, mesh path ("" for the parts of one file)
   std::vector<TriangleMesh> inlineMeshes;                  // the parts of a multi-mesh file
+  std::vector<std::string> places;                         // per part, in a manifest: "parts[k]"
 };
 
 Source readSource(const std::string& source) {
@@ -51,9 +52,18 @@ Source readSource(const std::string& source) {
     const auto doc = parseJsonFile(s.file);
     if (!doc.is_object() || !doc.contains("parts") || !doc["parts"].is_array())
       throw InputError(s.file, "parts", "a manifest lists its parts in an array \"parts\"");
-    s.name = doc.contains("product") && doc["product"].is_string() ? doc["product"].get<std::string>()
-                                                                    : manifest.parent_path().filename().string();
-    if (doc.contains("units") && doc["units"].is_string()) s.units = doc["units"].get<std::string>();
+    s.name = manifest.parent_path().filename().string();
+    if (doc.contains("product")) {
+      if (!doc["product"].is_string() || doc["product"].get<std::string>().empty())
+        throw InputError(s.file, "product", "the product's name is a non-empty string");
+      s.name = doc["product"].get<std::string>();
+    }
+    if (doc.contains("units")) {
+      s.units = doc["units"].is_string() ? doc["units"].get<std::string>() : "";
+      if (s.units != "mm" && s.units != "cm" && s.units != "m" && s.units != "in")
+        throw InputError(s.file, "units", "the units are \"mm\", \"cm\", \"m\" or \"in\"");
+    }
+    if (doc["parts"].empty()) throw InputError(s.file, "parts", "the manifest lists no parts");
     for (std::size_t k = 0; k < doc["parts"].size(); ++k) {
       const auto& part = doc["parts"][k];
       const std::string place = "parts[" + std::to_string(k) + "]";
@@ -61,6 +71,7 @@ Source readSource(const std::string& source) {
           !part["mesh"].is_string())
         throw InputError(s.file, place, "a part needs a \"name\" and a \"mesh\" (strings)");
       s.parts.emplace_back(part["name"].get<std::string>(), (manifest.parent_path() / part["mesh"].get<std::string>()).string());
+      s.places.push_back(place);
     }
   } else if (fs::is_directory(path)) {
     s.file = path.string();
@@ -84,13 +95,19 @@ Source readSource(const std::string& source) {
   }
   if (s.parts.empty()) throw InputError(s.file, "", "no meshes found (" + std::to_string(kMeshExtensions.size()) + " formats: .stl, .obj, .ply, .gltf, ...)");
   if (s.parts.size() > 512) throw InputError(s.file, "", std::to_string(s.parts.size()) + " parts: a product has at most 512");
+  s.places.resize(s.parts.size());
   std::map<std::string, std::string> seen;
-  for (auto& [name, mesh] : s.parts) {
+  for (std::size_t k = 0; k < s.parts.size(); ++k) {
+    auto& [name, mesh] = s.parts[k];
     name = partName(name);
-    const std::string where = mesh.empty() ? s.file : mesh;
-    if (name.empty()) throw InputError(where, "", "a part needs a name");
-    if (auto [it, fresh] = seen.emplace(name, where); !fresh)
-      throw InputError(where, "", "two parts would be named \"" + name + "\" (also " + it->second + ")");
+    // In a manifest a part is its entry; otherwise its mesh file, or the one file.
+    const bool listed = !s.places[k].empty();
+    const std::string file = listed || mesh.empty() ? s.file : mesh;
+    const std::string place = listed ? s.places[k] + ".name" : "";
+    const std::string what = listed ? s.places[k] : file;
+    if (name.empty()) throw InputError(file, place, "a part needs a name");
+    if (auto [it, fresh] = seen.emplace(name, what); !fresh)
+      throw InputError(file, place, "two parts would be named \"" + name + "\" (also " + it->second + ")");
   }
   return s;
 }
@@ -148,7 +165,12 @@ ImportedProduct importProduct(const std::string& sourcePath, const ImportOptions
     Part part;
     part.name = name;
     part.meshPath = mesh;
-    part.mesh = std::make_shared<const TriangleMesh>(mesh.empty() ? src.inlineMeshes[k] : loadMesh(mesh));
+    try {
+      part.mesh = std::make_shared<const TriangleMesh>(mesh.empty() ? src.inlineMeshes[k] : loadMesh(mesh));
+    } catch (const InputError& e) {  // a manifest's entry names its mesh
+      if (src.places[k].empty()) throw;
+      throw InputError(src.file, src.places[k] + ".mesh", "mesh \"" + mesh + "\": " + e.reason());
+    }
     all.extend(part.mesh->bounds());
     meshes.push_back(*part.mesh);
     p.parts.push_back(std::move(part));

@@ -184,11 +184,12 @@ void parseNamedSets(const JsonReader& root, std::string_view key, const Product&
 Product loadProduct(const std::string& path, const LoadOptions& options) {
   std::error_code ec;
   fs::path file = path;
-  if (fs::is_directory(file, ec)) file /= "product.json";
+  const bool folder = fs::is_directory(file, ec);
+  if (folder) file /= "product.json";
   const std::string fname = file.string();
+  if (folder && fs::is_directory(file, ec)) throw InputError(fname, "", "is a folder, not a product file");
   if (!fs::exists(file, ec)) {
-    if (file.filename() == "product.json" && fs::is_directory(file.parent_path(), ec))
-      throw InputError(path, "", "the folder has no product.json");
+    if (folder) throw InputError(path, "", "the folder has no product.json");
     throw InputError(fname, "", "no such file or folder");
   }
   const nlohmann::json doc = parseJsonFile(fname);

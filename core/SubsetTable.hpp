@@ -42,6 +42,11 @@ class SubsetTable {
       }
     }
   }
+  // The memory it holds.
+  std::size_t bytes() const {
+    return state_.capacity() * sizeof(std::int32_t) + entries_.capacity() * sizeof(Entry) +
+           index_.capacity() * sizeof(Probe);
+  }
   std::int32_t& state(std::size_t slot) {
     if constexpr (Direct) return state_[slot];
     else return entries_[slot].state;

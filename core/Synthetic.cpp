@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <set>
 #include <vector>
 
@@ -70,8 +71,10 @@ Product syntheticProduct(const std::string& spec) {
     const long long maxEdges = static_cast<long long>(n) * (n - 1) / 2;
     const long long want = std::llround(n * degree / 2.0);
     if (want < n - 1 || want > maxEdges) {
-      bad(spec, "the average degree of a connected graph on " + std::to_string(n) + " parts lies in [" +
-                    std::to_string(n > 1 ? 2.0 * (n - 1) / n : 0.0) + ", " + std::to_string(n - 1) + "]");
+      char low[32];
+      std::snprintf(low, sizeof low, "%g", n > 1 ? 2.0 * (n - 1) / n : 0.0);
+      bad(spec, "the average degree of a connected graph on " + std::to_string(n) + " parts lies in [" + low + ", " +
+                    std::to_string(n - 1) + "]");
     }
     SplitMix64 rng{static_cast<std::uint64_t>(seed)};
     std::set<std::pair<int, int>> used;

@@ -8,6 +8,7 @@
 #include <exception>
 #include <filesystem>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "core/TemporaryOutput.hpp"
@@ -101,20 +102,26 @@ ExportResult exportAnimation(AnimationRenderer& a, const std::string& out, Anima
   if (!fs::is_directory(parent)) throw RenderError("no folder " + parent.string() + " to write " + out + " into");
   if (kind == AnimationOutput::Frames && fs::exists(target) && !(fs::is_directory(target) && fs::is_empty(target)))
     throw RenderError(target.string() + " exists and is not an empty folder: frames are never written over files");
+  if (kind != AnimationOutput::Frames && fs::is_directory(target))
+    throw RenderError(target.string() + " is a folder: give a file name, or end it with / for PNG frames");
   const int n = a.frameCount();
   ExportResult r;
   r.frames = n;
   TemporaryOutput tmp(temporaryBeside(target));  // removed unless the export succeeds
   if (kind == AnimationOutput::Frames) {
-    fs::create_directory(tmp.path());
+    if (std::error_code ec; !fs::create_directory(tmp.path(), ec) || ec)
+      throw RenderError("cannot create a folder for the frames beside " + target.string() + ": " +
+                        (ec ? ec.message() : "it exists"));
     r.codec = "png";
     for (int k = 0; k < n; ++k) {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%05d.png", k);
       const std::string bytes = encodePng(a.frame(a.timeOf(k)));
       std::FILE* f = std::fopen((tmp.path() / name).c_str(), "wb");
-      if (!f || std::fwrite(bytes.data(), 1, bytes.size(), f) != bytes.size() || std::fclose(f) != 0)
-        throw RenderError("cannot write frames into " + tmp.path().string());
+      const bool written = f && std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+      if (f && std::fclose(f) != 0) f = nullptr;
+      if (!written || !f)
+        throw RenderError("cannot write the frames of " + target.string() + " (disk full, or a file size limit?)");
       if (progress) progress(k + 1, n);
     }
   } else {
@@ -125,10 +132,15 @@ ExportResult exportAnimation(AnimationRenderer& a, const std::string& out, Anima
       palette = fitPalette(samples);
     }
     const Image first = a.frame(a.timeOf(0));
-    VideoWriter w(tmp.path().string(), kind == AnimationOutput::Mp4 ? VideoFormat::Mp4 : VideoFormat::Gif, first.width,
-                  first.height, 1.0 / std::max(a.timeOf(1), 1e-9), palette);
-    r.codec = w.codecName();
-    EncoderThread encoder(w);
+    std::optional<VideoWriter> w;
+    try {
+      w.emplace(tmp.path().string(), kind == AnimationOutput::Mp4 ? VideoFormat::Mp4 : VideoFormat::Gif, first.width,
+                first.height, 1.0 / std::max(a.timeOf(1), 1e-9), palette);
+    } catch (const RenderError& e) {  // named by the file the user asked for, not its temporary name
+      throw RenderError("cannot write " + target.string() + ": " + e.what());
+    }
+    r.codec = w->codecName();
+    EncoderThread encoder(*w);
     encoder.push(first);
     if (progress) progress(1, n);
     for (int k = 1; k < n; ++k) {
@@ -141,7 +153,7 @@ ExportResult exportAnimation(AnimationRenderer& a, const std::string& out, Anima
     if (kind == AnimationOutput::Frames && fs::exists(target)) fs::remove(target);  // an empty folder
     std::error_code ec;
     fs::rename(tmp.path(), target, ec);
-    if (ec) throw RenderError("cannot rename " + tmp.path().string() + " to " + target.string() + ": " + ec.message());
+    if (ec) throw RenderError("cannot move the finished animation into place as " + target.string() + ": " + ec.message());
   });
   return r;
 }

@@ -181,7 +181,7 @@ VideoWriter::VideoWriter(const std::string& path, VideoFormat format, int width,
   avcodec_parameters_from_context(m.stream->codecpar, m.enc);
   m.stream->time_base = m.enc->time_base;
   if (int r = avio_open(&m.fmt->pb, path.c_str(), AVIO_FLAG_WRITE); r < 0)
-    throw RenderError("cannot create " + path + ": " + averror(r));
+    throw RenderError("cannot create the file: " + averror(r));
   if (int r = avformat_write_header(m.fmt, nullptr); r < 0) throw RenderError("cannot write the video header: " + averror(r));
   m.frame->format = m.enc->pix_fmt;
   m.frame->width = width;

@@ -331,6 +331,28 @@ TEST(CliSchedule, SampledOrdersAreReproducible) {
   EXPECT_EQ(plain.code, 0) << plain.err;
   EXPECT_NE(plain.out.find("1000 arrival orders (sample:1000:1)"), std::string::npos) << plain.out;
 }
+// --time-limit: the orders scheduled in time are the result, said to be
+// partial; the averages are over those orders. Without a limit, all.
+TEST(CliSchedule, TimeLimitGivesThePartialResultAsSuch) {
+  const Outcome r = run("schedule --synthetic complete:9 --orders sample:5000:1 --time-limit 1 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.contains("partial")) << r.out.substr(0, 400);
+  const auto done = j["partial"]["orders_done"].get<std::size_t>();
+  EXPECT_GE(done, 1u);
+  EXPECT_LT(done, 5000u);
+  EXPECT_EQ(j["partial"]["orders_requested"], 5000);
+  EXPECT_EQ(j["orders"].size(), done);
+  double sum = 0;
+  for (const auto& o : j["orders"]) sum += o["andor"].get<double>();
+  EXPECT_NEAR(j["average"]["andor"].get<double>(), sum / static_cast<double>(done), 1e-9);
+  const Outcome text = run("schedule --synthetic complete:9 --orders sample:5000:1 --time-limit 1");
+  EXPECT_NE(text.out.find("partial result: the time limit of 1 s ran out after "), std::string::npos) << text.out;
+  const Outcome whole = run("schedule --synthetic chain:5 --time-limit 60 --json");
+  ASSERT_EQ(whole.code, 0) << whole.err;
+  EXPECT_FALSE(nlohmann::json::parse(whole.out).contains("partial"));
+}
+
 // The blocking relation as the planner computes it: the JSON contract, the
 // same answer for a direction asked alone as among all the candidates, and
 // what the simple product's geometry says (the cap on top at +z, the handle

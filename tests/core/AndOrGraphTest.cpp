@@ -244,5 +244,94 @@ TEST(BuildLimits, SplitEstimateFollowsTheClosedForms) {
   EXPECT_GT(huge.splitsEstimated, 1e16);
 }
 
+// The up-front estimate of the nodes: the connected subassemblies of the
+// liaison graph, against their closed forms and against a count by brute
+// force; a product beyond --max-nodes or the memory budget refused before
+// anything is built.
+TEST(BuildLimits, NodeEstimateFollowsTheConnectedSubassemblies) {
+  auto refusedWith = [](const std::string& spec, std::uint64_t maxNodes) {
+    ProductAnalysis a(syntheticProduct(spec));
+    BuildOptions o;
+    o.maxNodes = maxNodes;
+    return a.buildGraph(o);
+  };
+  // chain:N: N(N+1)/2, exactly (each enumeration is one path).
+  const BuildResult chain = refusedWith("chain:40", 100);
+  ASSERT_EQ(chain.status, BuildStatus::LimitReached);
+  EXPECT_DOUBLE_EQ(chain.nodesEstimated, 40.0 * 41 / 2);
+  EXPECT_EQ(chain.nodesFound, 0u);  // refused before building
+  EXPECT_NE(chain.message.find("up to about 820 nodes"), std::string::npos) << chain.message;
+  // complete:N: 2^N - 1. star:N: the 2^(N-1) sets with the hub and N-1 leaves.
+  for (int n : {10, 14, 18}) {
+    const BuildResult c = refusedWith("complete:" + std::to_string(n), 10);
+    EXPECT_NEAR(c.nodesEstimated / (std::ldexp(1.0, n) - 1), 1.0, 0.25) << n;
+    const BuildResult s = refusedWith("star:" + std::to_string(n), 10);
+    EXPECT_NEAR(s.nodesEstimated / (std::ldexp(1.0, n - 1) + n - 1), 1.0, 0.25) << n;
+  }
+  // Random liaison graphs over 9 parts: the estimate against every subset
+  // tested for connectivity.
+  std::uint64_t seed = 7;
+  for (int trial = 0; trial < 20; ++trial) {
+    Product p = syntheticProduct("complete:9");
+    std::vector<Liaison> kept;
+    for (const auto& l : p.liaisons) {
+      seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+      if ((seed >> 33) % 3 == 0 || l.b == l.a + 1) kept.push_back(l);  // a path keeps it connected
+    }
+    p.liaisons = kept;
+    const auto adj = p.adjacency();
+    double exact = 0;
+    for (std::uint32_t m = 1; m < (1u << 9); ++m) {
+      PartSet s;
+      for (int i = 0; i < 9; ++i)
+        if (m >> i & 1) s.set(i);
+      exact += isConnected(adj, s) ? 1 : 0;
+    }
+    ProductAnalysis a(std::move(p));
+    BuildOptions o;
+    o.maxNodes = 1;
+    const BuildResult r = a.buildGraph(o);
+    EXPECT_NEAR(r.nodesEstimated / exact, 1.0, 0.2) << trial << ": " << exact;
+  }
+}
+
+TEST(BuildLimits, MemoryBudgetRefusesUpFrontOrStopsTheBuild) {
+  ProductAnalysis a(syntheticProduct("complete:14"));
+  BuildOptions o;
+  o.maxBytes = 100e3;  // 16383 nodes of 40 bytes do not fit
+  const BuildResult early = a.buildGraph(o);
+  ASSERT_EQ(early.status, BuildStatus::LimitReached);
+  EXPECT_GT(early.nodesEstimated, 10000);
+  EXPECT_NE(early.message.find("memory budget"), std::string::npos) << early.message;
+  // The nodes fit, the 2.4 million hyperarcs of 36 bytes do not: stopped
+  // on the way, with the sizes it reached.
+  o.maxBytes = 8e6;
+  const BuildResult late = a.buildGraph(o);
+  ASSERT_EQ(late.status, BuildStatus::LimitReached);
+  EXPECT_EQ(late.nodesEstimated, 0);
+  EXPECT_GT(late.hyperarcsMade, 100000u);
+  EXPECT_LT(late.hyperarcsMade * 36, 8'000'000u);
+  EXPECT_NE(late.message.find("outgrew the memory budget of 7.6 MiB"), std::string::npos) << late.message;
+  o.maxBytes = 0;
+  EXPECT_EQ(a.buildGraph(o).status, BuildStatus::Complete);
+}
+
+TEST(BuildLimits, DeadlineStopsTheBuildWithHowFarItGot) {
+  ProductAnalysis a(syntheticProduct("complete:16"));
+  BuildOptions o;
+  o.deadline = Deadline::in(1e-9);  // over before the first check
+  const BuildResult r = a.buildGraph(o);
+  ASSERT_EQ(r.status, BuildStatus::TimeLimit);
+  EXPECT_EQ(r.graph.nodeCount(), 0u);
+  EXPECT_GE(r.nodesFound, 1u);
+  EXPECT_GE(r.nodesExpanded, 1u);
+  EXPECT_LE(r.nodesExpanded, r.nodesFound);
+  EXPECT_NE(r.message.find("time limit of 1e-09 s ran out"), std::string::npos) << r.message;
+  o.deadline = Deadline::in(600);
+  EXPECT_EQ(a.buildGraph(o).status, BuildStatus::Complete);
+  EXPECT_FALSE(Deadline().limited());
+  EXPECT_FALSE(Deadline::in(0).expired());
+}
+
 }  // namespace
 }  // namespace asmplan
