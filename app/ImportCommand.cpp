@@ -10,6 +10,7 @@
 
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
+#include "app/ProductArgument.hpp"
 #include "core/AtomicFile.hpp"
 #include "core/InputError.hpp"
 #include "core/MeshWriter.hpp"
@@ -97,6 +98,7 @@ Command addImportCommand(CLI::App& app) {
             o.name = opts->name;
             o.tolerance = opts->tolerance;
             const ImportedProduct imp = importProduct(opts->source, o);
+            printWarnings(imp.product);
             const fs::path parent = out.has_parent_path() ? out.parent_path() : fs::path(".");
             try {
               stage(imp, out, parent);

@@ -1,5 +1,7 @@
 #include "app/ProductArgument.hpp"
 
+#include <iostream>
+
 #include "core/InputError.hpp"
 #include "core/ProductLoader.hpp"
 #include "core/Synthetic.hpp"
@@ -17,7 +19,17 @@ Product ProductArgument::loadProductOnly() const {
     throw InputError("", "PRODUCT", "give either a product or --synthetic, not both");
   if (path.empty() && synthetic.empty())
     throw InputError("", "PRODUCT", "missing: give a product folder, a product.json or --synthetic FAMILY:N");
-  return synthetic.empty() ? loadProduct(path) : syntheticProduct(synthetic);
+  Product p = synthetic.empty() ? loadProduct(path) : syntheticProduct(synthetic);
+  printWarnings(p);
+  return p;
+}
+
+void printWarnings(const Product& p) {
+  constexpr std::size_t kShown = 8;
+  for (std::size_t k = 0; k < p.warnings.size() && k < kShown; ++k)
+    std::cerr << "asmplan: warning: " << p.warnings[k] << "\n";
+  if (p.warnings.size() > kShown)
+    std::cerr << "asmplan: warning: and " << p.warnings.size() - kShown << " more meshes like these\n";
 }
 
 std::unique_ptr<ProductAnalysis> ProductArgument::load() const {

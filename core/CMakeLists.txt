@@ -22,6 +22,7 @@ add_library(asmplan_core STATIC
   MateCompletion.cpp
   MeshErosion.cpp
   MeshLoader.cpp
+  MeshQuality.cpp
   MeshShape.cpp
   MeshWriter.cpp
   Mobility.cpp

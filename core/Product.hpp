@@ -73,6 +73,10 @@ struct Product {
   double contactTolerance = 0.1;
   bool hasGeometry = true;  // false: every split is feasible (synthetic families)
   bool hasDisassemblyWeights = false;
+  // What loading found and fixed or could not fix, for the user ("FILE:
+  // PLACE: what"): meshes turned the right way out, meshes that are not
+  // closed surfaces. Never a reason to refuse the product.
+  std::vector<std::string> warnings;
 
   int partCount() const { return static_cast<int>(parts.size()); }
   // -1 when no part has that name.

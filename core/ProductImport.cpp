@@ -12,6 +12,7 @@
 #include "core/InputError.hpp"
 #include "core/JsonReader.hpp"
 #include "core/MeshLoader.hpp"
+#include "core/MeshQuality.hpp"
 
 namespace asmplan {
 
@@ -165,12 +166,16 @@ ImportedProduct importProduct(const std::string& sourcePath, const ImportOptions
     Part part;
     part.name = name;
     part.meshPath = mesh;
+    TriangleMesh loaded;
     try {
-      part.mesh = std::make_shared<const TriangleMesh>(mesh.empty() ? src.inlineMeshes[k] : loadMesh(mesh));
+      loaded = mesh.empty() ? src.inlineMeshes[k] : loadMesh(mesh);
     } catch (const InputError& e) {  // a manifest's entry names its mesh
       if (src.places[k].empty()) throw;
       throw InputError(src.file, src.places[k] + ".mesh", "mesh \"" + mesh + "\": " + e.reason());
     }
+    if (const std::string note = orientAndCheck(loaded); !note.empty())
+      p.warnings.push_back((mesh.empty() ? src.file + ": part \"" + name + "\"" : mesh) + ": " + note);
+    part.mesh = std::make_shared<const TriangleMesh>(std::move(loaded));
     all.extend(part.mesh->bounds());
     meshes.push_back(*part.mesh);
     p.parts.push_back(std::move(part));

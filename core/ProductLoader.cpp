@@ -9,6 +9,7 @@
 #include "core/InputError.hpp"
 #include "core/JsonReader.hpp"
 #include "core/MeshLoader.hpp"
+#include "core/MeshQuality.hpp"
 #include "core/PartSetSyntax.hpp"
 
 namespace asmplan {
@@ -244,7 +245,10 @@ Product loadProduct(const std::string& path, const LoadOptions& options) {
     if (auto c = pr.optionalField("colour")) part.colour = parseColour(*c);
     if (options.loadMeshes) {
       try {
-        part.mesh = std::make_shared<const TriangleMesh>(loadMesh(part.meshPath));
+        TriangleMesh mesh = loadMesh(part.meshPath);
+        if (const std::string note = orientAndCheck(mesh); !note.empty())
+          p.warnings.push_back(fname + ": parts[" + std::to_string(i) + "].mesh: mesh \"" + part.meshFile + "\": " + note);
+        part.mesh = std::make_shared<const TriangleMesh>(std::move(mesh));
       } catch (const InputError& e) {
         mf.fail("mesh \"" + part.meshFile + "\": " + e.reason());
       }

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -331,6 +332,33 @@ TEST(CliSchedule, SampledOrdersAreReproducible) {
   EXPECT_EQ(plain.code, 0) << plain.err;
   EXPECT_NE(plain.out.find("1000 arrival orders (sample:1000:1)"), std::string::npos) << plain.out;
 }
+// A mesh exported inside out is turned the right way out with a warning,
+// and the product plans exactly as with the mesh the right way round.
+TEST(Cli, InsideOutMeshIsTurnedWithAWarning) {
+  const auto dir = test::tempDir();
+  std::filesystem::copy(test::simpleProductDir(), dir / "pen", std::filesystem::copy_options::recursive);
+  std::istringstream in(test::readFile(dir / "pen/meshes/cap.obj"));
+  std::string flipped;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("f ", 0) == 0) {
+      std::istringstream f(line.substr(2));
+      std::string a, b, c;
+      f >> a >> b >> c;
+      line = "f " + a + " " + c + " " + b;
+    }
+    flipped += line + "\n";
+  }
+  test::writeFile(dir / "pen/meshes/cap.obj", flipped);
+  const Outcome turned = run("plan " + (dir / "pen").string() + " --json");
+  const Outcome plain = run("plan " + test::simpleProductDir().string() + " --json");
+  ASSERT_EQ(turned.code, 0) << turned.err;
+  EXPECT_EQ(turned.err, "asmplan: warning: " + (dir / "pen/product.json").string() +
+                            ": parts[0].mesh: mesh \"meshes/cap.obj\": it was inside out (its triangles faced "
+                            "inward): turned the right way out\n");
+  EXPECT_EQ(turned.out, plain.out);
+  EXPECT_EQ(plain.err, "");
+}
+
 // --time-limit: the orders scheduled in time are the result, said to be
 // partial; the averages are over those orders. Without a limit, all.
 TEST(CliSchedule, TimeLimitGivesThePartialResultAsSuch) {

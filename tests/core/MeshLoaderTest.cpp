@@ -1,4 +1,5 @@
 #include "core/MeshLoader.hpp"
+#include "core/MeshQuality.hpp"
 
 #include <gtest/gtest.h>
 
@@ -101,6 +102,50 @@ TEST(MeshLoader, MalformedOffFaceDoesNotAbort) {
   test::writeFile(d / "bad.off", input.substr(1));  // the first byte chose the format
   const std::string why = loadError(d / "bad.off");
   EXPECT_TRUE(why.empty() || why.find("bad.off") != std::string::npos) << why;
+}
+
+
+// A closed outward box is fine; inside out it is turned back and said so;
+// a hole, a fin (an edge of three triangles) or one flipped triangle are
+// reported by count and left alone.
+TEST(MeshQuality, ClosedOutwardInsideOutOpenAndNonManifold) {
+  const TriangleMesh good = test::box({0, 0, 0}, {1, 2, 3});
+  MeshQuality q = meshQuality(good);
+  EXPECT_TRUE(q.closed());
+  EXPECT_NEAR(q.volume, 6.0, 1e-12);
+  TriangleMesh same = good;
+  EXPECT_EQ(orientAndCheck(same), "");
+  EXPECT_EQ(same.triangles, good.triangles);
+
+  TriangleMesh inverted = good;
+  for (auto& t : inverted.triangles) std::swap(t[0], t[1]);
+  EXPECT_NEAR(meshQuality(inverted).volume, -6.0, 1e-12);
+  EXPECT_NE(orientAndCheck(inverted).find("inside out"), std::string::npos);
+  EXPECT_NEAR(meshQuality(inverted).volume, 6.0, 1e-12);
+  EXPECT_TRUE(meshQuality(inverted).closed());
+
+  TriangleMesh holed = good;
+  holed.triangles.pop_back();
+  q = meshQuality(holed);
+  EXPECT_EQ(q.openEdges, 3u);
+  EXPECT_EQ(q.nonManifoldEdges, 0u);
+  TriangleMesh holedInverted = holed;
+  for (auto& t : holedInverted.triangles) std::swap(t[0], t[1]);
+  const TriangleMesh before = holedInverted;
+  EXPECT_NE(orientAndCheck(holedInverted).find("(3 edges border holes)"), std::string::npos);
+  EXPECT_EQ(holedInverted.triangles, before.triangles);  // an open mesh has no inside to tell: left alone
+
+  TriangleMesh fin = good;
+  fin.triangles.push_back(good.triangles[0]);
+  EXPECT_EQ(meshQuality(fin).nonManifoldEdges, 3u);
+  EXPECT_NE(orientAndCheck(fin).find("3 edges are shared by three triangles or more"), std::string::npos);
+
+  TriangleMesh flipped = good;
+  std::swap(flipped.triangles[4][0], flipped.triangles[4][1]);
+  q = meshQuality(flipped);
+  EXPECT_EQ(q.misorientedEdges, 3u);
+  EXPECT_FALSE(q.closed());
+  EXPECT_NE(orientAndCheck(flipped).find("3 edges join triangles facing opposite ways"), std::string::npos);
 }
 
 }  // namespace
