@@ -145,8 +145,10 @@ TEST(ErrorCatalogue, EveryMessageOfTheSourcesIsCatalogued) {
         for (std::size_t at = src.find(marker); at != std::string::npos; at = src.find(marker, at + 1)) {
           const std::size_t end = statementEnd(src, at);
           std::string longest;
-          for (const std::string& s : literals(src.substr(at, end - at)))
+          for (std::string s : literals(src.substr(at, end - at))) {
+            while (!s.empty() && s.back() == '\n') s.pop_back();  // the line's end
             if (s.size() > longest.size()) longest = s;
+          }
           // Composed messages keep their wording in the pieces; names of
           // places ("parts") are too short to say anything.
           if (longest.size() < 12) continue;
