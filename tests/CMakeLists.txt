@@ -63,3 +63,7 @@ foreach(pair ${ASMPLAN_FUZZ_TARGETS})
                        LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/lsan.supp)
 endforeach()
 target_sources(asmplan_fuzz_replay_script PRIVATE ${PROJECT_SOURCE_DIR}/app/ViewerScript.cpp)
+
+# The library scripts/valgrind preloads (see the source); built on request.
+add_library(asmplan_valgrind_shim SHARED EXCLUDE_FROM_ALL valgrind/HwyTimerShim.cpp)
+target_link_options(asmplan_valgrind_shim PRIVATE "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/valgrind/hwy.map")
