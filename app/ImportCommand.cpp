@@ -104,6 +104,8 @@ Command addImportCommand(CLI::App& app) {
               stage(imp, out, parent);
             } catch (const fs::filesystem_error& e) {  // named by --out, not by the staging folder
               throw InputError(opts->out, "--out", "cannot write the product: " + e.code().message());
+            } catch (const InputError& e) {
+              throw InputError(opts->out, "--out", "cannot write the product: " + e.reason());
             }
             const Product& p = imp.product;
             std::map<std::string, int> kinds;

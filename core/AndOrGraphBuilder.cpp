@@ -95,7 +95,7 @@ class Builder {
       m.precision(3);
       m << "the graph may have up to about " << nodes << " nodes (its connected subassemblies, estimated before "
         << "geometry rules any out), " << byteSizeText(bytes) << " for the nodes alone: far more than ";
-      if (nodes > 2.0 * static_cast<double>(opt_.maxNodes)) m << "the limit of " << opt_.maxNodes << " nodes (--max-nodes)";
+      if (nodes > 2.0 * static_cast<double>(opt_.maxNodes)) m << "the limit of " << opt_.maxNodes << (opt_.maxNodes == 1 ? " node" : " nodes") << " (--max-nodes)";
       else m << "the memory budget of " << byteSizeText(opt_.maxBytes) << " (--max-memory)";
       r.message = m.str();
       r.nodesEstimated = nodes;

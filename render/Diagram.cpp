@@ -355,7 +355,7 @@ Image renderDiagramImage(const Product& p, const AndOrGraph& g, const DiagramOpt
   if (b.picture.width * scale > 8192 || b.picture.height * scale > 8192)
     throw RenderError("the diagram would be " + std::to_string(static_cast<long>(b.picture.width * scale)) + "x" +
                       std::to_string(static_cast<long>(b.picture.height * scale)) +
-                      " pixels, more than 8192 on a side: give --width or --height");
+                      " pixels, more than 8192 on a side: give a smaller --width or --height, or both");
   // Supersampling within the largest buffer Mesa draws into.
   const double side = std::max(b.picture.width, b.picture.height) * scale;
   const int factor = std::clamp(std::min(o.antialias, static_cast<int>(16384 / std::max(side, 1.0))), 1, 4);

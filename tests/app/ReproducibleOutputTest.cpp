@@ -1,6 +1,6 @@
 // The same input gives the same bytes: graph JSON, plans and blocking across
-// runs and thread counts (ASMPLAN_THREADS), SVG, DOT and PNG diagrams across
-// runs.
+// runs and thread counts (ASMPLAN_THREADS), SVG, DOT and PNG diagrams and
+// animation frames across runs and thread counts.
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -56,6 +56,33 @@ TEST(ReproducibleOutput, DiagramsAreTheSameAcrossRuns) {
     EXPECT_EQ(test::readFile(dir / (std::string("g0.") + format)), test::readFile(dir / (std::string("g1.") + format)))
         << format;
   }
+}
+
+// Pictures too: a diagram drawn with 1 or 3 threads, and the frames of an
+// animation rendered twice (and with another thread count), byte for byte.
+TEST(ReproducibleOutput, PngDiagramsAndAnimationFramesAreTheSameForAnyThreadCount) {
+  const auto dir = test::tempDir();
+  const std::string p = test::simpleProductDir().string();
+  for (const char* threads : {"1", "3"}) {
+    const Outcome r = runWithThreads(threads, "render " + p + " --highlight best --out " +
+                                                  (dir / (std::string("t") + threads + ".png")).string());
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+  EXPECT_TRUE(test::readFile(dir / "t1.png") == test::readFile(dir / "t3.png"));
+  const char* runs[][2] = {{"1", "a"}, {"1", "b"}, {"3", "c"}};
+  for (const auto& [threads, name] : runs) {
+    const Outcome r = runWithThreads(threads, "animate " + p + " --out " + (dir / name).string() +
+                                                  "/ --width 160 --height 120 --fps 2");
+    ASSERT_EQ(r.code, 0) << r.err;
+  }
+  int frames = 0;
+  for (const auto& f : std::filesystem::directory_iterator(dir / "a")) {
+    const auto name = f.path().filename();
+    EXPECT_TRUE(test::readFile(f.path()) == test::readFile(dir / "b" / name)) << name << " differs between runs";
+    EXPECT_TRUE(test::readFile(f.path()) == test::readFile(dir / "c" / name)) << name << " differs with 3 threads";
+    ++frames;
+  }
+  EXPECT_GE(frames, 10);
 }
 
 TEST(ReproducibleOutput, ABadThreadCountIsRefused) {
