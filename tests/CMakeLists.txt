@@ -60,7 +60,7 @@ foreach(pair ${ASMPLAN_FUZZ_TARGETS})
   endif()
   add_test(NAME FuzzReplay.${name} COMMAND asmplan_fuzz_replay_${name} ${inputs})
   set_tests_properties(FuzzReplay.${name} PROPERTIES LABELS core ENVIRONMENT
-                       LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/lsan.supp)
+                       LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/lsan.supp:print_suppressions=0)
 endforeach()
 target_sources(asmplan_fuzz_replay_script PRIVATE ${PROJECT_SOURCE_DIR}/app/ViewerScript.cpp)
 
