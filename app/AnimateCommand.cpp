@@ -4,6 +4,8 @@
 #include <cctype>
 #include <filesystem>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
@@ -12,12 +14,27 @@
 #include "app/AnimationRequest.hpp"
 #include "app/ProgressLine.hpp"
 #include "core/InputError.hpp"
+#include "core/NoPlanReason.hpp"
 #include "render/AnimationExport.hpp"
 #include "render/RenderError.hpp"
 
 namespace asmplan::app {
 
 namespace {
+
+// Words into lines of at most `width` characters (a longer word alone).
+std::vector<std::string> wrapText(const std::string& text, std::size_t width) {
+  std::vector<std::string> lines{""};
+  std::size_t at = 0;
+  while (at < text.size()) {
+    const std::size_t end = std::min(text.find(' ', at), text.size());
+    const std::string word = text.substr(at, end - at);
+    if (!lines.back().empty() && lines.back().size() + 1 + word.size() > width) lines.emplace_back();
+    lines.back() += (lines.back().empty() ? "" : " ") + word;
+    at = end + 1;
+  }
+  return lines;
+}
 
 struct AnimateOptions {
   GraphSession session;
@@ -48,7 +65,7 @@ Command addAnimateCommand(CLI::App& app) {
   auto opts = std::make_shared<AnimateOptions>();
   CLI::App* sub = app.add_subcommand("animate", "play a plan on the 3D product: MP4, GIF or PNG frames, headless");
   opts->session.addTo(sub);
-  sub->add_option("--plan", opts->plan, "best, release:PART[+PART], recover:CONFIG or tree:IDS")->capture_default_str();
+  sub->add_option("--plan", opts->plan, "best, release:PART[+PART], recover:CONFIG, tree:IDS, or none (the product as it is; with no plan, the parts at fault marked)")->capture_default_str();
   sub->add_option("--broken", opts->broken,
                   "recover: the block that fell apart into the configuration's blocks (default: the whole product)");
   sub->add_option("--out", opts->out, "FILE.mp4, FILE.gif or DIR/ (PNG frames)")->required();
@@ -73,20 +90,38 @@ Command addAnimateCommand(CLI::App& app) {
               throw InputError("--width/--height", std::to_string(opts->width) + "x" + std::to_string(opts->height),
                                "an MP4 (H.264, yuv420p) needs an even width and height");
             GraphSession& s = opts->session;
-            if (int rc = s.build(); rc != kOk) return rc;
+            const bool none = opts->plan == "none";
+            // --plan none shows the product as it is, planned or not: with
+            // no plan, the parts at fault marked and the reason beside.
+            if (int rc = s.build(); rc != kOk && !(none && rc == kNoPlan)) return rc;
             const AndOrGraph& g = s.built.graph;
             const Product& p = s.analysis->product();
             if (!p.hasGeometry)
               throw InputError(p.sourceFile, "", "this product has no geometry (meshes) to animate");
             StoryboardOptions so;
             so.durationScale = opts->durationScale;
-            const AnimationScene scene = animationScene(g, p, opts->plan, so, opts->broken);
-            if (!scene.reason.empty()) {
-              std::cerr << "asmplan: " << p.name << ": " << scene.reason << "\n";
-              return kNoPlan;
+            AnimationScene scene;
+            render::AnimationOptions ao;
+            if (none) {
+              scene.storyboard.duration = 4 * opts->durationScale;
+              scene.storyboard.chains.resize(static_cast<std::size_t>(p.partCount()));
+              const std::string why = noPlanReason(p, s.built);
+              const PartSet marked = noPlanParts(*s.analysis, s.built);
+              scene.title = why.empty() ? "the assembled product" : "no plan";
+              scene.storyboard.title = scene.title;
+              if (!why.empty()) {
+                ao.panelTitle = marked.any() ? "no plan: " + p.partSetName(marked) + " (red)" : "no plan";
+                ao.panel = wrapText(why, 60);
+                if (marked.any()) ao.tints.push_back({marked, {0.85f, 0.1f, 0.1f}});
+              }
+            } else {
+              scene = animationScene(g, p, opts->plan, so, opts->broken);
+              if (!scene.reason.empty()) {
+                std::cerr << "asmplan: " << p.name << ": " << scene.reason << "\n";
+                return kNoPlan;
+              }
             }
             const Storyboard& sb = scene.storyboard;
-            render::AnimationOptions ao;
             ao.width = opts->width;
             ao.height = opts->height;
             ao.fps = opts->fps;

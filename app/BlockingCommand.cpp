@@ -13,6 +13,7 @@
 #include "core/Directions.hpp"
 #include "core/GraphJson.hpp"
 #include "core/InputError.hpp"
+#include "core/Interference.hpp"
 #include "core/PartSetSyntax.hpp"
 
 namespace asmplan::app {
@@ -126,6 +127,16 @@ Command addBlockingCommand(CLI::App& app) {
               sh.push_back({{"parts", {p.parts[static_cast<std::size_t>(o.a)].name, p.parts[static_cast<std::size_t>(o.b)].name}},
                             {"depth", o.depth}});
             j["shallow_overlaps"] = sh;
+            nlohmann::ordered_json fits = nlohmann::ordered_json::array();
+            for (const auto& f : b.fits())
+              fits.push_back({{"parts", {p.parts[static_cast<std::size_t>(f.a)].name, p.parts[static_cast<std::size_t>(f.b)].name}},
+                              {"inside", p.parts[static_cast<std::size_t>(f.inner)].name},
+                              {"depth", f.depth}});
+            j["fits"] = fits;
+            nlohmann::ordered_json ign = nlohmann::ordered_json::array();
+            for (auto [i, k] : b.ignoredOverlaps())
+              ign.push_back({p.parts[static_cast<std::size_t>(i)].name, p.parts[static_cast<std::size_t>(k)].name});
+            j["ignored_overlaps"] = ign;
             if (opts->json) {
               std::cout << j.dump(2) << "\n";
               return kOk;
@@ -145,9 +156,15 @@ Command addBlockingCommand(CLI::App& app) {
                 std::cout << "\n";
               }
             }
-            for (const auto& pair : ov)
-              std::cout << pair[0].get<std::string>() << " and " << pair[1].get<std::string>()
-                        << " interpenetrate in the assembled pose: they block each other in every direction\n";
+            for (auto [i, k] : b.overlaps()) std::cout << overlapAdvice(p, i, k) << "\n";
+            for (const auto& f : b.fits())
+              std::cout << p.parts[static_cast<std::size_t>(f.a)].name << " and " << p.parts[static_cast<std::size_t>(f.b)].name
+                        << " interpenetrate as a fit (product.json \"fit\"): tested with "
+                        << p.parts[static_cast<std::size_t>(f.inner)].name << " drawn in towards the axis by " << f.depth
+                        << " " << p.units << "\n";
+            for (auto [i, k] : b.ignoredOverlaps())
+              std::cout << p.parts[static_cast<std::size_t>(i)].name << " and " << p.parts[static_cast<std::size_t>(k)].name
+                        << " interpenetrate, ignored (product.json \"overlap\": \"ignore\"): they never block each other\n";
             for (const auto& o : b.shallowOverlaps())
               std::cout << p.parts[static_cast<std::size_t>(o.a)].name << " and " << p.parts[static_cast<std::size_t>(o.b)].name
                         << " interpenetrate by less than " << o.depth << " " << p.units

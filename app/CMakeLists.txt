@@ -23,7 +23,7 @@ add_library(asmplan_app STATIC
   ViewerSession.cpp
 )
 target_include_directories(asmplan_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(asmplan_app PUBLIC asmplan::core asmplan::render)
+target_link_libraries(asmplan_app PUBLIC asmplan::core asmplan::render PRIVATE asmplan::cad)
 if(TARGET CLI11::CLI11)
   target_link_libraries(asmplan_app PUBLIC CLI11::CLI11)
 endif()

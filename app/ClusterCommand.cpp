@@ -72,8 +72,7 @@ Command addClusterCommand(CLI::App& app) {
             const ProductAnalysis analysis(p);
             ClusterOptions co;
             co.maxUnits = opts->maxUnits;
-            const ClusterProposal proposal =
-                proposeClusters(analysis.product(), analysis.directions(), *analysis.blocking(), co);
+            const ClusterProposal proposal = proposeClusters(analysis, co);
             for (const auto& s : proposal.subassemblies) p.subassemblies.push_back(s.set);
             for (const auto& g : proposal.interchangeable) p.interchangeable.push_back(g.set);
             const Hierarchy hierarchy(p);  // the proposal is valid by construction; this checks it
@@ -88,6 +87,9 @@ Command addClusterCommand(CLI::App& app) {
             j["interchangeable"] = entries(p, proposal.interchangeable);
             j["subassemblies"] = entries(p, proposal.subassemblies);
             j["unresolved"] = proposal.unresolved;
+            j["rejected"] = proposal.rejected;
+            j["plans"] = proposal.plans;
+            if (proposal.plans) j["best_cost"] = proposal.cost;
             if (opts->json) {
               std::cout << j.dump(2) << "\n";
             } else {
@@ -101,7 +103,14 @@ Command addClusterCommand(CLI::App& app) {
               for (const auto& level : hierarchy.levels())
                 std::cout << "  " << (level.name.empty() ? std::string("the whole product") : level.name) << " is planned over "
                           << level.units.size() << " units\n";
-              for (const auto& u : proposal.unresolved) std::cout << "  note: " << u << "\n";
+              for (std::size_t k = 0; k < proposal.rejected.size() && k < 8; ++k)
+                std::cout << "  rejected: " << proposal.rejected[k] << "\n";
+              if (proposal.rejected.size() > 8)
+                std::cout << "  ... and " << proposal.rejected.size() - 8 << " more rejected (--json lists them all)\n";
+              if (proposal.plans)
+                std::cout << "  with " << (proposal.subassemblies.empty() && proposal.interchangeable.empty() ? "no clusters" : "these clusters")
+                          << " the product plans: best plan cost " << proposal.cost << "\n";
+              for (const auto& u : proposal.unresolved) std::cout << "  no plan: " << u << "\n";
               std::cout << "  candidate splits (estimated): " << splitsText(before) << " flat, "
                         << splitsText(after.splits) << " with these clusters (largest level"
                         << (after.level.empty() ? std::string("") : ": " + after.level) << ")\n";
@@ -116,7 +125,7 @@ Command addClusterCommand(CLI::App& app) {
               if (!opts->json)
                 std::cout << "wrote the proposal into " << p.sourceFile
                           << " (entries marked \"detected\": review them)\n";
-            } else if (!opts->json) {
+            } else if (!opts->json && (!proposal.subassemblies.empty() || !proposal.interchangeable.empty())) {
               std::cout << "to use it: asmplan cluster " << opts->product.path << " --write\n";
             }
             return kOk;

@@ -7,6 +7,7 @@
 #include "app/ExitCodes.hpp"
 #include "app/ProductArgument.hpp"
 #include "core/GraphJson.hpp"
+#include "core/Interference.hpp"
 #include "core/PartSetSyntax.hpp"
 #include "core/SplitExplanation.hpp"
 
@@ -20,23 +21,20 @@ struct ExplainOptions {
   bool json = false;
 };
 
-std::string sideState(const Product& p, const PartSet& s, bool connected, bool stable) {
+std::string sideState(const Product& p, const PartSet& s, bool connected, const std::string& unstable) {
   std::string m = p.partSetName(s) + ": ";
   if (!connected) return m + "NOT connected through its own liaisons";
-  if (!stable) return m + "connected, but declared unstable";
-  return m + "connected and stable";
+  if (!unstable.empty()) return m + "connected, but " + unstable;
+  return m + (p.hasGravity ? "connected, and stands under gravity" : "connected and stable");
 }
 
 void printText(const ProductAnalysis& a, const SplitExplanation& e) {
   const Product& p = a.product();
   const DirectionSet& dirs = a.directions();
   std::cout << "split " << p.partSetName(e.first) << " | " << p.partSetName(e.second) << " of " << p.name << "\n";
-  std::cout << "  " << sideState(p, e.first, e.firstConnected, e.firstStable) << "\n";
-  std::cout << "  " << sideState(p, e.second, e.secondConnected, e.secondStable) << "\n";
-  for (auto [i, j] : e.overlaps)
-    std::cout << "  " << p.parts[i].name << " and " << p.parts[j].name
-              << " interpenetrate in the assembled pose (deeper than the contact tolerance): they block each other "
-                 "in every direction\n";
+  std::cout << "  " << sideState(p, e.first, e.firstConnected, e.firstUnstable) << "\n";
+  std::cout << "  " << sideState(p, e.second, e.secondConnected, e.secondUnstable) << "\n";
+  for (auto [i, j] : e.overlaps) std::cout << "  " << overlapAdvice(p, i, j) << "\n";
   if (!e.geometric) {
     std::cout << "  no geometry (synthetic family): every split is feasible\n";
   } else {
@@ -80,8 +78,8 @@ void printJson(const ProductAnalysis& a, const SplitExplanation& e) {
   nlohmann::ordered_json j;
   j["product"] = p.name;
   j["split"] = p.partSetName(e.first) + "|" + p.partSetName(e.second);
-  j["sides"] = {{{"parts", names(e.first)}, {"connected", e.firstConnected}, {"stable", e.firstStable}},
-                {{"parts", names(e.second)}, {"connected", e.secondConnected}, {"stable", e.secondStable}}};
+  j["sides"] = {{{"parts", names(e.first)}, {"connected", e.firstConnected}, {"stable", e.firstStable}, {"unstable", e.firstUnstable}},
+                {{"parts", names(e.second)}, {"connected", e.secondConnected}, {"stable", e.secondStable}, {"unstable", e.secondUnstable}}};
   j["geometric"] = e.geometric;
   nlohmann::ordered_json ds = nlohmann::ordered_json::array();
   for (const auto& v : e.directions) {

@@ -12,8 +12,12 @@
 #include "app/ExitCodes.hpp"
 #include "app/ProductArgument.hpp"
 #include "core/AtomicFile.hpp"
+#include "core/CadAssembly.hpp"
 #include "core/InputError.hpp"
 #include "core/MeshWriter.hpp"
+#include "core/NoPlanReason.hpp"
+#include "core/PlanSearch.hpp"
+#include "core/ProductAnalysis.hpp"
 #include "core/ProductImport.hpp"
 #include "core/ProductLoader.hpp"
 #include "core/TemporaryOutput.hpp"
@@ -25,9 +29,9 @@ namespace fs = std::filesystem;
 namespace {
 
 struct ImportCliOptions {
-  std::string source, out, name;
+  std::string source, out, name, units;
   double tolerance = 0;
-  bool replace = false;
+  bool replace = false, flatten = false, noStability = false, noCheck = false;
 };
 
 // Everything goes into a temporary folder beside `out`, checked by loading
@@ -74,19 +78,55 @@ void stage(const ImportedProduct& imp, const fs::path& out, const fs::path& pare
   }
 }
 
+// The question a user asks next: does it plan? The product as written is
+// planned flat, within the default limits and a minute; a product too large
+// for that is left to asmplan cluster. kNoPlan when no plan exists.
+int checkPlans(const fs::path& out) {
+  const ProductAnalysis analysis(loadProduct(out.string()));
+  const Product& p = analysis.product();
+  BuildOptions o;
+  o.maxBytes = 4.0 * (1ull << 30);
+  o.deadline = Deadline::in(60);
+  const BuildResult built = analysis.buildGraph(o);
+  const std::string dir = out.string();
+  if (built.status == BuildStatus::LimitReached || built.status == BuildStatus::TimeLimit) {
+    std::cout << "  check: not planned here: " << built.message
+              << (built.status == BuildStatus::TimeLimit ? " while building the AND/OR graph" : "")
+              << "; asmplan cluster " << dir << " proposes subassemblies that plan\n";
+    return kOk;
+  }
+  if (built.status != BuildStatus::Complete) {
+    std::cout << "  check: no plan: " << noPlanReason(p, built) << "\n";
+    return kNoPlan;
+  }
+  const PlanResult r = bestAssemblyPlans(built.graph, p, PlanOptions{});
+  if (r.status != PlanStatus::Solved) {
+    std::cout << "  check: no plan: " << r.reason << "\n";
+    return kNoPlan;
+  }
+  std::cout << "  check: it plans, best plan cost " << r.cost << " (asmplan plan " << dir << ")\n";
+  return kOk;
+}
+
 }  // namespace
 
 Command addImportCommand(CLI::App& app) {
   auto opts = std::make_shared<ImportCliOptions>();
   CLI::App* sub = app.add_subcommand("import", "make a product folder from meshes, with liaisons found from contacts");
-  sub->add_option("MESHES", opts->source, "a folder of meshes (one part per file), a manifest.json or one multi-mesh file")
+  sub->add_option("MESHES", opts->source,
+                  "a folder of meshes (one part per file), a manifest.json, one multi-mesh file or a STEP or IGES file")
       ->required();
   sub->add_option("--out", opts->out, "the product folder to create (it must not exist)")->required();
   sub->add_option("--name", opts->name, "the product's name (default: the folder's)");
   sub->add_option("--tolerance", opts->tolerance,
                   "surfaces closer than this touch, in the meshes' unit (default: 0.1 mm, or 1e-4 of the product's size)")
       ->check(CLI::PositiveNumber);
+  sub->add_option("--units", opts->units, "the meshes' unit: mm, cm, m or in (default: the manifest's, else mm)")
+      ->check(CLI::IsMember({"mm", "cm", "m", "in"}));
   sub->add_flag("--replace", opts->replace, "replace --out if it is a product folder (it holds a product.json)");
+  sub->add_flag("--no-stability", opts->noStability, "propose no gravity direction and base (every connected subassembly stands)");
+  sub->add_flag("--no-check", opts->noCheck, "do not plan the product once it is written (the check takes up to a minute)");
+  sub->add_flag("--flatten", opts->flatten, "a STEP or IGES file's subassemblies are not declared (every part planned at one level)");
   return {sub, [opts]() -> int {
             const fs::path out(opts->out);
             if (fs::exists(out) && !opts->replace)
@@ -97,6 +137,10 @@ Command addImportCommand(CLI::App& app) {
             ImportOptions o;
             o.name = opts->name;
             o.tolerance = opts->tolerance;
+            o.units = opts->units;
+            o.flatten = opts->flatten;
+            o.stability = !opts->noStability;
+            o.readCad = [](const std::string& file) { return readCadAssembly(file); };
             const ImportedProduct imp = importProduct(opts->source, o);
             printWarnings(imp.product);
             const fs::path parent = out.has_parent_path() ? out.parent_path() : fs::path(".");
@@ -115,11 +159,24 @@ Command addImportCommand(CLI::App& app) {
             std::cout << "  contacts:";
             for (const auto& [k, n] : kinds) std::cout << " " << n << " " << k;
             std::cout << "\n";
+            int fits = 0;
+            for (const auto& l : p.liaisons) fits += l.hasFit ? 1 : 0;
+            if (fits > 0)
+              std::cout << "  " << fits << (fits == 1 ? " fit" : " fits")
+                        << " (threads or press fits modelled as interpenetrating solids): free along their axes\n";
             if (!imp.fasteners.empty()) {
               std::cout << "  fasteners (screwed):";
               for (int f : imp.fasteners) std::cout << " " << p.parts[static_cast<std::size_t>(f)].name;
               std::cout << "\n";
             }
+            for (const std::string& o : imp.overlaps) std::cout << "  " << o << "\n";
+            if (!p.subassemblies.empty() || !p.interchangeable.empty())
+              std::cout << "  from the CAD file: " << p.subassemblies.size()
+                        << (p.subassemblies.size() == 1 ? " declared subassembly, " : " declared subassemblies, ")
+                        << p.interchangeable.size()
+                        << (p.interchangeable.size() == 1 ? " group" : " groups") << " of interchangeable parts\n";
+            for (const std::string& l : imp.leftOut) std::cout << "  left out: " << l << "\n";
+            if (!imp.stabilityEvidence.empty()) std::cout << "  stability: " << imp.stabilityEvidence << "\n";
             if (imp.components.size() > 1) {
               std::cout << "  the contact graph is not connected: " << imp.components.size() << " components\n";
               for (const auto& comp : imp.components) {
@@ -127,12 +184,21 @@ Command addImportCommand(CLI::App& app) {
                 for (int i : comp) std::cout << " " << p.parts[static_cast<std::size_t>(i)].name;
                 std::cout << "\n";
               }
-              std::cout << "  no plan can join them: add liaisons by hand, or raise --tolerance\n";
+              double join = 0;
+              std::cout << "  the closest parts between them:\n";
+              for (const ComponentGap& g : imp.gaps) {
+                std::cout << "    " << p.parts[static_cast<std::size_t>(g.a)].name << " and " << p.parts[static_cast<std::size_t>(g.b)].name
+                          << ", " << g.distance << " " << p.units << " apart\n";
+                join = std::max(join, g.distance);
+              }
+              std::cout << "  no plan can join them: import again with --tolerance " << join * 1.01 + 1e-9
+                        << " (it joins every component), or add the liaisons to product.json by hand\n";
             }
             const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             std::cout << "wrote " << (out / "product.json").string() << " in " << s
                       << " s; every liaison is a guess from the geometry (\"detected\"): review them\n";
-            return kOk;
+            if (opts->noCheck || imp.components.size() > 1) return imp.components.size() > 1 ? kNoPlan : kOk;
+            return checkPlans(out);
           }};
 }
 

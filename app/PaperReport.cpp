@@ -491,7 +491,7 @@ class Report {
     row.how = "imported, planned flat";
     if (estimateCandidateSplits(product).splits > kFlatSplits) {
       const ProductAnalysis flat(product);
-      const ClusterProposal c = proposeClusters(flat.product(), flat.directions(), *flat.blocking());
+      const ClusterProposal c = proposeClusters(flat);
       for (const auto& s : c.subassemblies) product.subassemblies.push_back(s.set);
       for (const auto& s : c.interchangeable) product.interchangeable.push_back(s.set);
       auto count = [](std::size_t n, const char* one, const char* many) {

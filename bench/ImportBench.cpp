@@ -3,9 +3,20 @@
 // directions, and the AND/OR graph where it can be built (or its refusal up
 // front). Targets: the 88-part pump imported and its blocking computed in
 // under 10 s; every product that can be planned, planned in under 30 s.
+// BM_Pipeline: every product of ../shared/data (aplan/ and more/), the
+// whole pipeline a user runs (import, cluster, plan with the clusters) in a
+// child process of its own, so that its peak memory is its own. Targets:
+// each in under 10 s and 2 GB.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <string>
+#include <vector>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "core/ClusterProposal.hpp"
 #include "core/DirectionalBlocking.hpp"
@@ -47,7 +58,7 @@ void BM_Blocking(benchmark::State& state, std::string name) {
 // The proposed clusters of the imported product (blocking included).
 ClusterProposal proposal(const Product& p) {
   const ProductAnalysis a(p);
-  return proposeClusters(a.product(), a.directions(), *a.blocking());
+  return proposeClusters(a);
 }
 
 void BM_Cluster(benchmark::State& state, std::string name) {
@@ -95,6 +106,72 @@ void BM_Plan(benchmark::State& state, std::string name) {
   state.counters["built"] = r.status == BuildStatus::Complete ? 1 : 0;
   state.counters["est_splits"] = r.splitsEstimated;
 }
+
+// The pipeline in a child: exit code 0 planned, 3 no plan; the cost
+// through the pipe.
+void BM_Pipeline(benchmark::State& state, std::string source) {
+  double cost = 0, planned = 0, peakMb = 0;
+  for (auto _ : state) {
+    int fd[2];
+    if (pipe(fd) != 0) {
+      state.SkipWithError("no pipe");
+      return;
+    }
+    const pid_t pid = fork();
+    if (pid == 0) {
+      close(fd[0]);
+      long long c = -1;
+      try {
+        Product p = importProduct(source, {}).product;
+        const ClusterProposal proposed = proposal(p);
+        for (const auto& sub : proposed.subassemblies) p.subassemblies.push_back(sub.set);
+        for (const auto& g : proposed.interchangeable) p.interchangeable.push_back(g.set);
+        const BuildResult r = ProductAnalysis(p).buildGraph();
+        if (r.status == BuildStatus::Complete)
+          if (const PlanResult best = bestAssemblyPlans(r.graph, p, {}); best.status == PlanStatus::Solved) c = best.cost;
+      } catch (const std::exception&) {
+        c = -2;
+      }
+      const std::string text = std::to_string(c);
+      if (write(fd[1], text.data(), text.size()) < 0) _exit(1);
+      _exit(c >= 0 ? 0 : 3);
+    }
+    close(fd[1]);
+    char buf[64] = {};
+    const ssize_t n = read(fd[0], buf, sizeof buf - 1);
+    close(fd[0]);
+    int status = 0;
+    rusage usage{};
+    wait4(pid, &status, 0, &usage);
+    cost = n > 0 ? std::stod(std::string(buf, static_cast<std::size_t>(n))) : -3;
+    planned = cost >= 0 ? 1 : 0;
+    peakMb = static_cast<double>(usage.ru_maxrss) / 1024;
+  }
+  state.counters["planned"] = planned;
+  state.counters["cost"] = cost;
+  state.counters["peak_MB"] = peakMb;
+}
+
+// One BM_Pipeline per product found in ../shared/data.
+[[maybe_unused]] const bool registered = [] {
+  const auto root = std::filesystem::path(ASMPLAN_SOURCE_DIR) / "../shared/data";
+  std::vector<std::filesystem::path> products;
+  for (const char* set : {"aplan", "more"}) {
+    if (!std::filesystem::exists(root / set)) continue;
+    for (const auto& e : std::filesystem::directory_iterator(root / set))
+      if (e.is_directory()) products.push_back(e.path());
+  }
+  std::sort(products.begin(), products.end());
+  for (const auto& dir : products) {
+    const auto source = std::filesystem::exists(dir / "manifest.json") ? dir : dir / "meshes";
+    if (!std::filesystem::exists(source)) continue;
+    benchmark::RegisterBenchmark(("BM_Pipeline/" + dir.filename().string()).c_str(), BM_Pipeline, source.string())
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(1)
+        ->UseRealTime();
+  }
+  return true;
+}();
 
 #define PRODUCT(id, folder)                                                                                  \
   BENCHMARK_CAPTURE(BM_Import, id, std::string(folder))->Unit(benchmark::kMillisecond)->Iterations(1);       \

@@ -60,7 +60,7 @@ class Builder {
 
   BuildResult run() {
     BuildResult r;
-    const Set all = Set::firstN(n_);
+    const Set all = root();
     if (!connected(all)) {
       r.status = BuildStatus::NotAssemblable;
       r.message = "the liaison graph is not connected";
@@ -69,6 +69,12 @@ class Builder {
     if (unstable_.count(all)) {
       r.status = BuildStatus::NotAssemblable;
       r.message = "the whole product is declared unstable";
+      return r;
+    }
+    if (opt_.stability && !opt_.stability->stable(all)) {
+      r.status = BuildStatus::NotAssemblable;
+      r.message = "the whole product does not stand under gravity: " + opt_.stability->explain(p_, widen<8>(all)) +
+                  " (product.json \"stability\")";
       return r;
     }
     const auto [splits, worst] = largestEstimate();
@@ -101,6 +107,9 @@ class Builder {
       r.nodesEstimated = nodes;
       return r;
     }
+    if (!opt_.expandRootUnits && !levels_.empty())
+      for (const auto& u : hierarchy_.levels()[static_cast<std::size_t>(hierarchy_.levelOf(widen<kMaxParts / 64>(all)))].units)
+        if (u.level >= 0) opaque_.insert(widen<W>(u.parts));
     const std::size_t rootSlot = table_.slot(all, zobrist(all));
     table_.state(rootSlot) = kCspNotNode;
     try {
@@ -113,7 +122,7 @@ class Builder {
           finalOf_[tmp] = static_cast<std::uint32_t>(order_.size());
           order_.push_back(tmp);
           arcBegin_.push_back(static_cast<std::uint32_t>(weight_.size()));
-          if (size > 1) levels_.empty() ? expand(masks_[tmp]) : expandLevel(masks_[tmp]);
+          if (size > 1 && !opaque_.count(masks_[tmp])) levels_.empty() ? expand(masks_[tmp]) : expandLevel(masks_[tmp]);
           if (opt_.progress && (order_.size() & 1023) == 0) opt_.progress(order_.size(), masks_.size(), weight_.size());
           checkDeadline();
         }
@@ -146,7 +155,8 @@ class Builder {
     slotOut = table_.slot(s, z);
     std::int32_t& st = table_.state(slotOut);
     if (st == SubsetTable<W, Direct>::kUnknown) {
-      const bool ok = (knownConnected || connected(s)) && !unstable_.count(s);
+      const bool ok = (knownConnected || connected(s)) && !unstable_.count(s) &&
+                      (!opt_.stability || opt_.stability->stable(s));
       st = ok ? kCspNotNode : kNotCsp;
     }
     return st;
@@ -215,12 +225,121 @@ class Builder {
   // complement is connected too (each unordered split once).
   void expand(const Set s) {  // by value: makeNode grows masks_
     const std::uint64_t zs = zobrist(s);
+    if (const DirectionalBlocking* b = feas_.geometry(); b && s.count() >= opt_.closureSplitsFrom) {
+      closedSplits(s, zs, *b);
+      if (opt_.maxArity > 2) expandMulti(s);
+      return;
+    }
     const int v0 = s.lowest();
     Set c0 = Set::single(v0);
     Set n0 = (adj_[v0] & s).minus(c0);
     enumerateConnected(s, c0, zob_[v0], n0, c0, 0, adj_, zob_,
                        [&](const Set& c, std::uint64_t zc) { trySplit(s, zs, c, zc, true); });
     if (opt_.maxArity > 2) expandMulti(s);
+  }
+
+  // The binary splits of s that geometry allows, found per direction d as
+  // the connected sets M that can leave the rest along d: M holds every part
+  // of s that blocks a part of M along d. A search over include/exclude
+  // decisions from M's lowest part, each decision propagated (including a
+  // part includes its blockers, excluding one excludes the parts it blocks)
+  // and pruned when M can no longer be connected. Each split is then tried
+  // as the connected-set enumeration tries it, in a fixed order.
+  void closedSplits(const Set& s, std::uint64_t zs, const DirectionalBlocking& b) {
+    const int v0 = s.lowest();
+    std::unordered_set<Set, PartSetHash> seen;
+    std::vector<Set> sides;  // the side holding v0
+    auto keep = [&](const Set& m) {
+      const Set side = m.test(v0) ? m : s.minus(m);
+      if (seen.insert(side).second) sides.push_back(side);
+    };
+    std::vector<Set> blockedBy(static_cast<std::size_t>(n_)), blocks(static_cast<std::size_t>(n_));
+    for (int d = 0; d < b.directionCount(); ++d) {
+      s.forEach([&](int i) { blockedBy[i] = widen<W>(b.blockers(d, i)) & s, blocks[i] = Set{}; });
+      s.forEach([&](int i) { blockedBy[i].forEach([&](int j) { blocks[j].set(i); }); });
+      s.forEach([&](int v) {
+        Set inc = Set::single(v), exc = s & Set::firstN(v);  // M's lowest part is v
+        if (!close(inc, exc, blockedBy, blocks, inc, exc)) return;
+        searchClosed(s, v, inc, exc, blockedBy, blocks, keep);
+      });
+    }
+    for (const auto& o : feas_.overrides())  // splits an override allows whatever the geometry
+      if (o.feasible && (widen<W>(o.first) | widen<W>(o.second)) == s) keep(widen<W>(o.first));
+    // In the order enumerateConnected emits them, so that the graph is the
+    // same, byte for byte, whichever way its splits were found.
+    std::vector<std::pair<std::vector<std::uint64_t>, std::size_t>> keyed;
+    for (std::size_t k = 0; k < sides.size(); ++k) keyed.push_back({emissionKey(s, sides[k]), k});
+    std::sort(keyed.begin(), keyed.end());
+    for (const auto& [key, k] : keyed) trySplit(s, zs, sides[k], zobrist(sides[k]), true);
+  }
+
+  // Where enumerateConnected(s from its lowest part) emits the connected
+  // set c: at each step it adds a subset t of the new neighbours, counted
+  // in binary over them in ascending part order, and emits before it
+  // descends; so sets compare as their sequences of t, a prefix first.
+  std::vector<std::uint64_t> emissionKey(const Set& s, const Set& c) const {
+    std::vector<std::uint64_t> key;
+    const int v0 = s.lowest();
+    Set grown = Set::single(v0), excluded = grown, nbrs = (adj_[v0] & s).minus(grown);
+    while (!(grown == c)) {
+      const Set cand = nbrs.minus(excluded);
+      const Set t = cand & c;
+      std::uint64_t bits = 0;
+      int b = 0;
+      cand.forEach([&](int i) {
+        if (t.test(i)) bits |= std::uint64_t{1} << b;
+        ++b;
+      });
+      key.push_back(bits);
+      Set tadj;
+      t.forEach([&](int i) { tadj |= adj_[i]; });
+      grown |= t;
+      excluded |= cand;
+      nbrs = ((nbrs | tadj) & s).minus(grown);
+    }
+    return key;
+  }
+
+  // inc plus the parts that block it, exc plus the parts it blocks, until
+  // neither grows; false when they meet.
+  bool close(const Set& addInc, const Set& addExc, const std::vector<Set>& blockedBy, const std::vector<Set>& blocks,
+             Set& inc, Set& exc) const {
+    Set newInc = addInc, newExc = addExc;
+    while (newInc.any() || newExc.any()) {
+      Set growInc, growExc;
+      newInc.forEach([&](int i) { growInc |= blockedBy[i]; });
+      newExc.forEach([&](int i) { growExc |= blocks[i]; });
+      newInc = growInc.minus(inc);
+      newExc = growExc.minus(exc);
+      inc |= newInc;
+      exc |= newExc;
+      if (inc.intersects(exc)) return false;
+    }
+    return true;
+  }
+
+  template <typename Keep>
+  void searchClosed(const Set& s, int v, const Set& inc, const Set& exc, const std::vector<Set>& blockedBy,
+                    const std::vector<Set>& blocks, Keep& keep) {
+    if ((++candidates_ & 4095) == 0) checkDeadline();
+    const Set open = s.minus(exc);
+    if (!inc.subsetOf(reachable(adj_, open, v))) return;  // M could no longer be connected
+    Set near;
+    inc.forEach([&](int i) { near |= adj_[i]; });
+    const Set frontier = (near & s).minus(inc).minus(exc);
+    if (frontier.none()) {
+      if (!(inc == s) && connected(inc) && connected(s.minus(inc))) keep(inc);
+      return;
+    }
+    const int f = frontier.lowest();
+    Set inc1 = inc, exc1 = exc;
+    inc1.set(f);
+    if (close(Set::single(f), Set{}, blockedBy, blocks, inc1, exc1))
+      searchClosed(s, v, inc1, exc1, blockedBy, blocks, keep);
+    Set inc2 = inc, exc2 = exc;
+    exc2.set(f);
+    if (close(Set{}, Set::single(f), blockedBy, blocks, inc2, exc2))
+      searchClosed(s, v, inc2, exc2, blockedBy, blocks, keep);
   }
 
   // The binary split of s (key zs) into c (key zc) and the rest, when both
@@ -336,31 +455,37 @@ class Builder {
   // The largest level's estimated splits, and that level.
   std::pair<double, std::size_t> largestEstimate() const {
     std::size_t worst = 0;
-    double splits = levels_.empty() ? estimateSplits(Set::firstN(n_), adj_) : 0;
+    double splits = levels_.empty() ? estimateSplits(root(), adj_) : 0;
     for (std::size_t l = 0; l < levels_.size(); ++l)
-      if (const double e = estimateSplits(Set::firstN(static_cast<int>(levels_[l].mask.size())), levels_[l].adj);
-          e > splits)
+      if (!inRoot(l)) continue;
+      else if (const double e = estimateSplits(Set::firstN(static_cast<int>(levels_[l].mask.size())), levels_[l].adj);
+               e > splits)
         splits = e, worst = l;
     return {splits, worst};
   }
+
+  // The subassembly the graph is built from, and whether level l lies in it.
+  Set root() const { return opt_.root.any() ? widen<W>(opt_.root) : Set::firstN(n_); }
+  bool inRoot(std::size_t l) const { return hierarchy_.levels()[l].parts.subsetOf(widen<kMaxParts / 64>(root())); }
 
   // The connected subassemblies of every level (the nodes, before geometry
   // and stability remove some): single parts, and at each level the
   // connected sets of two or more of its units.
   double estimateNodes() const {
-    if (levels_.empty()) return estimateConnectedSets(n_, adj_);
-    double total = n_;
-    for (const auto& l : levels_) {
-      const int m = static_cast<int>(l.mask.size());
-      total += estimateConnectedSets(m, l.adj) - m;
+    if (levels_.empty()) return estimateConnectedSets(root(), adj_);
+    double total = root().count();
+    for (std::size_t l = 0; l < levels_.size(); ++l) {
+      if (!inRoot(l)) continue;
+      const int m = static_cast<int>(levels_[l].mask.size());
+      total += estimateConnectedSets(Set::firstN(m), levels_[l].adj) - m;
     }
     return total;
   }
-  // Connected sets of the graph `adj` over 0..m-1: those whose lowest
+  // Connected sets of the graph `adj` within `within`: those whose lowest
   // vertex is v, summed over v.
-  double estimateConnectedSets(int m, const std::vector<Set>& adj) const {
+  double estimateConnectedSets(const Set& within, const std::vector<Set>& adj) const {
     double total = 0;
-    for (int v = 0; v < m; ++v) total += estimateSplits(Set::firstN(m).minus(Set::firstN(v)), adj, 200);
+    within.forEach([&](int v) { total += estimateSplits(within.minus(Set::firstN(v)), adj, 200); });
     return total;
   }
 
@@ -574,6 +699,7 @@ class Builder {
   std::vector<std::uint64_t> zob_;
   std::vector<Set> adj_;
   std::unordered_set<Set, PartSetHash> unstable_;
+  std::unordered_set<Set, PartSetHash> opaque_;  // nodes not split (BuildOptions::expandRootUnits)
   bool allRigid_ = true;
   Hierarchy hierarchy_;
   std::vector<Level> levels_;  // empty for a flat product

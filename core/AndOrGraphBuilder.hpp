@@ -11,6 +11,7 @@
 #include "core/Deadline.hpp"
 #include "core/Product.hpp"
 #include "core/SplitFeasibility.hpp"
+#include "core/Stability.hpp"
 
 namespace asmplan {
 
@@ -29,6 +30,21 @@ struct BuildOptions {
   // connected subassemblies, an upper bound): a product whose estimate
   // exceeds maxNodes or this budget is refused at once.
   double maxBytes = 0;
+  // Subassemblies of at least this many parts (flat products with
+  // geometry) are split by enumerating, per direction, the connected sets
+  // that can leave the rest (closed under the blocking relation) rather
+  // than every connected set: the same hyperarcs, far fewer candidates.
+  int closureSplitsFrom = 2;
+  // The subassembly the graph is built from (none: the whole product); a
+  // declared subassembly's own graph, for instance.
+  PartSet root;
+  // false: a node that is one of the root level's declared subassemblies is
+  // a leaf of the graph (not split), so that a level can be planned over its
+  // units alone (cluster proposals: recoveryPlans from the units).
+  bool expandRootUnits = true;
+  // Stability under gravity (null, or inactive: every connected
+  // subassembly not declared unstable is stable).
+  const Stability* stability = nullptr;
   // When it expires the build stops and reports what it had built.
   Deadline deadline;
   // Called now and then during long builds (at most every 1024 expanded

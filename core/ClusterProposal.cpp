@@ -3,11 +3,15 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
+#include <unordered_map>
 
 #include "core/Connectivity.hpp"
-#include "core/MeshShape.hpp"
 #include "core/Hierarchy.hpp"
+#include "core/MeshShape.hpp"
+#include "core/NoPlanReason.hpp"
+#include "core/PlanSearch.hpp"
 
 namespace asmplan {
 
@@ -105,68 +109,214 @@ struct Unit {
   bool group = false;
 };
 
+// What a level of the hierarchy costs to build, or why it cannot be built.
+struct Verdict {
+  bool ok = false;
+  Cost cost = 0;
+  std::string why;
+};
+
 class Clusterer {
  public:
-  Clusterer(const Product& p, const DirectionSet& dirs, const DirectionalBlocking& b, const ClusterOptions& o,
-            ClusterProposal& out)
-      : p_(p), dirs_(dirs), b_(b), o_(o), out_(out), adj_(p.adjacency()) {}
+  Clusterer(const ProductAnalysis& a, const ClusterOptions& o, ClusterProposal& out)
+      : a_(a), p_(a.product()), dirs_(a.directions()), b_(*a.blocking()), o_(o), out_(out), adj_(p_.adjacency()) {}
 
-  // Takes subassemblies out of the level `level` (its units) until at most
-  // maxUnits remain, then recurses into each one taken out.
-  void split(const std::string& name, const PartSet& level, std::vector<Unit> units) {
-    std::vector<std::pair<std::string, std::vector<Unit>>> inner;
+  // Takes subassemblies out of the level (its units) until at most maxUnits
+  // remain, each one only if it can itself be taken apart and, once the
+  // level is small enough, only if the level then plans with it as one
+  // unit; among the candidates that pass that last check, the cheapest in
+  // total. Returns what the level (with everything below it) costs.
+  Verdict solve(const std::string& name, const PartSet& level, std::vector<Unit> units, int depth = 0) {
+    if (auto it = memo_.find(level); it != memo_.end() && !it->second.ok) return it->second;  // failed before
+    const Verdict v = solveOnce(name, level, std::move(units), depth);
+    if (!v.ok) memo_[level] = v;
+    return v;
+  }
+
+  // Cheapest among candidates is looked for at the top level only; below
+  // it the first candidate that builds is taken (the search would grow as
+  // the number of candidates to the power of the depth).
+  Verdict solveOnce(const std::string& name, const PartSet& level, std::vector<Unit> units, int depth) {
+    const std::string of = name.empty() ? std::string("the product") : name;
+    if (exhausted()) return {false, 0, stopped()};
+    Cost below = 0;  // what the subassemblies taken out of this level cost to build
     while (static_cast<int>(units.size()) > o_.maxUnits) {
-      const Candidate best = bestCandidate(level, units);
-      if (best.units.empty()) {
-        out_.unresolved.push_back((name.empty() ? std::string("the whole product") : "\"" + name + "\"") + " keeps " +
-                                  std::to_string(units.size()) +
-                                  " units: no connected set of them leaves the rest in one piece");
-        break;
-      }
-      Unit merged;
-      std::vector<Unit> members, rest;
-      for (std::size_t u = 0; u < units.size(); ++u) {
-        if (std::find(best.units.begin(), best.units.end(), u) != best.units.end()) {
-          merged.parts |= units[u].parts;
-          members.push_back(units[u]);
-        } else {
-          rest.push_back(units[u]);
+      const std::vector<Candidate> cands = candidates(level, units);
+      struct Choice {
+        std::vector<ProposedSet> proposals;
+        std::vector<Unit> units;
+        Cost cost = 0, inner = 0;
+      };
+      std::optional<Choice> best;
+      int tried = 0;
+      for (const Candidate& c : cands) {
+        if (tried == o_.candidatesTried || exhausted()) break;
+        ++tried;
+        const std::size_t mark = proposals_.size();
+        Unit merged;
+        std::vector<Unit> members, rest;
+        for (std::size_t u = 0; u < units.size(); ++u) {
+          if (std::find(c.units.begin(), c.units.end(), u) != c.units.end()) {
+            merged.parts |= units[u].parts;
+            members.push_back(units[u]);
+          } else {
+            rest.push_back(units[u]);
+          }
         }
+        ProposedSet s;
+        s.set.parts = merged.parts;
+        s.set.name = "sub" + std::to_string(++count_) + "_" + largestPart(p_, merged.parts);
+        s.evidence = std::to_string(merged.parts.count()) + " parts that " +
+                     (c.restLeaves ? "the rest of " + of + " leaves" : "leave the rest of " + of) + " in one piece along " +
+                     dirs_.names[static_cast<std::size_t>(c.direction)];
+        proposals_.push_back(s);
+        const Verdict inner = solve(s.set.name, merged.parts, std::move(members), depth + 1);
+        if (!inner.ok) {
+          out_.rejected.push_back(brief(merged.parts) + " as a subassembly of " + of +
+                                  ": it cannot itself be taken apart (" + inner.why + ")");
+          proposals_.resize(mark);
+          continue;
+        }
+        proposals_[mark].evidence += "; its own best plan costs " + std::to_string(inner.cost);
+        rest.push_back(merged);
+        if (static_cast<int>(rest.size()) > o_.maxUnits) {  // more subassemblies to come: the first that builds
+          best = Choice{{proposals_.begin() + static_cast<std::ptrdiff_t>(mark), proposals_.end()}, rest, inner.cost, inner.cost};
+          proposals_.resize(mark);
+          break;
+        }
+        const Verdict outer = plan(name, level, rest);
+        if (!outer.ok) {
+          out_.rejected.push_back(brief(merged.parts) + " as a subassembly of " + of + ": " + of +
+                                  " then has no plan (" + outer.why + ")");
+          proposals_.resize(mark);
+          continue;
+        }
+        const Cost total = inner.cost + outer.cost;  // (what is below the level's other units is the same for all)
+        if (!best || total < best->cost)
+          best = Choice{{proposals_.begin() + static_cast<std::ptrdiff_t>(mark), proposals_.end()}, rest, total, inner.cost};
+        proposals_.resize(mark);
+        if (depth > 0) break;
       }
-      ProposedSet s;
-      s.set.parts = merged.parts;
-      s.set.name = "sub" + std::to_string(++count_) + "_" + largestPart(p_, merged.parts);
-      const std::string of = name.empty() ? std::string("the product") : name;
-      s.evidence = std::to_string(merged.parts.count()) + " parts that " +
-                   (best.restLeaves ? "the rest of " + of + " leaves" : "leave the rest of " + of) +
-                   " in one piece along " + dirs_.names[static_cast<std::size_t>(best.direction)];
-      out_.subassemblies.push_back(s);
-      inner.emplace_back(s.set.name, std::move(members));
-      rest.push_back(merged);
-      units = std::move(rest);
+      if (!best) {
+        Verdict v;
+        v.why = (name.empty() ? std::string("the whole product") : "\"" + name + "\"") + " keeps " +
+                std::to_string(units.size()) + " units: " +
+                (cands.empty() ? "no connected set of them leaves the rest in one piece"
+                               : "none of the " + std::to_string(tried) + " sets of them tried builds on its own and with the rest");
+        return v;
+      }
+      proposals_.insert(proposals_.end(), best->proposals.begin(), best->proposals.end());
+      units = std::move(best->units);
+      below += best->inner;
     }
-    for (auto& [n, members] : inner) {
-      PartSet parts;
-      for (const auto& u : members) parts |= u.parts;
-      split(n, parts, std::move(members));
-    }
+    Verdict v = plan(name, level, units);
+    v.cost += below;
+    return v;
+  }
+
+  const std::vector<ProposedSet>& proposals() const { return proposals_; }
+
+  // "a+b+c", or "14 parts (a+b+c+d, ...)" for a long set.
+  std::string brief(const PartSet& s) const {
+    if (s.count() <= 6) return p_.partSetName(s);
+    PartSet first;
+    int n = 0;
+    s.forEach([&](int i) {
+      if (n++ < 4) first.set(i);
+    });
+    return std::to_string(s.count()) + " parts (" + p_.partSetName(first) + ", ...)";
+  }
+
+  bool exhausted() const { return plansTried_ >= o_.maxTrials || o_.deadline.expired(); }
+  std::string stopped() const {
+    return "the search for clusters stopped after " + std::to_string(plansTried_) + " trial builds" +
+           (o_.deadline.expired() ? " (time limit)" : "");
   }
 
  private:
   struct Candidate {
-    std::vector<std::size_t> units;  // empty: none
+    std::vector<std::size_t> units;
     int direction = 0;
     bool restLeaves = false;  // the rest of the level leaves these units (along the direction)
+    std::size_t score = 0;
   };
 
-  // The most balanced candidate of the level.
-  Candidate bestCandidate(const PartSet& level, const std::vector<Unit>& units) {
+  // The best plan of the level over its units (with every subassembly
+  // proposed so far below it), built from the level alone.
+  Verdict plan(const std::string& name, const PartSet& level, const std::vector<Unit>& units) {
+    // The same level over the same units is often tried again (another
+    // candidate's level above, the same level after another merge).
+    std::string key;
+    auto put = [&](const PartSet& s) { key.append(reinterpret_cast<const char*>(s.w.data()), sizeof s.w); };
+    put(level);
+    std::vector<PartSet> sorted;
+    for (const auto& u : units) sorted.push_back(u.parts);
+    std::sort(sorted.begin(), sorted.end(), [](const PartSet& a, const PartSet& b) { return a.lexLess(b); });
+    for (const auto& s : sorted) put(s);
+    if (auto it = planned_.find(key); it != planned_.end()) return it->second;
+    const Verdict v = planOnce(name, level, units);
+    planned_[key] = v;
+    return v;
+  }
+
+  Verdict planOnce(const std::string& name, const PartSet& level, const std::vector<Unit>& units) {
+    Verdict v;
+    if (exhausted()) return v.why = stopped(), v;
+    ++plansTried_;
+    Product probe = p_;
+    probe.subassemblies.clear();
+    probe.interchangeable.clear();
+    for (const auto& s : proposals_) probe.subassemblies.push_back(s.set);
+    if (!(level == p_.allParts()) &&
+        std::none_of(proposals_.begin(), proposals_.end(), [&](const ProposedSet& s) { return s.set.parts == level; }))
+      probe.subassemblies.push_back({name.empty() ? "the level" : name, level});
+    std::stable_sort(probe.subassemblies.begin(), probe.subassemblies.end(),
+                     [](const NamedPartSet& a, const NamedPartSet& b) { return a.parts.count() > b.parts.count(); });
+    (void)units;  // the level's units are its groups, its declared subassemblies and its single parts
+    for (const auto& g : groups_) probe.interchangeable.push_back(g);
+    for (std::size_t k = 0; k < probe.subassemblies.size(); ++k)
+      if (const std::string why = subassemblyProblem(probe, k); !why.empty()) return v.why = why, v;
+    const SplitFeasibility feasibility(probe, dirs_, &b_);
+    const Stability stability(probe, dirs_, &b_);
+    BuildOptions bo;
+    bo.root = level;
+    bo.stability = &stability;
+    bo.maxNodes = 2'000'000;
+    bo.expandRootUnits = false;  // the subassemblies below were checked on their own
+    bo.deadline = o_.deadline;
+    const BuildResult r = buildAndOrGraph(probe, feasibility, dirs_, bo);
+    if (r.status != BuildStatus::Complete) return v.why = noPlanReason(probe, r), v;
+    // The cheapest joins of the level's units into the level.
+    std::vector<std::uint32_t> blocks;
+    for (const auto& u : units) {
+      bool found = true;
+      auto add = [&](const PartSet& s) {
+        const long long id = r.graph.findNode(s);
+        if (id >= 0) blocks.push_back(static_cast<std::uint32_t>(id));
+        found = found && id >= 0;
+      };
+      if (u.group) u.parts.forEach([&](int i) { add(PartSet::single(i)); });
+      else add(u.parts);
+      if (!found)
+        return v.why = p_.partSetName(u.parts) + " is never reached by feasible splits of " +
+                       (name.empty() ? "the product" : name), v;
+    }
+    const PlanResult best = recoveryPlans(r.graph, probe, blocks, {});
+    if (best.status != PlanStatus::Solved) return v.why = best.reason, v;
+    v.ok = true;
+    v.cost = best.cost;
+    return v;
+  }
+
+  // The connected sets of units that leave the rest of the level in one
+  // piece (closed under the blocking relation along a direction), with a
+  // connected, stable rest: most balanced first.
+  std::vector<Candidate> candidates(const PartSet& level, const std::vector<Unit>& units) {
     const std::size_t m = units.size();
     std::vector<int> unitOf(static_cast<std::size_t>(p_.partCount()), -1);
     for (std::size_t u = 0; u < m; ++u) units[u].parts.forEach([&](int i) { unitOf[static_cast<std::size_t>(i)] = static_cast<int>(u); });
     std::set<std::vector<std::size_t>> seen;
-    Candidate best;
-    std::size_t bestScore = 0;
+    std::vector<Candidate> out;
     for (int d = 0; d < b_.directionCount(); ++d) {
       for (std::size_t start = 0; start < m; ++start) {
         // The units that must move with `start` along d: closed under "is
@@ -184,9 +334,6 @@ class Clusterer {
             });
           });
         }
-        std::vector<std::size_t> c;
-        for (std::size_t u = 0; u < m; ++u)
-          if (in[u]) c.push_back(u);
         // A candidate and its complement (which leaves along -d).
         for (int side = 0; side < 2; ++side) {
           std::vector<std::size_t> cand;
@@ -199,48 +346,86 @@ class Clusterer {
           const PartSet rest = level.minus(cp);
           if (allGroups || !connectedSet(adj_, cp) || !connectedSet(adj_, rest)) continue;
           if (std::find(p_.unstable.begin(), p_.unstable.end(), cp) != p_.unstable.end()) continue;
+          if (!a_.stability().stable(cp) || !a_.stability().stable(rest)) continue;
           // Balanced in units: the smaller of the two unit counts it leaves
           // (the new subassembly's, and the level's with it as one unit).
-          const std::size_t score = std::min(cand.size(), m - cand.size() + 1);
-          if (score > bestScore) {
-            bestScore = score;
-            best = {cand, d, side == 1};
-          }
+          out.push_back({cand, d, side == 1, std::min(cand.size(), m - cand.size() + 1)});
         }
       }
     }
-    return best;
+    std::stable_sort(out.begin(), out.end(), [](const Candidate& x, const Candidate& y) { return x.score > y.score; });
+    return out;
   }
 
+ public:
+  std::vector<NamedPartSet> groups_;
+
+ private:
+  const ProductAnalysis& a_;
   const Product& p_;
   const DirectionSet& dirs_;
   const DirectionalBlocking& b_;
   const ClusterOptions& o_;
   ClusterProposal& out_;
   std::vector<PartSet> adj_;
-  int count_ = 0;
+  std::vector<ProposedSet> proposals_;
+  std::unordered_map<PartSet, Verdict, PartSetHash> memo_;
+  std::unordered_map<std::string, Verdict> planned_;
+  int count_ = 0, plansTried_ = 0;
 };
 
 }  // namespace
 
-ClusterProposal proposeClusters(const Product& p, const DirectionSet& directions, const DirectionalBlocking& blocking,
-                                const ClusterOptions& options) {
+ClusterProposal proposeClusters(const ProductAnalysis& analysis, const ClusterOptions& options) {
+  const Product& p = analysis.product();
   ClusterProposal out;
-  out.interchangeable = proposeGroups(p, directions, blocking);
-  std::vector<Unit> units;
-  PartSet grouped;
-  for (const auto& g : out.interchangeable) {
-    units.push_back({g.set.parts, true});
-    grouped |= g.set.parts;
+  // Clusters only remove plans: a product small enough to build flat that
+  // has no plan flat has none with clusters either.
+  if (estimateCandidateSplits(p).splits <= options.flatCheckSplits) {
+    BuildOptions bo;
+    bo.deadline = Deadline::in(options.flatCheckSeconds);
+    const BuildResult flat = analysis.buildGraph(bo);
+    if (flat.status == BuildStatus::NotAssemblable ||
+        (flat.status == BuildStatus::Complete && bestAssemblyPlans(flat.graph, p, {}).status != PlanStatus::Solved)) {
+      out.unresolved.push_back("the product has no plan even flat: " + noPlanReason(p, flat));
+      return out;
+    }
   }
-  for (int i = 0; i < p.partCount(); ++i)
-    if (!grouped.test(i)) units.push_back({PartSet::single(i), false});
-  std::sort(units.begin(), units.end(), [](const Unit& a, const Unit& b) { return a.parts.lowest() < b.parts.lowest(); });
-  Clusterer c(p, directions, blocking, options, out);
-  c.split("", p.allParts(), std::move(units));
+  out.interchangeable = proposeGroups(p, analysis.directions(), *analysis.blocking());
+  // With the groups, then (should they break every plan) without them.
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    std::vector<Unit> units;
+    PartSet grouped;
+    for (const auto& g : out.interchangeable) {
+      units.push_back({g.set.parts, true});
+      grouped |= g.set.parts;
+    }
+    for (int i = 0; i < p.partCount(); ++i)
+      if (!grouped.test(i)) units.push_back({PartSet::single(i), false});
+    std::sort(units.begin(), units.end(), [](const Unit& a, const Unit& b) { return a.parts.lowest() < b.parts.lowest(); });
+    Clusterer c(analysis, options, out);
+    for (const auto& g : out.interchangeable) c.groups_.push_back(g.set);
+    const Verdict v = c.solve("", p.allParts(), std::move(units));
+    if (v.ok) {
+      out.subassemblies = c.proposals();
+      out.cost = v.cost;
+      out.plans = true;
+      break;
+    }
+    out.subassemblies.clear();
+    if (attempt == 0 && !out.interchangeable.empty()) {
+      out.rejected.push_back("the groups of interchangeable parts: with them " + v.why);
+      out.interchangeable.clear();
+      continue;
+    }
+    out.unresolved.push_back(v.why);
+    break;
+  }
   std::stable_sort(out.subassemblies.begin(), out.subassemblies.end(), [](const ProposedSet& a, const ProposedSet& b) {
     return a.set.parts.count() > b.set.parts.count();
   });
+  for (std::size_t k = 0; k < out.subassemblies.size(); ++k)  // numbered in order, largest first
+    out.subassemblies[k].set.name = "sub" + std::to_string(k + 1) + "_" + largestPart(p, out.subassemblies[k].set.parts);
   return out;
 }
 

@@ -4,6 +4,7 @@
 #include <thread>
 
 #include "core/FclMesh.hpp"
+#include "core/Interference.hpp"
 #include "core/MeshErosion.hpp"
 #include "core/WorkerThreads.hpp"
 
@@ -122,38 +123,46 @@ bool mayBlock(const Eigen::AlignedBox3d& bi, const Eigen::AlignedBox3d& bj, cons
   return j1 > i0;
 }
 
-}  // namespace
-
-DirectionalBlocking DirectionalBlocking::compute(const Product& p, const DirectionSet& directions) {
-  DirectionalBlocking b;
-  b.parts_ = p.partCount();
-  b.dirs_ = directions.size();
-  b.blockers_.assign(static_cast<std::size_t>(b.parts_) * b.dirs_, PartSet{});
-
-  // Eroded meshes in the global frame.
+// The parts' meshes in the global frame, eroded by half the contact
+// tolerance, with their boxes and collision models.
+struct Scene {
   std::vector<TriangleMesh> meshes;
   std::vector<Eigen::AlignedBox3d> boxes;
   std::vector<std::shared_ptr<Model>> models;
-  Eigen::AlignedBox3d scene;
+  Eigen::AlignedBox3d all;
+};
+
+Scene erodedScene(const Product& p) {
+  Scene s;
   for (const auto& part : p.parts) {
     if (!part.mesh) throw std::logic_error("DirectionalBlocking: part " + part.name + " has no mesh");
-    meshes.push_back(erode(part.mesh->transformed(part.pose), p.contactTolerance / 2));
-    boxes.push_back(meshes.back().bounds());
-    scene.extend(boxes.back());
-    models.push_back(makeModel(meshes.back().vertices, meshes.back().triangles));
+    s.meshes.push_back(erode(part.mesh->transformed(part.pose), p.contactTolerance / 2));
+    s.boxes.push_back(s.meshes.back().bounds());
+    s.all.extend(s.boxes.back());
+    s.models.push_back(makeModel(s.meshes.back().vertices, s.meshes.back().triangles));
   }
-  const double length = 2.0 * scene.diagonal().norm() + 1.0;  // past everything
+  return s;
+}
 
-  const int n = b.parts_;
-  // Interpenetrating pairs. A shallow one (modelled interference: a thread,
-  // a press fit, a mesh a little too big) is tested as a zero-clearance fit:
-  // both meshes shrunk until they no longer meet, at most kShallowShare of
-  // the smaller part's least extent. A deeper one blocks in every direction.
-  struct Shrunk {
-    TriangleMesh mesh;
-    EdgeTable table;
-    std::shared_ptr<Model> model;
-  };
+// A pair's meshes as the sweeps test them when they interpenetrate.
+struct Shrunk {
+  TriangleMesh mesh;
+  EdgeTable table;
+  std::shared_ptr<Model> model;
+};
+struct PairMeshes {
+  std::shared_ptr<const Shrunk> a, b;
+};
+
+// Interpenetrating pairs. A shallow one (modelled interference: a mesh a
+// little too big) is tested as a zero-clearance fit: both meshes shrunk
+// until they no longer meet, at most kShallowShare of the smaller part's
+// least extent. A deeper one blocks in every direction, unless its liaison
+// declares it a fit (a thread, a press fit: tested with the inner part
+// drawn in towards the axis) or a modelling error to ignore.
+void scanOverlaps(const Product& p, const Scene& scene, DirectionalBlocking::Overlaps& out,
+                  std::map<std::pair<int, int>, PairMeshes>* pairs) {
+  const int n = p.partCount();
   std::map<std::pair<int, double>, std::shared_ptr<Shrunk>> shrunkCache;  // (part, depth)
   auto shrunk = [&](int i, double depth) {
     auto& slot = shrunkCache[{i, depth}];
@@ -165,32 +174,97 @@ DirectionalBlocking DirectionalBlocking::compute(const Product& p, const Directi
     }
     return std::shared_ptr<const Shrunk>(slot);
   };
-  struct PairMeshes {
-    std::shared_ptr<const Shrunk> a, b;
+  auto own = [](TriangleMesh m) {
+    auto s = std::make_shared<Shrunk>();
+    s->mesh = std::move(m);
+    s->model = makeModel(s->mesh.vertices, s->mesh.triangles);
+    return std::shared_ptr<Shrunk>(s);
   };
-  std::map<std::pair<int, int>, PairMeshes> shallow;
+  std::vector<std::shared_ptr<Shrunk>> drawn;
   for (int i = 0; i < n; ++i) {
     for (int j = i + 1; j < n; ++j) {
-      if (!boxes[i].intersects(boxes[j]) || !collides(models[i], models[j])) continue;
-      const double least = std::min(boxes[i].sizes().minCoeff(), boxes[j].sizes().minCoeff());
+      if (!scene.boxes[i].intersects(scene.boxes[j]) || !collides(scene.models[i], scene.models[j])) continue;
+      const double least = std::min(scene.boxes[i].sizes().minCoeff(), scene.boxes[j].sizes().minCoeff());
       bool separated = false;
       for (double depth = 4 * p.contactTolerance; !separated && depth <= kShallowShare * least; depth *= 2) {
         const PairMeshes pm{shrunk(i, depth), shrunk(j, depth)};
         if (collides(pm.a->model, pm.b->model)) continue;
-        b.shallow_.push_back({i, j, depth});
-        shallow.emplace(std::pair{i, j}, pm);
+        out.shallow.push_back({i, j, depth});
+        if (pairs) pairs->emplace(std::pair{i, j}, pm);
         separated = true;
       }
-      if (!separated) b.overlaps_.push_back({i, j});
+      if (separated) continue;
+      const Liaison* l = p.liaisonBetween(i, j);
+      if (l && l->overlapIgnored) {
+        out.ignored.push_back({i, j});
+        continue;
+      }
+      if (l && l->hasFit) {
+        int inner = l->fit.inside;
+        if (inner < 0)
+          inner = analyseInterference(scene.meshes[i], scene.meshes[j], 4 * p.contactTolerance).inner == 0 ? i : j;
+        const int outer = inner == i ? j : i;
+        TriangleMesh m;
+        const double depth = fitSeparation(scene.meshes[inner], scene.meshes[outer], l->fit.point, l->fit.axis,
+                                           4 * p.contactTolerance, 0, &m);
+        if (depth > 0) {
+          out.fits.push_back({i, j, inner, depth});
+          if (pairs) {
+            drawn.push_back(own(std::move(m)));
+            auto fixed = own(scene.meshes[outer]);
+            drawn.push_back(fixed);
+            pairs->emplace(std::pair{i, j}, inner == i ? PairMeshes{drawn[drawn.size() - 2], fixed}
+                                                       : PairMeshes{fixed, drawn[drawn.size() - 2]});
+          }
+          continue;
+        }
+      }
+      out.deep.push_back({i, j});
     }
   }
+  if (!pairs) return;
   for (auto& [key, s] : shrunkCache)  // the edge tables of the shrunk meshes in use
     if (s.use_count() > 1) s->table = edgeTable(s->mesh);
+  for (auto& s : drawn) s->table = edgeTable(s->mesh);
+}
+
+}  // namespace
+
+DirectionalBlocking::Overlaps DirectionalBlocking::findOverlaps(const Product& p) {
+  Overlaps out;
+  scanOverlaps(p, erodedScene(p), out, nullptr);
+  return out;
+}
+
+DirectionalBlocking DirectionalBlocking::compute(const Product& p, const DirectionSet& directions) {
+  DirectionalBlocking b;
+  b.parts_ = p.partCount();
+  b.dirs_ = directions.size();
+  b.blockers_.assign(static_cast<std::size_t>(b.parts_) * b.dirs_, PartSet{});
+
+  const Scene scene = erodedScene(p);
+  const int n = b.parts_;
+  Overlaps lists;
+  std::map<std::pair<int, int>, PairMeshes> shallow;
+  scanOverlaps(p, scene, lists, &shallow);
+  b.overlaps_ = lists.deep;
+  b.shallow_ = lists.shallow;
+  b.fits_ = lists.fits;
+  b.ignored_ = lists.ignored;
   auto overlapping = [&](int i, int j) {
     for (auto [a, c] : b.overlaps_)
       if ((a == i && c == j) || (a == j && c == i)) return true;
     return false;
   };
+  auto ignored = [&](int i, int j) {
+    for (auto [a, c] : b.ignored_)
+      if ((a == i && c == j) || (a == j && c == i)) return true;
+    return false;
+  };
+  const auto& meshes = scene.meshes;
+  const auto& boxes = scene.boxes;
+  const auto& models = scene.models;
+  const double length = 2.0 * scene.all.diagonal().norm() + 1.0;  // past everything
 
   std::vector<EdgeTable> tables;
   for (const auto& m : meshes) tables.push_back(edgeTable(m));
@@ -224,6 +298,7 @@ DirectionalBlocking DirectionalBlocking::compute(const Product& p, const Directi
         const Eigen::Vector3d& dv = directions.vectors[dd];
         for (int i = 0; i < n; ++i) {
           for (int j = i + 1; j < n; ++j) {
+            if (ignored(i, j)) continue;
             bool blocked = overlapping(i, j);
             if (auto it = shallow.find({i, j}); it != shallow.end()) {
               const PairMeshes& pm = it->second;

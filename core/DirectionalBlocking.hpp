@@ -36,6 +36,25 @@ class DirectionalBlocking {
     double depth;
   };
   const std::vector<ShallowOverlap>& shallowOverlaps() const { return shallow_; }
+  // Deep pairs whose liaison declares a fit (product.json "fit"): tested
+  // with `inner` drawn in towards the fit's axis by `depth`.
+  struct Fit {
+    int a, b, inner;
+    double depth;
+  };
+  const std::vector<Fit>& fits() const { return fits_; }
+  // Deep pairs whose liaison says "overlap": "ignore": they never block each other.
+  const std::vector<std::pair<int, int>>& ignoredOverlaps() const { return ignored_; }
+
+  // The interpenetrating pairs alone (the first step of compute, without
+  // the sweeps): for import, which reads the deep ones as fits.
+  struct Overlaps {
+    std::vector<std::pair<int, int>> deep;  // what overlaps() returns
+    std::vector<ShallowOverlap> shallow;
+    std::vector<Fit> fits;
+    std::vector<std::pair<int, int>> ignored;
+  };
+  static Overlaps findOverlaps(const Product& p);
   // Number of pair-direction sweeps that reached FCL (the others were culled).
   long long sweepsTested() const { return sweeps_; }
 
@@ -56,6 +75,8 @@ class DirectionalBlocking {
   std::vector<PartSet> blockers_;
   std::vector<std::pair<int, int>> overlaps_;
   std::vector<ShallowOverlap> shallow_;
+  std::vector<Fit> fits_;
+  std::vector<std::pair<int, int>> ignored_;
   long long sweeps_ = 0;
 };
 

@@ -55,7 +55,10 @@ DirectionSet candidateDirections(const Product& p) {
   set.add(Eigen::Vector3d::UnitZ());
   for (const auto& l : p.liaisons)
     if (jointHasAxis(l.joint.type)) set.add(l.joint.axis);
+  for (const auto& l : p.liaisons)  // a thread or a press fit goes in along its axis
+    if (l.hasFit) set.add(l.fit.axis);
   for (const auto& d : p.extraDirections) set.add(d);
+  if (p.hasGravity) set.add(p.gravity);  // what falls, falls along it
   for (const auto& o : p.splitOverrides)
     if (o.direction) set.add(*o.direction);
   return set;

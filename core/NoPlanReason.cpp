@@ -1,5 +1,7 @@
 #include "core/NoPlanReason.hpp"
 
+#include <algorithm>
+
 namespace asmplan {
 
 std::vector<bool> completableNodes(const AndOrGraph& g) {
@@ -57,6 +59,26 @@ std::string noPlanReason(const Product& p, const AndOrGraph& g) {
     m += "; only splits that keep the declared subassemblies and groups of interchangeable parts whole are "
          "considered: review them in product.json";
   return m;
+}
+
+PartSet noPlanParts(const ProductAnalysis& a, const BuildResult& r) {
+  const Product& p = a.product();
+  if (r.status == BuildStatus::NotAssemblable) {
+    auto comps = liaisonComponents(p);
+    if (comps.size() > 1) {
+      std::stable_sort(comps.begin(), comps.end(), [](const PartSet& x, const PartSet& y) { return x.count() > y.count(); });
+      return p.allParts().minus(comps.front());
+    }
+    return a.stability().fall(p.allParts()).falling;
+  }
+  if (r.status != BuildStatus::Complete) return {};
+  const AndOrGraph& g = r.graph;
+  if (g.nodeCount() == 0 || completableNodes(g)[0]) return {};
+  PartSet stuck;
+  for (std::size_t v = 1; v < g.nodeCount(); ++v)
+    if (g.nodeSize(v) > 1 && g.firstArc(v) == g.lastArc(v) && (stuck.none() || g.nodeParts(v).count() < stuck.count()))
+      stuck = g.nodeParts(v);
+  return stuck;
 }
 
 }  // namespace asmplan

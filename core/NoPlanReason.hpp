@@ -5,6 +5,7 @@
 
 #include "core/AndOrGraphBuilder.hpp"
 #include "core/Product.hpp"
+#include "core/ProductAnalysis.hpp"
 
 namespace asmplan {
 
@@ -15,5 +16,12 @@ std::vector<bool> completableNodes(const AndOrGraph& g);
 std::string noPlanReason(const Product& p, const BuildResult& r);
 // The same for a built graph: which subassemblies cannot be taken apart.
 std::string noPlanReason(const Product& p, const AndOrGraph& g);
+
+// The parts to show when no plan exists: the parts outside the largest
+// component of a liaison graph that falls apart, the parts that fall out
+// of a whole product that does not stand, or the smallest subassembly
+// that cannot be taken apart. Empty when a plan exists or nothing smaller
+// than the whole product is at fault.
+PartSet noPlanParts(const ProductAnalysis& a, const BuildResult& r);
 
 }  // namespace asmplan

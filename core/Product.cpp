@@ -28,6 +28,12 @@ std::string Product::partSetName(const PartSet& s) const {
   return out;
 }
 
+const Liaison* Product::liaisonBetween(int i, int j) const {
+  for (const auto& l : liaisons)
+    if ((l.a == i && l.b == j) || (l.a == j && l.b == i)) return &l;
+  return nullptr;
+}
+
 bool isConnected(const std::vector<PartSet>& adjacency, const PartSet& s) { return connectedSet(adjacency, s); }
 
 std::vector<PartSet> liaisonComponents(const Product& p) {

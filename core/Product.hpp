@@ -33,10 +33,25 @@ struct Operation {
   int disassemblyComplexity = 1;
 };
 
+// A thread or a press fit that the meshes model as interpenetrating solids
+// (product.json "fit"): the pair is tested for blocking with the inner part
+// drawn in towards the axis until the two no longer cross, so it slides
+// along the axis and is held across it (core/Interference.hpp).
+struct LiaisonFit {
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  // on the axis
+  int inside = -1;  // the inner part (a or b); -1: the one whose crossing faces look away from the axis
+};
+
 struct Liaison {
   int a = 0, b = 0;  // part indices, a != b
   Joint joint;
   int operation = 0;  // index into Product::operations
+  bool hasFit = false;  // (not std::optional: GCC 12 warns falsely on copying one with Eigen members)
+  LiaisonFit fit;
+  // product.json "overlap": "ignore": the meshes overlap by a modelling
+  // error; the two parts never block each other.
+  bool overlapIgnored = false;
 };
 
 // A split forced feasible or infeasible by the model, where geometry cannot tell.
@@ -63,6 +78,13 @@ struct Product {
   std::vector<Operation> operations;
   std::vector<Eigen::Vector3d> extraDirections;  // unit vectors
   std::vector<PartSet> unstable;
+  // Stability from geometry (product.json "stability", core/Stability.hpp):
+  // the direction gravity pulls in the assembled pose (unit), and the base
+  // (fixture) part, -1 for none. Without gravity every connected
+  // subassembly not declared unstable is stable.
+  bool hasGravity = false;
+  Eigen::Vector3d gravity = -Eigen::Vector3d::UnitZ();
+  int base = -1;
   std::vector<SplitOverride> splitOverrides;
   // Hierarchical clustering: each declared subassembly is planned as one
   // part among the rest and on its own below (nested or disjoint, each
@@ -85,6 +107,8 @@ struct Product {
   // Liaison graph adjacency: adjacency()[i] holds the parts that share a liaison with i.
   std::vector<PartSet> adjacency() const;
   std::string partSetName(const PartSet& s) const;  // "cap+stick", product order
+  // The liaison between parts i and j, or null.
+  const Liaison* liaisonBetween(int i, int j) const;
 };
 
 // Whether s is connected through liaisons among its own parts.

@@ -10,10 +10,13 @@ ProductAnalysis::ProductAnalysis(Product product) : product_(std::move(product))
     directions_ = candidateDirections(product_);
   }
   feasibility_ = std::make_unique<SplitFeasibility>(product_, directions_, blocking());
+  stability_ = std::make_unique<Stability>(product_, directions_, blocking());
 }
 
 BuildResult ProductAnalysis::buildGraph(const BuildOptions& options) const {
-  return buildAndOrGraph(product_, *feasibility_, directions_, options);
+  BuildOptions o = options;
+  if (!o.stability) o.stability = stability_.get();
+  return buildAndOrGraph(product_, *feasibility_, directions_, o);
 }
 
 }  // namespace asmplan

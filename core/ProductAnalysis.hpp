@@ -1,6 +1,6 @@
 // What planning needs beside the product itself: its candidate directions,
 // its directional blocking (for products with geometry) and the split
-// feasibility built on them. Computed once; read-only after.
+// feasibility and stability built on them. Computed once; read-only after.
 #pragma once
 
 #include <memory>
@@ -11,6 +11,7 @@
 #include "core/Directions.hpp"
 #include "core/Product.hpp"
 #include "core/SplitFeasibility.hpp"
+#include "core/Stability.hpp"
 
 namespace asmplan {
 
@@ -24,6 +25,7 @@ class ProductAnalysis {
   const DirectionSet& directions() const { return directions_; }
   const DirectionalBlocking* blocking() const { return blocking_ ? &*blocking_ : nullptr; }
   const SplitFeasibility& feasibility() const { return *feasibility_; }
+  const Stability& stability() const { return *stability_; }
 
   BuildResult buildGraph(const BuildOptions& options = {}) const;
 
@@ -32,6 +34,7 @@ class ProductAnalysis {
   DirectionSet directions_;
   std::optional<DirectionalBlocking> blocking_;
   std::unique_ptr<SplitFeasibility> feasibility_;
+  std::unique_ptr<Stability> stability_;
 };
 
 }  // namespace asmplan

@@ -1,21 +1,28 @@
 // A product from a CAD export: a folder of meshes (one part per file, named
-// after the file), a manifest listing them (like those of ../shared/data) or
-// one multi-mesh file (a part per node: glTF nodes, OBJ groups),
-// in the assembled pose, in one frame. The liaisons come from contacts
+// after the file), a manifest listing them (like those of ../shared/data),
+// one multi-mesh file (a part per node: glTF nodes, OBJ groups) or a STEP or
+// IGES assembly (a part per leaf instance; its subassemblies and the
+// instances of one shape become declared subassemblies and groups of
+// interchangeable parts), in the assembled pose, in one frame. The liaisons come from contacts
 // (core/ContactDetection.hpp); each becomes a joint and an operation:
 //   planar contact        -> planar joint, "place"
 //   cylindrical contact   -> cylindrical joint, "insert"
 //   a fastener-like part  -> rigid joints, "screw" (a part long along one axis
 //                            whose cylindrical contacts with two or more parts
 //                            share that axis)
-//   interpenetrating      -> rigid joint, "press"
+//   interpenetrating      -> along a cylinder: a fit (rigid, "press", free
+//                            along its axis); on a thread's flanks: a fit,
+//                            "screw"; otherwise rigid, "press", reported
 //   anything else         -> rigid joint, "place"
 // Every liaison carries its evidence: they are guesses to review.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "core/CadAssembly.hpp"
+#include "core/ComponentGaps.hpp"
 #include "core/ContactDetection.hpp"
 #include "core/Product.hpp"
 
@@ -23,7 +30,14 @@ namespace asmplan {
 
 struct ImportOptions {
   std::string name;        // default: the folder's (or the manifest's product) name
-  double tolerance = 0;    // 0: 0.1 mm, or 1e-4 of the product's diagonal when that is larger
+  // 0: 0.1 mm, at most 1e-3 and at least 1e-4 of the product's diagonal
+  double tolerance = 0;
+  std::string units;       // the meshes' unit: mm, cm, m or in ("": the manifest's, else mm)
+  // Reads a STEP or IGES file (readCadAssembly of the asmplan_cad library,
+  // which core does not link); unset: such files are refused.
+  std::function<CadAssembly(const std::string&)> readCad;
+  bool flatten = false;  // a CAD file's assembly tree gives no declared subassemblies
+  bool stability = true;  // propose a gravity direction and a base from the geometry
 };
 
 struct ImportedProduct {
@@ -33,6 +47,17 @@ struct ImportedProduct {
   std::vector<std::string> evidence;   // per liaison: the guess, in words
   std::vector<int> fasteners;          // parts taken for fasteners
   std::vector<std::vector<int>> components;  // of the contact graph (one when connected)
+  std::vector<ComponentGap> gaps;            // the closest pairs that would join them
+  // Interpenetrations that are no thread or press fit: each in words, with
+  // the line of product.json that accepts it (they block in every direction).
+  std::vector<std::string> overlaps;
+  std::vector<char> coloured;  // per part: its colour came from the source (a CAD file)
+  // From a CAD file's assembly tree and shared shapes: why each declared
+  // subassembly and group is there, and what was left out and why.
+  std::vector<std::string> subassemblyEvidence, groupEvidence, leftOut;
+  // The gravity direction and base proposed (product.json "stability"), why,
+  // or why none was: the product stands along no axis.
+  std::string stabilityEvidence;
 };
 
 // Throws InputError naming the file for a missing source, an unreadable

@@ -8,6 +8,7 @@
 #include "core/Hierarchy.hpp"
 #include "core/InputError.hpp"
 #include "core/JsonReader.hpp"
+#include "core/PoseJson.hpp"
 #include "core/MeshLoader.hpp"
 #include "core/MeshQuality.hpp"
 #include "core/PartSetSyntax.hpp"
@@ -59,40 +60,6 @@ std::array<float, 3> parseColour(const JsonReader& r) {
   return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
 }
 
-Eigen::Matrix3d parseRotationMatrix(const JsonReader& r) {
-  if (r.arraySize() != 3) r.fail("a rotation matrix is 3 rows of 3 numbers");
-  Eigen::Matrix3d m;
-  for (int i = 0; i < 3; ++i) {
-    const auto row = r.at(i);
-    if (row.arraySize() != 3) row.fail("a rotation matrix row has 3 numbers");
-    for (int j = 0; j < 3; ++j) m(i, j) = row.at(j).number();
-  }
-  const double orth = (m.transpose() * m - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
-  if (orth > 1e-6) r.fail("not a rotation: the rows are not orthonormal (R^T R differs from I by " +
-                          std::to_string(orth) + ")");
-  if (m.determinant() < 0) r.fail("not a rotation: the determinant is -1 (a reflection)");
-  return m;
-}
-
-Eigen::Matrix3d parseQuaternion(const JsonReader& r) {
-  if (r.arraySize() != 4) r.fail("a quaternion is [x, y, z, w]");
-  const Eigen::Quaterniond q(r.at(3).number(), r.at(0).number(), r.at(1).number(), r.at(2).number());
-  if (std::abs(q.norm() - 1.0) > 1e-6)
-    r.fail("not a rotation: the quaternion's norm is " + std::to_string(q.norm()) + ", not 1");
-  return q.normalized().toRotationMatrix();
-}
-
-Eigen::Isometry3d parsePose(const JsonReader& r) {
-  r.onlyKeys({"translation", "rotation", "quaternion"});
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  if (auto t = r.optionalField("translation")) pose.translation() = toVec(t->vec3());
-  auto rot = r.optionalField("rotation");
-  auto quat = r.optionalField("quaternion");
-  if (rot && quat) quat->fail("give either \"rotation\" or \"quaternion\", not both");
-  if (rot) pose.linear() = parseRotationMatrix(*rot);
-  if (quat) pose.linear() = parseQuaternion(*quat);
-  return pose;
-}
 
 Joint parseJoint(const JsonReader& r) {
   r.requireObject();
@@ -196,7 +163,7 @@ Product loadProduct(const std::string& path, const LoadOptions& options) {
   const nlohmann::json doc = parseJsonFile(fname);
   const JsonReader root(doc, fname);
   root.onlyKeys({"name", "units", "contact_tolerance", "parts", "liaisons", "operations", "disassembly",
-                 "directions", "unstable", "splits", "subassemblies", "interchangeable", "format"});
+                 "directions", "unstable", "stability", "splits", "subassemblies", "interchangeable", "format"});
 
   Product p;
   p.sourceFile = fname;
@@ -270,7 +237,7 @@ Product loadProduct(const std::string& path, const LoadOptions& options) {
     std::map<std::pair<int, int>, std::size_t> seen;
     for (std::size_t k = 0; k < ls->arraySize(); ++k) {
       const auto lr = ls->at(k);
-      lr.onlyKeys({"parts", "joint", "operation", "detected"});
+      lr.onlyKeys({"parts", "joint", "operation", "fit", "overlap", "detected"});
       if (auto d = lr.optionalField("detected")) d->onlyKeys({"guess", "review"});  // what import guessed, for the reader
       const auto pf = lr.field("parts");
       if (pf.arraySize() != 2) pf.fail("a liaison joins exactly two parts");
@@ -301,7 +268,28 @@ Product loadProduct(const std::string& path, const LoadOptions& options) {
         of.fail("unknown operation \"" + op + "\" (known: " + known + "; add it to \"operations\")");
       }
       l.operation = static_cast<int>(found - p.operations.begin());
-      p.liaisons.push_back(l);
+      if (auto f = lr.optionalField("fit")) {
+        f->requireObject();
+        f->onlyKeys({"axis", "point", "inside"});
+        LiaisonFit fit;
+        fit.axis = unitVector(f->field("axis"));
+        fit.point = toVec(f->field("point").vec3());
+        if (auto in = f->optionalField("inside")) {
+          const std::string s = in->string();
+          auto it = index.find(s);
+          if (it == index.end() || (it->second != l.a && it->second != l.b))
+            in->fail("\"" + s + "\" is not one of the liaison's two parts");
+          fit.inside = it->second;
+        }
+        l.fit = fit;
+        l.hasFit = true;
+      }
+      if (auto o = lr.optionalField("overlap")) {
+        if (o->string() != "ignore") o->fail("the only value is \"ignore\" (the meshes overlap by a modelling error)");
+        if (l.hasFit) o->fail("a liaison is a \"fit\" or has its \"overlap\" ignored, not both");
+        l.overlapIgnored = true;
+      }
+      p.liaisons.push_back(std::move(l));
     }
   }
 
@@ -315,6 +303,20 @@ Product loadProduct(const std::string& path, const LoadOptions& options) {
       const PartSet s = parsePartSet(p, ur.string(), fname, ur.path());
       if (s.count() < 2) ur.fail("a single part is always stable; list subassemblies of two or more parts");
       p.unstable.push_back(s);
+    }
+  }
+
+  if (auto st = root.optionalField("stability")) {
+    st->requireObject();
+    st->onlyKeys({"gravity", "base", "detected"});
+    if (auto d = st->optionalField("detected")) d->onlyKeys({"guess", "review"});  // what import guessed, for the reader
+    p.hasGravity = true;
+    p.gravity = unitVector(st->field("gravity"));
+    if (auto b = st->optionalField("base")) {
+      const std::string s = b->string();
+      auto it = index.find(s);
+      if (it == index.end()) b->fail("unknown part \"" + s + "\"");
+      p.base = it->second;
     }
   }
 

@@ -18,8 +18,14 @@ SplitExplanation explainSplit(const ProductAnalysis& analysis, const PartSet& fi
   auto unstable = [&](const PartSet& s) {
     return std::find(p.unstable.begin(), p.unstable.end(), s) != p.unstable.end();
   };
-  e.firstStable = !unstable(first);
-  e.secondStable = !unstable(second);
+  auto why = [&](const PartSet& s) -> std::string {
+    if (unstable(s)) return "declared unstable";
+    return analysis.stability().explain(p, s);
+  };
+  e.firstUnstable = why(first);
+  e.secondUnstable = why(second);
+  e.firstStable = e.firstUnstable.empty();
+  e.secondStable = e.secondUnstable.empty();
   e.override = analysis.feasibility().overrideFor(first, second);
 
   const DirectionalBlocking* b = analysis.blocking();

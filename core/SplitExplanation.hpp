@@ -21,6 +21,9 @@ struct SplitExplanation {
   PartSet first, second;
   bool firstConnected = false, secondConnected = false;
   bool firstStable = true, secondStable = true;
+  // Why a side is unstable: "declared unstable", or what falls out of it
+  // under gravity ("pin falls along -z out of block (held by block)").
+  std::string firstUnstable, secondUnstable;
   bool geometric = false;  // false: no geometry (every split is feasible unless overridden)
   const SplitOverride* override = nullptr;
   std::vector<DirectionVerdict> directions;  // the first side moving along each direction

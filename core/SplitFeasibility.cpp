@@ -13,6 +13,11 @@ const SplitOverride* SplitFeasibility::overrideFor(const PartSet& a, const PartS
   return nullptr;
 }
 
+const std::vector<SplitOverride>& SplitFeasibility::overrides() const {
+  static const std::vector<SplitOverride> none;
+  return overrides_ ? *overrides_ : none;
+}
+
 int SplitFeasibility::overrideResult(const SplitOverride& o, const PartSet& moving) const {
   if (!o.feasible) return kInfeasible;
   if (!o.direction || !directions_) return kFeasibleNoDirection;

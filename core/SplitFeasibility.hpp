@@ -27,6 +27,12 @@ class SplitFeasibility {
   // A caller's predicate decides every split (tests, custom models).
   explicit SplitFeasibility(Predicate predicate) : predicate_(std::move(predicate)) {}
 
+  // The blocking relation when geometry alone decides (no caller's
+  // predicate), else null: the builder enumerates feasible splits from it.
+  const DirectionalBlocking* geometry() const { return predicate_ ? nullptr : blocking_; }
+  // The model's split overrides (may be empty).
+  const std::vector<SplitOverride>& overrides() const;
+
   // The override that names the split {a, b}, or null.
   const SplitOverride* overrideFor(const PartSet& a, const PartSet& b) const;
 

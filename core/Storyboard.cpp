@@ -3,6 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
+
+#include <fcl/fcl.h>
+
+#include "core/FclMesh.hpp"
+#include "core/MeshErosion.hpp"
 
 namespace asmplan {
 
@@ -55,6 +61,59 @@ double settle(double x) {  // fast, then slowing down to rest
   return 1 - (1 - x) * (1 - x) * (1 - x);
 }
 
+// Whether `moving` can turn about the axis (direction through point) in
+// its assembled pose without meeting `rest`: a screw or a turned cap can,
+// a hex head beside a wall or two screws about one axis cannot (those
+// advance without turning). Meshes eroded by half the contact tolerance,
+// as for blocking; pairs that already overlap as assembled are left aside.
+bool turnsFreely(const Product& p, const PartSet& moving, const PartSet& rest, const Eigen::Vector3d& axis,
+                 const Eigen::Vector3d& point) {
+  using Model = fcl::BVHModel<fcl::OBBRSSd>;
+  std::map<int, std::shared_ptr<Model>> models;
+  auto model = [&](int i) {
+    auto& m = models[i];
+    if (!m) {
+      const Part& part = p.parts[static_cast<std::size_t>(i)];
+      const TriangleMesh e = erode(part.mesh->transformed(part.pose), p.contactTolerance / 2);
+      m = fclModel<fcl::OBBRSSd>(e.vertices, e.triangles);
+    }
+    return m;
+  };
+  auto collide = [&](int i, int j, const Eigen::Isometry3d& turn) {
+    const fcl::CollisionObjectd a(model(i), turn), b(model(j));
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    return fcl::collide(&a, &b, request, result) > 0;
+  };
+  bool free = true;
+  moving.forEach([&](int i) {
+    if (!free || !p.parts[static_cast<std::size_t>(i)].mesh) return;
+    Eigen::AlignedBox3d reach;  // the part's box, and where its turn can take it
+    const double radius = (p.parts[static_cast<std::size_t>(i)].pose * p.parts[static_cast<std::size_t>(i)].mesh->bounds().center() - point).norm() +
+                          p.parts[static_cast<std::size_t>(i)].mesh->bounds().diagonal().norm() / 2;
+    reach.extend(point - Eigen::Vector3d::Constant(radius));
+    reach.extend(point + Eigen::Vector3d::Constant(radius));
+    rest.forEach([&](int j) {
+      if (!free || !p.parts[static_cast<std::size_t>(j)].mesh) return;
+      const Part& other = p.parts[static_cast<std::size_t>(j)];
+      Eigen::AlignedBox3d box;
+      for (int k = 0; k < 8; ++k) box.extend(other.pose * other.mesh->bounds().corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)));
+      if (!box.intersects(reach) || collide(i, j, Eigen::Isometry3d::Identity())) return;
+      for (double degrees : {7.0, 15.0, 30.0, 45.0, 90.0, 180.0}) {
+        Eigen::Isometry3d turn = Eigen::Isometry3d::Identity();
+        turn.translate(point);
+        turn.rotate(Eigen::AngleAxisd(degrees * kPi / 180, axis));
+        turn.translate(-point);
+        if (collide(i, j, turn)) {
+          free = false;
+          return;
+        }
+      }
+    });
+  });
+  return free;
+}
+
 // The step of hyperarc h: what moves, along which direction, how far.
 StoryStep stepOf(const AndOrGraph& g, const Product& p, std::uint32_t h, double gap, double turns) {
   StoryStep s;
@@ -77,8 +136,8 @@ StoryStep stepOf(const AndOrGraph& g, const Product& p, std::uint32_t h, double 
   s.distance = extentAlong(parentPts, s.direction) + gap;
   const std::string& op = g.operationNames[static_cast<std::size_t>(g.arcOperation(h))];
   s.screw = op == "screw";
-  s.turns = s.screw ? std::round(turns) : 0;
   s.axisPoint = centre(movingPts);
+  s.turns = s.screw && turnsFreely(p, s.moving, parent.minus(s.moving), s.direction, s.axisPoint) ? std::round(turns) : 0;
   return s;
 }
 

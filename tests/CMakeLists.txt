@@ -8,8 +8,10 @@ target_compile_definitions(asmplan_test_support PUBLIC ASMPLAN_SOURCE_DIR="${PRO
 # Core tests: no GL, no binaries; the sanitizer build runs these (label core).
 add_executable(asmplan_core_tests
   core/AndOrGraphTest.cpp
+  core/CadAssemblyTest.cpp
   core/ClusterProposalTest.cpp
   core/HierarchyTest.cpp
+  core/InterferenceTest.cpp
   core/CountsTest.cpp
   core/DirectionalBlockingTest.cpp
   core/ImportTest.cpp
@@ -22,17 +24,20 @@ add_executable(asmplan_core_tests
   core/ScheduleTest.cpp
   core/ProductLoaderTest.cpp
   core/StoryboardTest.cpp
+  core/RealPlansTest.cpp
+  core/StabilityTest.cpp
   core/SyntheticTest.cpp
 )
-target_link_libraries(asmplan_core_tests PRIVATE asmplan_test_support PkgConfig::FCL GTest::gtest_main)
+target_link_libraries(asmplan_core_tests PRIVATE asmplan_test_support asmplan::cad PkgConfig::FCL GTest::gtest_main)
 gtest_discover_tests(asmplan_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
 
 # Tests of the executables and the committed assets.
-add_executable(asmplan_app_tests app/CliTest.cpp app/PaperReportTest.cpp app/ClusterCliTest.cpp app/ErrorCatalogueTest.cpp app/ReproducibleOutputTest.cpp app/InterruptTest.cpp app/DocsTest.cpp app/RenderCliTest.cpp assets/SimpleProductMeshesTest.cpp)
-target_link_libraries(asmplan_app_tests PRIVATE asmplan_test_support asmplan::render GTest::gtest_main)
+add_executable(asmplan_app_tests app/CliTest.cpp app/PaperReportTest.cpp app/ClusterCliTest.cpp app/ErrorCatalogueTest.cpp app/ReproducibleOutputTest.cpp app/InterruptTest.cpp app/DocsTest.cpp app/RenderCliTest.cpp assets/SimpleProductMeshesTest.cpp assets/StepProductsTest.cpp)
+target_link_libraries(asmplan_app_tests PRIVATE asmplan_test_support asmplan::render asmplan::cad GTest::gtest_main)
 target_compile_definitions(asmplan_app_tests PRIVATE
-  ASMPLAN_BINARY="$<TARGET_FILE:asmplan>" ASMPLAN_MAKE_SIMPLE="$<TARGET_FILE:asmplan-make-simple>")
-add_dependencies(asmplan_app_tests asmplan asmplan-make-simple)
+  ASMPLAN_BINARY="$<TARGET_FILE:asmplan>" ASMPLAN_MAKE_SIMPLE="$<TARGET_FILE:asmplan-make-simple>"
+  ASMPLAN_MAKE_STEP="$<TARGET_FILE:asmplan-make-step>")
+add_dependencies(asmplan_app_tests asmplan asmplan-make-simple asmplan-make-step)
 gtest_discover_tests(asmplan_app_tests PROPERTIES LABELS app DISCOVERY_TIMEOUT 60)
 
 # Renderer tests: headless GL on OSMesa (label gl), golden images in tests/golden.

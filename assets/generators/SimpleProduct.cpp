@@ -13,10 +13,11 @@
 #include <vector>
 
 #include "assets/generators/Lathe.hpp"
+#include "assets/generators/SimpleProfiles.hpp"
 
 namespace {
 
-using Profile = std::vector<std::pair<double, double>>;
+using asmplan::generators::Profile;
 
 constexpr int kSegments = 48;
 
@@ -60,18 +61,8 @@ int main(int argc, char** argv) {
   const std::filesystem::path dir = argv[1];
   std::filesystem::create_directories(dir);
   // All sizes in mm; the axis is z. See reference §7.
-  // Cap, in its own frame (the product places it at z = 90): skirt over the
-  // tube's top end (z 0-10), closed top (z 10-15), socket ring for the stick.
-  const Profile cap{{0, 10}, {4, 10}, {4, 5}, {6, 5}, {6, 10}, {12, 10},
-                                {12, 0}, {15, 0}, {15, 15}, {0, 15}};
-  // Stick: a rod of radius 4 from z 0 to 100.
-  const Profile stick{{0, 0}, {4, 0}, {4, 100}, {0, 100}};
-  // Receptacle: a tube, outer radius 12, inner 8, z 0 to 100.
-  const Profile receptacle{{8, 0}, {12, 0}, {12, 100}, {8, 100}};
-  // Handle: skirt over the tube's bottom end (z 0-10), base plate, socket
-  // ring for the stick, and a grip below z 0.
-  const Profile handle{{0, -40}, {7, -40}, {9, -38}, {9, -5}, {15, -5}, {15, 10}, {12, 10},
-                                   {12, 0}, {6, 0}, {6, 5}, {4, 5}, {4, 0}, {0, 0}};
+  using namespace asmplan::generators;
+  const Profile &cap = kCapProfile, &stick = kStickProfile, &receptacle = kReceptacleProfile, &handle = kHandleProfile;
   bool ok = writeObj(dir / "cap.obj", "cap", cap) && writeObj(dir / "stick.obj", "stick", stick) &&
             writeObj(dir / "receptacle.obj", "receptacle", receptacle) &&
             writeObj(dir / "handle.obj", "handle", handle);

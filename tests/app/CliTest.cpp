@@ -505,8 +505,11 @@ TEST(CliImport, BoxesSideBySide) {
   // A box far away: two components, reported.
   test::writeFile(dir / "meshes" / "far.stl", boxStl({100, 0, 0}, {110, 10, 10}));
   const Outcome split = run("import " + (dir / "meshes").string() + " --out " + (dir / "q").string());
-  EXPECT_EQ(split.code, 0) << split.err;
+  EXPECT_EQ(split.code, 3) << split.err;  // written, but no plan can join them
   EXPECT_NE(split.out.find("not connected: 2 components"), std::string::npos) << split.out;
+  EXPECT_NE(split.out.find("far and right, 80 mm apart"), std::string::npos) << split.out;
+  EXPECT_NE(split.out.find("--tolerance 80.8"), std::string::npos) << split.out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "q" / "product.json"));
   // Bad sources: exit 2, nothing written, no temporary folder left.
   EXPECT_EQ(run("import " + (dir / "none").string() + " --out " + (dir / "r").string()).code, 2);
   test::writeFile(dir / "bad" / "x.stl", "solid nothing\nendsolid nothing\n");

@@ -69,43 +69,73 @@ TEST(CliCluster, BadRequestsExitTwo) {
   EXPECT_EQ(test::readFile(dir / "product.json"), json);  // untouched
 }
 
-// Smoke test on every assembly of ../shared/data: it imports, its proposed
-// clusters are written, and it plans (and its best tree renders) or says
-// why not: the clutch and the centrifugal pump, as modelled, have parts that
-// cannot be separated (overlaps of 2 mm and more; bolts trapped by the
-// casing they screw into).
+// Every assembly of ../shared/data (aplan/ and more/): it imports, the
+// clusters proposed are written, and it plans (and its best tree renders),
+// or asmplan says why: the clutch's housing is modelled through its hub and
+// first plate (import names both overlaps and the line that accepts them,
+// and with those lines the clutch plans), and the centrifugal pump's bearing
+// bracket cannot leave its casing.
 TEST(CliRealProducts, EveryAssemblyPlansOrSaysWhy) {
-  const auto data = test::sourceRoot() / "../shared/data/aplan";
-  if (!std::filesystem::exists(data)) GTEST_SKIP() << "no " << data;
-  const std::map<std::string, std::string> noPlan{{"003_multiplate_clutch", "1_001+2_001+4_001 has no feasible split"},
-                                                  {"005_centrifugal_pump", "has no feasible split"}};
+  const auto root = test::sourceRoot() / "../shared/data";
+  if (!std::filesystem::exists(root / "aplan")) GTEST_SKIP() << "no " << root;
+  const std::map<std::string, std::string> noPlan{{"003_multiplate_clutch", "cannot be taken apart"},
+                                                  {"005_centrifugal_pump", "no plan"}};
   const auto dir = test::tempDir();
   int products = 0;
-  for (const auto& e : std::filesystem::directory_iterator(data)) {
-    if (!std::filesystem::exists(e.path() / "manifest.json")) continue;
-    ++products;
-    const std::string name = e.path().filename().string();
-    const std::string out = (dir / name).string();
-    const Outcome imported = run("import " + e.path().string() + " --out " + out);
-    ASSERT_EQ(imported.code, 0) << name << ": " << imported.err;
-    const Outcome clustered = run("cluster " + out + " --write");
-    ASSERT_EQ(clustered.code, 0) << name << ": " << clustered.err;
-    const Outcome graph = run("graph " + out);
-    const Outcome plan = run("plan " + out);
-    if (auto it = noPlan.find(name); it != noPlan.end()) {
-      EXPECT_EQ(graph.code, 3) << name << ": " << graph.err;
-      EXPECT_NE(graph.err.find(it->second), std::string::npos) << name << ": " << graph.err;
-      EXPECT_EQ(plan.code, 3) << name;
-      continue;
+  for (const char* set : {"aplan", "more"})
+    for (const auto& e : std::filesystem::directory_iterator(root / set)) {
+      if (!e.is_directory()) continue;
+      const auto source = std::filesystem::exists(e.path() / "manifest.json") ? e.path() : e.path() / "meshes";
+      if (!std::filesystem::exists(source)) continue;
+      ++products;
+      const std::string name = e.path().filename().string();
+      const std::string out = (dir / name).string();
+      const Outcome imported = run("import " + source.string() + " --out " + out);
+      // import plans what it wrote: 3 when no plan exists flat.
+      ASSERT_EQ(imported.code, name == "003_multiplate_clutch" ? 3 : 0)
+          << name << ": " << imported.err << imported.out;
+      const Outcome clustered = run("cluster " + out + " --write");
+      ASSERT_EQ(clustered.code, 0) << name << ": " << clustered.err;
+      const Outcome plan = run("plan " + out);
+      if (auto it = noPlan.find(name); it != noPlan.end()) {
+        EXPECT_NE(plan.code, 0) << name;
+        EXPECT_NE((clustered.out + plan.err).find(it->second), std::string::npos) << name << ": " << clustered.out << plan.err;
+        continue;
+      }
+      ASSERT_EQ(plan.code, 0) << name << ": " << plan.err << clustered.out;
+      EXPECT_NE(plan.out.find("best assembly plan: cost"), std::string::npos) << name;
+      const Outcome render = run("render " + out + " --tree best --width 800 --height 600 --out " + out + "/best.png");
+      EXPECT_EQ(render.code, 0) << name << ": " << render.err;
+      EXPECT_TRUE(std::filesystem::exists(out + "/best.png")) << name;
     }
-    ASSERT_EQ(graph.code, 0) << name << ": " << graph.err;
-    ASSERT_EQ(plan.code, 0) << name << ": " << plan.err;
-    EXPECT_NE(plan.out.find("best assembly plan: cost"), std::string::npos) << name;
-    const Outcome render = run("render " + out + " --tree best --width 800 --height 600 --out " + out + "/best.png");
-    EXPECT_EQ(render.code, 0) << name << ": " << render.err;
-    EXPECT_TRUE(std::filesystem::exists(out + "/best.png")) << name;
+  EXPECT_EQ(products, 12);
+}
+
+// The clutch's two modelled overlaps are named with the line of
+// product.json that accepts each; written in, the clutch plans.
+TEST(CliRealProducts, ClutchPlansOnceItsOverlapsAreAccepted) {
+  const auto data = test::sourceRoot() / "../shared/data/aplan/003_multiplate_clutch";
+  if (!std::filesystem::exists(data)) GTEST_SKIP() << "no " << data;
+  const std::string out = (test::tempDir() / "clutch").string();
+  const Outcome imported = run("import " + data.string() + " --out " + out);
+  ASSERT_EQ(imported.code, 3) << imported.err;  // written, but no plan
+  EXPECT_NE(imported.out.find("check: no plan"), std::string::npos) << imported.out;
+  for (const char* pair : {"1_001 and 2_001 interpenetrate", "1_001 and 4_001 interpenetrate"})
+    EXPECT_NE(imported.out.find(pair), std::string::npos) << imported.out;
+  EXPECT_NE(imported.out.find("add \"overlap\": \"ignore\" to their liaison"), std::string::npos) << imported.out;
+  EXPECT_EQ(run("plan " + out).code, 3);
+  // The user's edit: the line, on each of the two liaisons.
+  nlohmann::ordered_json doc = nlohmann::ordered_json::parse(test::readFile(out + "/product.json"));
+  int edited = 0;
+  for (auto& l : doc["liaisons"]) {
+    const auto a = l["parts"][0].get<std::string>(), b = l["parts"][1].get<std::string>();
+    if (a == "1_001" && (b == "2_001" || b == "4_001")) l["overlap"] = "ignore", ++edited;
   }
-  EXPECT_EQ(products, 7);
+  ASSERT_EQ(edited, 2);
+  test::writeFile(out + "/product.json", doc.dump(1));
+  const Outcome plan = run("plan " + out);
+  EXPECT_EQ(plan.code, 0) << plan.err;
+  EXPECT_NE(plan.out.find("best assembly plan: cost"), std::string::npos);
 }
 
 }  // namespace

@@ -104,17 +104,18 @@ TEST(Interrupt, AnInterruptedReplaceKeepsAProduct) {
   fs::create_directories(dir / "meshes");
   const fs::path meshes = test::simpleProductDir() / "meshes";
   for (const auto& e : fs::directory_iterator(meshes)) fs::copy_file(e.path(), dir / "meshes" / e.path().filename());
+  fs::copy_file(test::simpleProductDir() / "manifest.json", dir / "manifest.json");  // the cap in place: it plans
   const std::string out = (dir / "p").string();
-  ASSERT_EQ(exitCode(start({"import", (dir / "meshes").string(), "--out", out})), 0);
+  ASSERT_EQ(exitCode(start({"import", dir.string(), "--out", out})), 0);
   for (int delayMs : {1, 5, 20, 60, 150}) {
-    const pid_t pid = start({"import", (dir / "meshes").string(), "--out", out, "--replace"});
+    const pid_t pid = start({"import", dir.string(), "--out", out, "--replace"});
     std::this_thread::sleep_for(std::chrono::milliseconds(delayMs));
     kill(pid, SIGINT);
     const int code = exitCode(pid);
     // Done, stopped, or killed before main() started handling signals.
     EXPECT_TRUE(code == 0 || code == 128 + SIGINT || code == -SIGINT) << code;
     EXPECT_TRUE(fs::exists(dir / "p" / "product.json")) << "after " << delayMs << " ms";
-    for (const auto& name : leftovers(dir)) EXPECT_TRUE(name == "p" || name == "meshes") << name;
+    for (const auto& name : leftovers(dir)) EXPECT_TRUE(name == "p" || name == "meshes" || name == "manifest.json") << name;
   }
 }
 

@@ -41,7 +41,7 @@ TEST(ClusterProposal, IdenticalPinsOnOnePlateAreOneGroup) {
   const ProductAnalysis a(p);
   ClusterOptions o;
   o.maxUnits = 20;  // no subassemblies needed
-  const ClusterProposal c = proposeClusters(a.product(), a.directions(), *a.blocking(), o);
+  const ClusterProposal c = proposeClusters(a, o);
   ASSERT_EQ(c.interchangeable.size(), 1u);
   EXPECT_EQ(p.partSetName(c.interchangeable[0].set.parts), "pin0+pin1+pin2+pin3");
   // Resting on the plate, they can leave it together (upwards, or sliding off).
@@ -55,7 +55,7 @@ TEST(ClusterProposal, EveryLevelKeepsAtMostMaxUnitsAndEachSubassemblyLeavesInOne
   const ProductAnalysis a(p);
   ClusterOptions o;
   o.maxUnits = 3;
-  const ClusterProposal c = proposeClusters(a.product(), a.directions(), *a.blocking(), o);
+  const ClusterProposal c = proposeClusters(a, o);
   EXPECT_TRUE(c.unresolved.empty());
   ASSERT_FALSE(c.subassemblies.empty());
   for (const auto& s : c.subassemblies) p.subassemblies.push_back(s.set);
@@ -88,7 +88,7 @@ TEST(ClusterProposal, ClusteredGraphIsPartOfTheFlatGraph) {
   ASSERT_EQ(all.status, BuildStatus::Complete);
   ClusterOptions o;
   o.maxUnits = 3;
-  const ClusterProposal c = proposeClusters(flat.product(), flat.directions(), *flat.blocking(), o);
+  const ClusterProposal c = proposeClusters(flat, o);
   ASSERT_TRUE(c.interchangeable.empty());
   ASSERT_FALSE(c.subassemblies.empty());
   for (const auto& s : c.subassemblies) p.subassemblies.push_back(s.set);

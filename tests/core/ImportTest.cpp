@@ -18,7 +18,9 @@
 #include "core/InputError.hpp"
 #include "core/MeshWriter.hpp"
 #include "core/ProductAnalysis.hpp"
+#include "core/PlanSearch.hpp"
 #include "core/ProductImport.hpp"
+#include "core/ProductLoader.hpp"
 #include "tests/support/TestProducts.hpp"
 
 namespace asmplan {
@@ -80,6 +82,52 @@ TEST(Import, DetailedPenHasTheSameLiaisons) {
   const ImportedProduct simple = importProduct(data("001_bourjault_pen_simple").string(), {});
   const ImportedProduct complex = importProduct(data("002_bourjault_pen_complex").string(), {});
   EXPECT_EQ(liaisonNames(simple.product), liaisonNames(complex.product));
+}
+
+// The graph's nodes and hyperarcs by part names: what two products with
+// the same parts must share when they plan alike.
+std::set<std::string> graphByNames(const Product& p, const AndOrGraph& g) {
+  std::set<std::string> out;
+  for (std::size_t n = 0; n < g.nodeCount(); ++n) out.insert(p.partSetName(g.nodeParts(n)));
+  for (std::size_t h = 0; h < g.hyperarcCount(); ++h) {
+    std::vector<std::string> kids;
+    for (std::uint32_t c : g.arcChildren(h)) kids.push_back(p.partSetName(g.nodeParts(c)));
+    std::sort(kids.begin(), kids.end());
+    std::string arc = p.partSetName(g.nodeParts(g.arcParent(h))) + " ->";
+    for (const auto& k : kids) arc += " " + k;
+    out.insert(arc);
+  }
+  return out;
+}
+
+// The project's own meshes, placed by assets/products/simple/manifest.json
+// and imported from scratch, give the hand-written product's liaisons (the
+// stick in the tube touches it nowhere: a part in a bore) and its AND/OR
+// graph; with the gravity import proposes (-z, the handle the base) no
+// node hangs the stick from the cap.
+TEST(Import, SimpleProductFromItsMeshesPlansAsTheHandWrittenOne) {
+  const Product written = loadProduct(test::simpleProductDir().string());
+  ImportOptions flat;
+  flat.stability = false;
+  const ImportedProduct imp = importProduct(test::simpleProductDir().string(), flat);
+  EXPECT_EQ(liaisonNames(imp.product), liaisonNames(written));
+  EXPECT_TRUE(imp.overlaps.empty());
+  const BuildResult a = ProductAnalysis(imp.product).buildGraph(), b = ProductAnalysis(written).buildGraph();
+  ASSERT_EQ(a.status, BuildStatus::Complete);
+  ASSERT_EQ(b.status, BuildStatus::Complete);
+  EXPECT_EQ(graphByNames(imp.product, a.graph), graphByNames(written, b.graph));
+
+  const ImportedProduct standing = importProduct(test::simpleProductDir().string(), {});
+  const Product& p = standing.product;
+  ASSERT_TRUE(p.hasGravity) << standing.stabilityEvidence;
+  EXPECT_EQ(p.gravity, -Eigen::Vector3d::UnitZ());
+  EXPECT_EQ(p.parts[static_cast<std::size_t>(p.base)].name, "handle");
+  const BuildResult s = ProductAnalysis(p).buildGraph();
+  ASSERT_EQ(s.status, BuildStatus::Complete);
+  const auto nodes = graphByNames(p, s.graph);
+  EXPECT_FALSE(nodes.count("cap+stick")) << "the stick hangs from the cap";
+  EXPECT_TRUE(nodes.count("stick+handle"));  // the stick stands in the handle
+  EXPECT_EQ(bestAssemblyPlans(s.graph, p, PlanOptions{}).status, PlanStatus::Solved);
 }
 
 TEST(Import, EveryAssemblyOfTheDataImports) {

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <sys/wait.h>
 
 extern "C" {
@@ -178,6 +179,36 @@ TEST(AnimationCli, ErrorsExitTwoAndWriteNothing) {
   int left = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir)) left += e.path().filename() != "err";
   EXPECT_EQ(left, 0) << "nothing written";
+}
+
+// --plan none: the product as it is. The simple product with the stick's
+// liaisons removed has no plan (the stick floats): the clip is written
+// all the same, with the stick drawn red, and differs from the intact
+// product's.
+TEST(AnimationCli, PlanNoneShowsAProductThatDoesNotPlan) {
+  const auto dir = test::tempDir();
+  std::filesystem::copy(test::simpleProductDir(), dir / "floating", std::filesystem::copy_options::recursive);
+  auto doc = nlohmann::ordered_json::parse(test::readFile(dir / "floating" / "product.json"));
+  auto& liaisons = doc["liaisons"];
+  for (std::size_t k = liaisons.size(); k-- > 0;)
+    if (liaisons[k]["parts"][0] == "stick" || liaisons[k]["parts"][1] == "stick") liaisons.erase(k);
+  test::writeFile(dir / "floating" / "product.json", doc.dump(1));
+  const std::string bin = std::string(ASMPLAN_BINARY) + " animate ";
+  const std::string args = " --plan none --fps 1 --width 320 --height 180 --out ";
+  EXPECT_EQ(shell(bin + (dir / "floating").string() + args + (dir / "a").string() + "/ > /dev/null 2> " +
+                  (dir / "err").string()),
+            0);
+  EXPECT_NE(test::readFile(dir / "err").find("not connected"), std::string::npos) << test::readFile(dir / "err");
+  EXPECT_EQ(shell(bin + test::simpleProductDir().string() + args + (dir / "b").string() + "/ > /dev/null 2> " +
+                  (dir / "err").string()),
+            0);
+  EXPECT_EQ(test::readFile(dir / "err"), "");
+  ASSERT_TRUE(std::filesystem::exists(dir / "a" / "frame_00002.png"));
+  ASSERT_TRUE(std::filesystem::exists(dir / "b" / "frame_00002.png"));
+  EXPECT_NE(test::readFile(dir / "a" / "frame_00002.png"), test::readFile(dir / "b" / "frame_00002.png"));
+  // Without none, no plan is still an error (exit 3) and writes nothing.
+  EXPECT_EQ(shell(bin + (dir / "floating").string() + " --out " + (dir / "c.mp4").string() + " > /dev/null 2>&1"), 3);
+  EXPECT_FALSE(std::filesystem::exists(dir / "c.mp4"));
 }
 
 TEST(AnimationCli, InterruptedExportLeavesNothing) {
