@@ -81,8 +81,8 @@ void stage(const ImportedProduct& imp, const fs::path& out, const fs::path& pare
 // The question a user asks next: does it plan? The product as written is
 // planned flat, within the default limits and a minute; a product too large
 // for that is left to asmplan cluster. kNoPlan when no plan exists.
-int checkPlans(const fs::path& out) {
-  const ProductAnalysis analysis(loadProduct(out.string()));
+int checkPlans(const ImportedProduct& imp, const fs::path& out) {
+  const ProductAnalysis& analysis = *imp.analysis;
   const Product& p = analysis.product();
   BuildOptions o;
   o.maxBytes = 4.0 * (1ull << 30);
@@ -140,6 +140,7 @@ Command addImportCommand(CLI::App& app) {
             o.units = opts->units;
             o.flatten = opts->flatten;
             o.stability = !opts->noStability;
+            o.analyse = !opts->noCheck;
             o.readCad = [](const std::string& file) { return readCadAssembly(file); };
             const ImportedProduct imp = importProduct(opts->source, o);
             printWarnings(imp.product);
@@ -198,7 +199,7 @@ Command addImportCommand(CLI::App& app) {
             std::cout << "wrote " << (out / "product.json").string() << " in " << s
                       << " s; every liaison is a guess from the geometry (\"detected\"): review them\n";
             if (opts->noCheck || imp.components.size() > 1) return imp.components.size() > 1 ? kNoPlan : kOk;
-            return checkPlans(out);
+            return checkPlans(imp, out);
           }};
 }
 

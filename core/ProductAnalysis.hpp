@@ -18,6 +18,11 @@ namespace asmplan {
 class ProductAnalysis {
  public:
   explicit ProductAnalysis(Product product);
+  // The same, with `geometry`'s directions and blocking relation when the
+  // product's candidate directions are its: the caller promises the same
+  // meshes, poses, liaisons and tolerance (a product that differs only in
+  // its stability, subassemblies or groups), and saves the sweeps.
+  ProductAnalysis(Product product, const ProductAnalysis& geometry);
   ProductAnalysis(const ProductAnalysis&) = delete;
   ProductAnalysis& operator=(const ProductAnalysis&) = delete;
 
@@ -30,6 +35,8 @@ class ProductAnalysis {
   BuildResult buildGraph(const BuildOptions& options = {}) const;
 
  private:
+  void derive();  // feasibility and stability, from the directions and blocking
+
   Product product_;
   DirectionSet directions_;
   std::optional<DirectionalBlocking> blocking_;

@@ -237,9 +237,8 @@ double extent(const TriangleMesh& m, const Eigen::Vector3d& axis) {
 // then -z, -y, -x, +z, +y, +x (CAD's up is +z). The base is
 // the largest part at the bottom (within 2% of the product's height of its
 // lowest point), which a fixture holds.
-void proposeStability(Product& p, ImportedProduct& out) {
+void proposeStability(Product& p, ImportedProduct& out, const ProductAnalysis& analysis) {
   p.hasGravity = true;
-  const ProductAnalysis analysis(p);
   const Eigen::Vector3d axes[] = {Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitX()};
   double stacked[3] = {0, 0, 0};
   for (const auto& c : out.contacts)
@@ -293,7 +292,7 @@ void proposeStability(Product& p, ImportedProduct& out) {
   if (standing.size() > 1 && estimateCandidateSplits(p).splits <= 1e5)
     for (const Choice* c : standing) {
       p.gravity = c->g, p.base = c->base;
-      const ProductAnalysis trial(p);
+      const ProductAnalysis trial(p, analysis);
       BuildOptions o;
       o.maxRootSplits = 1e5;
       o.deadline = Deadline::in(5);
@@ -547,7 +546,13 @@ ImportedProduct importProduct(const std::string& sourcePath, const ImportOptions
     out.groupEvidence.push_back(std::to_string(members.size()) + " instances of one shape in the CAD file");
   }
 
-  if (o.stability) proposeStability(p, out);
+  // The blocking relation, swept once: for the stability proposal and for
+  // planning what is written (ImportedProduct::analysis).
+  if (o.stability || o.analyse) {
+    const ProductAnalysis geometry(p);
+    if (o.stability) proposeStability(p, out, geometry);
+    out.analysis = std::make_shared<const ProductAnalysis>(p, geometry);
+  }
 
   // The contact graph's components.
   std::vector<int> root(p.parts.size());

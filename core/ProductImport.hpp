@@ -18,6 +18,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,7 @@
 #include "core/ComponentGaps.hpp"
 #include "core/ContactDetection.hpp"
 #include "core/Product.hpp"
+#include "core/ProductAnalysis.hpp"
 
 namespace asmplan {
 
@@ -38,6 +40,7 @@ struct ImportOptions {
   std::function<CadAssembly(const std::string&)> readCad;
   bool flatten = false;  // a CAD file's assembly tree gives no declared subassemblies
   bool stability = true;  // propose a gravity direction and a base from the geometry
+  bool analyse = false;   // ImportedProduct::analysis even without a stability proposal
 };
 
 struct ImportedProduct {
@@ -58,6 +61,10 @@ struct ImportedProduct {
   // The gravity direction and base proposed (product.json "stability"), why,
   // or why none was: the product stands along no axis.
   std::string stabilityEvidence;
+  // The product as written, analysed (directions, blocking, stability):
+  // what `plan` would compute on it. Set with a stability proposal or
+  // ImportOptions::analyse.
+  std::shared_ptr<const ProductAnalysis> analysis;
 };
 
 // Throws InputError naming the file for a missing source, an unreadable
