@@ -88,6 +88,7 @@ TEST(CliRealProducts, EveryAssemblyPlansOrSaysWhy) {
       const auto source = std::filesystem::exists(e.path() / "manifest.json") ? e.path() : e.path() / "meshes";
       if (!std::filesystem::exists(source)) continue;
       ++products;
+      if (!test::runsRealAssembly(source)) continue;
       const std::string name = e.path().filename().string();
       const std::string out = (dir / name).string();
       const Outcome imported = run("import " + source.string() + " --out " + out);
@@ -116,6 +117,7 @@ TEST(CliRealProducts, EveryAssemblyPlansOrSaysWhy) {
 TEST(CliRealProducts, ClutchPlansOnceItsOverlapsAreAccepted) {
   const auto data = test::sourceRoot() / "../shared/data/aplan/003_multiplate_clutch";
   if (!std::filesystem::exists(data)) GTEST_SKIP() << "no " << data;
+  if (!test::runsRealAssembly(data)) GTEST_SKIP() << "26 parts: under the sanitizers only the release suite runs it";
   const std::string out = (test::tempDir() / "clutch").string();
   const Outcome imported = run("import " + data.string() + " --out " + out);
   ASSERT_EQ(imported.code, 3) << imported.err;  // written, but no plan

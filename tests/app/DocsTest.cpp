@@ -38,7 +38,8 @@ TEST(Docs, ProductFormatExampleLoads) {
 TEST(Docs, ReadmeCommandsRun) {
   // Every line of the README's shell blocks that runs build/bin/asmplan. A
   // block that reads ../shared/data (the real assemblies beside the
-  // repository) runs only where that folder exists.
+  // repository) runs only where that folder exists, and not under the
+  // sanitizers (it animates a 53-part pump: the release suite runs it).
   std::istringstream readme(test::readFile(test::sourceRoot() / "README.md"));
   const bool haveData = std::filesystem::exists(test::sourceRoot() / "../shared/data");
   std::vector<std::vector<std::string>> blocks;
@@ -55,7 +56,7 @@ TEST(Docs, ReadmeCommandsRun) {
   for (const auto& block : blocks) {
     const bool needsData = std::any_of(block.begin(), block.end(),
                                        [](const std::string& l) { return l.find("../shared/data") != std::string::npos; });
-    if (needsData && !haveData) continue;
+    if (needsData && (!haveData || test::sanitized())) continue;
     for (const std::string& line : block) {
       // Commands run as they are, or on a virtual X server (xvfb-run).
       const std::string xvfb = "xvfb-run -a ";

@@ -97,7 +97,10 @@ std::string committedIndex() { return test::readFile(committed() / "index.md"); 
 
 TEST(PaperReport, CommittedCopyIsCurrent) {
   const fs::path out = test::tempDir() / "paper";
-  const std::string data = haveData() ? "../shared/data/aplan" : "none";
+  // Under the sanitizers, reproduce with the real assemblies takes eight
+  // minutes: CI checks the report without them, the release suite with.
+  const bool real = haveData() && !test::sanitized();
+  const std::string data = real ? "../shared/data/aplan" : "none";
   const std::string cmd = "cd '" + test::sourceRoot().string() + "' && " + ASMPLAN_BINARY + " reproduce --out '" +
                           out.string() + "' --data " + data + " > '" + out.string() + ".log' 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << test::readFile(out.string() + ".log");
@@ -113,7 +116,7 @@ TEST(PaperReport, CommittedCopyIsCurrent) {
     EXPECT_TRUE(test::readFile(out / name) == test::readFile(committed() / name)) << name << ": " << stale;
   }
   const std::string index = test::readFile(out / "index.md");
-  if (haveData()) {
+  if (real) {
     EXPECT_EQ(index, committedIndex()) << stale;
     return;
   }

@@ -134,6 +134,7 @@ TEST(Import, EveryAssemblyOfTheDataImports) {
   for (const std::string folder : {"001_bourjault_pen_simple", "002_bourjault_pen_complex", "003_multiplate_clutch",
                                    "004_shear_mold", "005_centrifugal_pump", "006_diaphragm_pump", "008_toy_truck"}) {
     if (!std::filesystem::exists(data(folder) / "manifest.json")) GTEST_SKIP() << "no " << data(folder);
+    if (!test::runsRealAssembly(data(folder))) continue;
     const ImportedProduct imp = importProduct(data(folder).string(), {});
     const Product& p = imp.product;
     EXPECT_EQ(p.liaisons.size(), imp.contacts.size()) << folder;

@@ -71,7 +71,7 @@ TEST(RealPlans, BestPlansAnimateWithoutCollisionsAlongFreeDirections) {
   for (const char* set : {"aplan", "more"})
     for (const auto& e : std::filesystem::directory_iterator(root / set)) {
       const auto source = std::filesystem::exists(e.path() / "manifest.json") ? e.path() : e.path() / "meshes";
-      if (!e.is_directory() || !std::filesystem::exists(source)) continue;
+      if (!e.is_directory() || !std::filesystem::exists(source) || !test::runsRealAssembly(source)) continue;
       const std::string name = e.path().filename().string();
       SCOPED_TRACE(name);
       Product p = importProduct(source.string(), {}).product;
@@ -130,6 +130,11 @@ TEST(RealPlans, BestPlansAnimateWithoutCollisionsAlongFreeDirections) {
     }
   // The clutch's modelled overlaps and the centrifugal pump's trapped
   // bracket: import names both (tests/app/ClusterCliTest.cpp).
+  if (test::sanitized()) {  // the small ones alone: every one plans
+    EXPECT_TRUE(unplanned.empty());
+    EXPECT_GE(planned.size(), 6u);
+    return;
+  }
   EXPECT_EQ(unplanned, (std::set<std::string>{"003_multiplate_clutch", "005_centrifugal_pump"}));
   EXPECT_GE(planned.size(), 10u);
 }

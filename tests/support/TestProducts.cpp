@@ -70,6 +70,26 @@ struct TempRoot {
 };
 }  // namespace
 
+bool sanitized() {
+#ifdef ASMPLAN_SANITIZED
+  return true;
+#else
+  return false;
+#endif
+}
+
+bool runsRealAssembly(const std::filesystem::path& source) {
+  if (!sanitized()) return true;
+  int parts = 0;
+  if (std::filesystem::exists(source / "manifest.json")) {
+    const std::string text = readFile(source / "manifest.json");
+    for (std::size_t at = text.find("\"mesh\""); at != std::string::npos; at = text.find("\"mesh\"", at + 1)) ++parts;
+  } else {
+    for (const auto& e : std::filesystem::directory_iterator(source)) parts += e.is_regular_file() ? 1 : 0;
+  }
+  return parts <= 20;
+}
+
 std::filesystem::path tempDir() {
   static TempRoot root;
   static int counter = 0;

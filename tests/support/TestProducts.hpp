@@ -24,6 +24,13 @@ void addLiaison(Product& p, const std::string& a, const std::string& b, Joint jo
 std::filesystem::path sourceRoot();
 std::filesystem::path simpleProductDir();
 
+// The real assemblies of ../shared/data that a test runs: all of them, but
+// under the sanitizers (CI's suite, five times slower) only those of at most
+// 20 parts; the release suite (cd build && ctest) runs every one. `source`
+// is an assembly's manifest folder or mesh folder.
+bool sanitized();
+bool runsRealAssembly(const std::filesystem::path& source);
+
 // A fresh temporary folder, removed at the end of the test process.
 std::filesystem::path tempDir();
 void writeFile(const std::filesystem::path& path, const std::string& text);
