@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "core/ClusterProposal.hpp"
+#include "core/FclMesh.hpp"
 #include "core/MeshErosion.hpp"
 #include "core/PlanSearch.hpp"
 #include "core/ProductAnalysis.hpp"
@@ -27,16 +28,6 @@ namespace {
 
 using Model = fcl::BVHModel<fcl::OBBRSSd>;
 
-std::shared_ptr<Model> model(const TriangleMesh& m) {
-  auto out = std::make_shared<Model>();
-  std::vector<fcl::Vector3d> v(m.vertices.begin(), m.vertices.end());
-  std::vector<fcl::Triangle> t;
-  for (const auto& x : m.triangles) t.emplace_back(x[0], x[1], x[2]);
-  out->beginModel(static_cast<int>(t.size()), static_cast<int>(v.size()));
-  out->addSubModel(v, t);
-  out->endModel();
-  return out;
-}
 
 // The part pairs that collide at time t (boxes first).
 std::set<std::pair<int, int>> collisions(const Product& p, const Storyboard& sb, double t,
@@ -107,7 +98,7 @@ TEST(RealPlans, BestPlansAnimateWithoutCollisionsAlongFreeDirections) {
       std::vector<Eigen::AlignedBox3d> boxes;
       for (const auto& part : p.parts) {
         const TriangleMesh m = erode(*part.mesh, p.contactTolerance / 2);
-        models.push_back(model(m));
+        models.push_back(fclModel<fcl::OBBRSSd>(m.vertices, m.triangles));
         boxes.push_back(m.bounds());
       }
       const auto assembled = collisions(p, sb, sb.duration, models, boxes);
