@@ -2,6 +2,7 @@
 // blocking relation (reference §3), computed by the code the planner uses:
 // for each direction d and each part i, the parts that block i when i
 // translates along d to infinity.
+#include <algorithm>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
@@ -14,6 +15,7 @@
 #include "core/GraphJson.hpp"
 #include "core/InputError.hpp"
 #include "core/Interference.hpp"
+#include "core/Interlock.hpp"
 #include "core/PartSetSyntax.hpp"
 
 namespace asmplan::app {
@@ -137,6 +139,17 @@ Command addBlockingCommand(CLI::App& app) {
             for (auto [i, k] : b.ignoredOverlaps())
               ign.push_back({p.parts[static_cast<std::size_t>(i)].name, p.parts[static_cast<std::size_t>(k)].name});
             j["ignored_overlaps"] = ign;
+            // Interlocked pairs: blocked every way without overlapping (only
+            // meaningful over the planner's own directions).
+            std::vector<std::pair<int, int>> interlocked;
+            if (opts->directions.empty())
+              for (auto [i, k] : inseparablePairs(p, b))
+                if (std::find(b.overlaps().begin(), b.overlaps().end(), std::pair{i, k}) == b.overlaps().end())
+                  interlocked.push_back({i, k});
+            nlohmann::ordered_json il = nlohmann::ordered_json::array();
+            for (auto [i, k] : interlocked)
+              il.push_back({p.parts[static_cast<std::size_t>(i)].name, p.parts[static_cast<std::size_t>(k)].name});
+            j["interlocks"] = il;
             if (opts->json) {
               std::cout << j.dump(2) << "\n";
               return kOk;
@@ -157,6 +170,7 @@ Command addBlockingCommand(CLI::App& app) {
               }
             }
             for (auto [i, k] : b.overlaps()) std::cout << overlapAdvice(p, i, k) << "\n";
+            for (auto [i, k] : interlocked) std::cout << inseparableAdvice(p, i, k, b) << "\n";
             for (const auto& f : b.fits())
               std::cout << p.parts[static_cast<std::size_t>(f.a)].name << " and " << p.parts[static_cast<std::size_t>(f.b)].name
                         << " interpenetrate as a fit (product.json \"fit\"): tested with "

@@ -565,8 +565,17 @@ class Report {
       md_ << "Not in the table: asmplan finds no assembly plan for these as imported (the liaisons guessed from "
              "the contacts, and the proposed clusters, are where a user would look next, in the imported "
              "product.json). What it says:\n\n";
-      for (const auto& r : failed)
-        md_ << "- " << r.name << " (" << r.parts << " parts, " << r.how << "): `" << r.noPlan << "`\n";
+      for (const auto& r : failed) {  // a reason of several lines ("\n  - ...") as nested items
+        const std::string sep = "\n  - ";
+        std::size_t at = r.noPlan.find(sep);
+        md_ << "- " << r.name << " (" << r.parts << " parts, " << r.how << "): `" << r.noPlan.substr(0, at) << "`\n";
+        while (at != std::string::npos) {
+          const std::size_t next = r.noPlan.find(sep, at + sep.size());
+          md_ << "  - `" << r.noPlan.substr(at + sep.size(), next == std::string::npos ? next : next - at - sep.size())
+              << "`\n";
+          at = next;
+        }
+      }
       md_ << "\n";
     }
   }

@@ -11,6 +11,8 @@ add_library(asmplan_core STATIC
   CostModel.cpp
   Counts.cpp
   DirectionalBlocking.cpp
+  SilhouetteSweep.cpp
+  Interlock.cpp
   ExhaustiveSearch.cpp
   FamilySizes.cpp
   FixedSequence.cpp

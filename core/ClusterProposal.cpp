@@ -379,6 +379,10 @@ class Clusterer {
 ClusterProposal proposeClusters(const ProductAnalysis& analysis, const ClusterOptions& options) {
   const Product& p = analysis.product();
   ClusterProposal out;
+  if (!analysis.inseparablePairs().empty()) {
+    out.unresolved.push_back("the product has no plan even flat: " + analysis.inseparableReason());
+    return out;
+  }
   // Clusters only remove plans: a product small enough to build flat that
   // has no plan flat has none with clusters either.
   if (estimateCandidateSplits(p).splits <= options.flatCheckSplits) {

@@ -10,6 +10,7 @@
 #include <fcl/fcl.h>
 
 #include "core/FclMesh.hpp"
+#include "core/FixedText.hpp"
 
 namespace asmplan {
 
@@ -56,14 +57,6 @@ void touching(const TriangleMesh& m, const Eigen::AlignedBox3d& box, const std::
   }
 }
 
-std::string fixed(double x, int digits = 2) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(digits);
-  s << x;
-  return s.str();
-}
-
 void classify(Contact& c, const std::vector<Eigen::Vector3d>& normals, const std::vector<double>& areas,
               const std::vector<Eigen::Vector3d>& centres) {
   double total = 0;
@@ -84,7 +77,7 @@ void classify(Contact& c, const std::vector<Eigen::Vector3d>& normals, const std
   if (lambda[2] > 0.95) {
     c.kind = Contact::Planar;
     c.axis = eig.eigenvectors().col(2).normalized();
-    c.evidence = "the touching faces share one normal (" + fixed(100 * lambda[2], 0) + "% of their area)";
+    c.evidence = "the touching faces share one normal (" + fixedText(100 * lambda[2], 0) + "% of their area)";
     return;
   }
   // A cylinder: normals across one axis, perhaps with a shoulder face along it.
@@ -118,13 +111,13 @@ void classify(Contact& c, const std::vector<Eigen::Vector3d>& normals, const std
     c.axis = axis;
     c.point = cx * u + cy * w + meanAlong * axis;
     c.radius = std::sqrt(r2);
-    c.evidence = "the touching faces turn about one axis (" + fixed(100 * side / total, 0) + "% of their area; radius " +
-                 fixed(c.radius) + ")" + (end > 0 ? ", with a shoulder face across it" : "");
+    c.evidence = "the touching faces turn about one axis (" + fixedText(100 * side / total, 0) + "% of their area; radius " +
+                 fixedText(c.radius) + ")" + (end > 0 ? ", with a shoulder face across it" : "");
     return;
   }
   c.kind = Contact::Other;
-  c.evidence = "the touching faces are neither one plane nor one cylinder (normal spread " + fixed(lambda[0], 2) + ", " +
-               fixed(lambda[1], 2) + ", " + fixed(lambda[2], 2) + ")";
+  c.evidence = "the touching faces are neither one plane nor one cylinder (normal spread " + fixedText(lambda[0], 2) + ", " +
+               fixedText(lambda[1], 2) + ", " + fixedText(lambda[2], 2) + ")";
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <thread>
 
 #include "core/FclMesh.hpp"
+#include "core/SilhouetteSweep.hpp"
 #include "core/Interference.hpp"
 #include "core/MeshErosion.hpp"
 #include "core/WorkerThreads.hpp"
@@ -20,80 +21,8 @@ namespace asmplan {
 
 namespace {
 
-// Oriented bounding-volume trees: FCL collides them in place. (For AABB
-// trees it copies both models on every query.)
-using Model = fcl::BVHModel<fcl::OBBd>;
-
-std::shared_ptr<Model> makeModel(const std::vector<Eigen::Vector3d>& vs,
-                                 const std::vector<std::array<std::uint32_t, 3>>& ts) {
-  return fclModel<fcl::OBBd>(vs, ts);
-}
-
-// A mesh's edges with the faces on each side, computed once per part: the
-// silhouette for a direction is then a scan of this table.
-struct EdgeTable {
-  struct Edge {
-    std::uint32_t a, b;
-    std::int64_t left = -1, right = -1;  // faces; right -1: a boundary edge, or one of more than two faces
-  };
-  std::vector<Edge> edges;
-  std::vector<Eigen::Vector3d> faceNormal;
-};
-
-EdgeTable edgeTable(const TriangleMesh& m) {
-  EdgeTable t;
-  t.faceNormal.resize(m.triangles.size());
-  std::vector<std::pair<std::pair<std::uint32_t, std::uint32_t>, std::size_t>> all;
-  all.reserve(m.triangles.size() * 3);
-  for (std::size_t f = 0; f < m.triangles.size(); ++f) {
-    const auto& tr = m.triangles[f];
-    t.faceNormal[f] = (m.vertices[tr[1]] - m.vertices[tr[0]]).cross(m.vertices[tr[2]] - m.vertices[tr[0]]);
-    for (int k = 0; k < 3; ++k) all.push_back({std::minmax(tr[k], tr[(k + 1) % 3]), f});
-  }
-  std::sort(all.begin(), all.end());
-  for (std::size_t k = 0; k < all.size();) {
-    std::size_t e = k;
-    while (e < all.size() && all[e].first == all[k].first) ++e;
-    EdgeTable::Edge edge{all[k].first.first, all[k].first.second, static_cast<std::int64_t>(all[k].second), -1};
-    if (e - k == 2) edge.right = static_cast<std::int64_t>(all[k + 1].second);
-    t.edges.push_back(edge);
-    k = e;
-  }
-  return t;
-}
-
-// The surface swept by the silhouette edges of `m` translating by `length`
-// along d. Together with the reverse sweep of the other part, it meets the
-// other part exactly when the translation collides (a first contact is a
-// vertex of one part on a face of the other, or an edge on an edge).
-std::shared_ptr<Model> silhouetteSweep(const TriangleMesh& m, const EdgeTable& table, const Eigen::Vector3d& d,
-                                       double length) {
-  auto sign = [&](std::int64_t f) {
-    const Eigen::Vector3d& n = table.faceNormal[static_cast<std::size_t>(f)];
-    const double s = n.dot(d);
-    const double eps = 1e-12 * n.norm();
-    return s > eps ? 1 : (s < -eps ? -1 : 0);
-  };
-  std::vector<Eigen::Vector3d> vs;
-  std::vector<std::array<std::uint32_t, 3>> ts;
-  const Eigen::Vector3d shift = d * length;
-  for (const auto& e : table.edges) {
-    bool silhouette = e.right < 0;
-    if (!silhouette) silhouette = sign(e.left) != sign(e.right) || sign(e.left) == 0;
-    if (!silhouette) continue;
-    const auto base = static_cast<std::uint32_t>(vs.size());
-    const Eigen::Vector3d& a = m.vertices[e.a];
-    const Eigen::Vector3d& b = m.vertices[e.b];
-    vs.push_back(a);
-    vs.push_back(b);
-    vs.push_back(b + shift);
-    vs.push_back(a + shift);
-    ts.push_back({base, base + 1, base + 2});
-    ts.push_back({base, base + 2, base + 3});
-  }
-  if (ts.empty()) return nullptr;
-  return makeModel(vs, ts);
-}
+using Model = SweepModel;
+const auto makeModel = makeSweepModel;
 
 bool collides(const std::shared_ptr<Model>& a, const std::shared_ptr<Model>& b) { return fclCollide(a, b); }
 
@@ -330,6 +259,16 @@ DirectionalBlocking DirectionalBlocking::compute(const Product& p, const Directi
   work();
   for (auto& th : pool) th.join();
   b.sweeps_ = swept;
+  // A declared path: the part leaves its partner along it, and the partner
+  // leaves the part the opposite way, whatever the straight sweeps found.
+  for (const auto& l : p.liaisons) {
+    if (!l.hasLeaves) continue;
+    const int mover = l.leavesPart, other = mover == l.a ? l.b : l.a;
+    const int d = directions.find(l.leavesAlong);
+    if (d < 0) throw std::logic_error("DirectionalBlocking: a liaison's \"leaves\" is not a candidate direction");
+    b.blockers_[static_cast<std::size_t>(d) * n + mover].reset(other);
+    if (const int od = directions.opposite[d]; od >= 0) b.blockers_[static_cast<std::size_t>(od) * n + other].reset(mover);
+  }
   return b;
 }
 

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "core/FclMesh.hpp"
+#include "core/FixedText.hpp"
 #include "core/MeshErosion.hpp"
 
 namespace asmplan {
@@ -59,14 +60,6 @@ bool crossingSegment(const std::array<Eigen::Vector3d, 3>& a, const std::array<E
   p = alo > blo ? palo : pblo;
   q = ahi < bhi ? pahi : pbhi;
   return true;
-}
-
-std::string fixed(double x, int digits) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(digits);
-  s << x;
-  return s.str();
 }
 
 // The share of the area whose normals, seen along `axis`, fall into the
@@ -212,15 +205,15 @@ Interference analyseInterference(const TriangleMesh& a, const TriangleMesh& b, d
       out.shape = Interference::Fit;
       out.evidence = std::string(out.threaded ? "the crossing faces are a thread's flanks about one axis (a modelled thread"
                                               : "the crossing faces turn about one axis (a press fit") +
-                     ", radius " + fixed(out.radius, 2) + ", " + fixed(out.depth, 2) + " deep)";
+                     ", radius " + fixedText(out.radius, 2) + ", " + fixedText(out.depth, 2) + " deep)";
       return out;
     }
     out.threaded = false;
     out.evidence = out.depth > 0 ? "the crossing faces turn about one axis, but are neither a thread's flanks nor the "
                                    "side of a cylinder pressed into a bore: not a thread or a press fit"
                                  : "the crossing faces turn about one axis, but drawing either part in towards it by " +
-                                       fixed(most, 2) + " (" + fixed(100 * kFitDepthShare, 0) + "% of their radius " +
-                                       fixed(out.radius, 2) + ") does not free them: not a thread or a press fit";
+                                       fixedText(most, 2) + " (" + fixedText(100 * kFitDepthShare, 0) + "% of their radius " +
+                                       fixedText(out.radius, 2) + ") does not free them: not a thread or a press fit";
     break;
   }
   // Where the overlap is thinnest: the direction of least spread of the
@@ -234,7 +227,7 @@ Interference analyseInterference(const TriangleMesh& a, const TriangleMesh& b, d
   for (const auto& x : c.ends) lo = std::min(lo, x.dot(dir)), hi = std::max(hi, x.dot(dir));
   if (out.evidence.empty()) {
     out.evidence = "the crossing faces are neither one plane nor turned about one axis (normal spread " +
-                   fixed(lambda[0], 2) + ", " + fixed(lambda[1], 2) + ", " + fixed(lambda[2], 2) + ")";
+                   fixedText(lambda[0], 2) + ", " + fixedText(lambda[1], 2) + ", " + fixedText(lambda[2], 2) + ")";
   }
   out.axis = dir;
   out.depth = hi - lo;
@@ -263,7 +256,7 @@ double fitSeparation(const TriangleMesh& inner, const TriangleMesh& outer, const
 
 std::string overlapAdvice(const std::string& a, const std::string& b, const Interference& f) {
   auto vec = [](const Eigen::Vector3d& v) {
-    auto r = [](double x) { return fixed(std::abs(x) < 5e-4 ? 0.0 : x, 3); };
+    auto r = [](double x) { return fixedText(std::abs(x) < 5e-4 ? 0.0 : x, 3); };
     return "[" + r(v.x()) + ", " + r(v.y()) + ", " + r(v.z()) + "]";
   };
   std::string s = a + " and " + b + " interpenetrate in the assembled pose (" + f.evidence + ")";
@@ -271,7 +264,7 @@ std::string overlapAdvice(const std::string& a, const std::string& b, const Inte
     return s + ": they block each other in every direction; to plan it as a " + (f.threaded ? "thread" : "press fit") +
            ", add \"fit\": {\"axis\": " + vec(f.axis) + ", \"point\": " + vec(f.point) +
            "} to their liaison in product.json";
-  s += ", " + fixed(f.depth, 2) + " thick along " + vec(f.axis) + " around " + vec(f.centre);
+  s += ", " + fixedText(f.depth, 2) + " thick along " + vec(f.axis) + " around " + vec(f.centre);
   return s + ": they block each other in every direction; fix the meshes, or if the overlap is a modelling error, add "
              "\"overlap\": \"ignore\" to their liaison in product.json (then they never block each other)";
 }

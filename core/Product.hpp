@@ -52,6 +52,12 @@ struct Liaison {
   // product.json "overlap": "ignore": the meshes overlap by a modelling
   // error; the two parts never block each other.
   bool overlapIgnored = false;
+  // product.json "leaves": {"part": P, "along": v}: P leaves the other part
+  // along v, by a path the straight-line test cannot see (a screw drawn out
+  // through a window, a casing freed of a collar the model makes too big).
+  bool hasLeaves = false;
+  int leavesPart = -1;
+  Eigen::Vector3d leavesAlong = Eigen::Vector3d::UnitZ();  // unit
 };
 
 // A split forced feasible or infeasible by the model, where geometry cannot tell.

@@ -4,7 +4,11 @@
 #pragma once
 
 #include <memory>
+#include <mutex>
 #include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "core/AndOrGraphBuilder.hpp"
 #include "core/DirectionalBlocking.hpp"
@@ -31,17 +35,34 @@ class ProductAnalysis {
   const DirectionalBlocking* blocking() const { return blocking_ ? &*blocking_ : nullptr; }
   const SplitFeasibility& feasibility() const { return *feasibility_; }
   const Stability& stability() const { return *stability_; }
+  // Pairs of parts that block each other along every direction (no plan
+  // can separate them; core/Interlock.hpp), and why, with the line of
+  // product.json that accepts each; "" when there are none. The reason is
+  // worked out on first use (its sweeps take seconds) and shared with the
+  // analyses that reuse this one's blocking.
+  const std::vector<std::pair<int, int>>& inseparablePairs() const { return inseparable_->pairs; }
+  const std::string& inseparableReason() const;
 
+  // Refused at once (NotAssemblable, with inseparableReason) when some pair
+  // can never be separated.
   BuildResult buildGraph(const BuildOptions& options = {}) const;
 
  private:
   void derive();  // feasibility and stability, from the directions and blocking
+  void findInseparable();
+
+  struct Inseparable {
+    std::vector<std::pair<int, int>> pairs;
+    std::once_flag described;
+    std::string reason;
+  };
 
   Product product_;
   DirectionSet directions_;
   std::optional<DirectionalBlocking> blocking_;
   std::unique_ptr<SplitFeasibility> feasibility_;
   std::unique_ptr<Stability> stability_;
+  std::shared_ptr<Inseparable> inseparable_;
 };
 
 }  // namespace asmplan

@@ -237,7 +237,7 @@ Product loadProduct(const std::string& path, const LoadOptions& options) {
     std::map<std::pair<int, int>, std::size_t> seen;
     for (std::size_t k = 0; k < ls->arraySize(); ++k) {
       const auto lr = ls->at(k);
-      lr.onlyKeys({"parts", "joint", "operation", "fit", "overlap", "detected"});
+      lr.onlyKeys({"parts", "joint", "operation", "fit", "overlap", "leaves", "detected"});
       if (auto d = lr.optionalField("detected")) d->onlyKeys({"guess", "review"});  // what import guessed, for the reader
       const auto pf = lr.field("parts");
       if (pf.arraySize() != 2) pf.fail("a liaison joins exactly two parts");
@@ -288,6 +288,19 @@ Product loadProduct(const std::string& path, const LoadOptions& options) {
         if (o->string() != "ignore") o->fail("the only value is \"ignore\" (the meshes overlap by a modelling error)");
         if (l.hasFit) o->fail("a liaison is a \"fit\" or has its \"overlap\" ignored, not both");
         l.overlapIgnored = true;
+      }
+      if (auto v = lr.optionalField("leaves")) {
+        v->requireObject();
+        v->onlyKeys({"part", "along"});
+        const auto part = v->field("part");
+        const std::string s = part.string();
+        auto it = index.find(s);
+        if (it == index.end() || (it->second != l.a && it->second != l.b))
+          part.fail("\"" + s + "\" is not one of the liaison's two parts");
+        if (l.overlapIgnored) v->fail("a liaison whose \"overlap\" is ignored never blocks: it needs no \"leaves\"");
+        l.hasLeaves = true;
+        l.leavesPart = it->second;
+        l.leavesAlong = unitVector(v->field("along"));
       }
       p.liaisons.push_back(std::move(l));
     }

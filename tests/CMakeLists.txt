@@ -12,6 +12,7 @@ add_executable(asmplan_core_tests
   core/ClusterProposalTest.cpp
   core/HierarchyTest.cpp
   core/InterferenceTest.cpp
+  core/InterlockTest.cpp
   core/CountsTest.cpp
   core/DirectionalBlockingTest.cpp
   core/ImportTest.cpp

@@ -73,13 +73,15 @@ TEST(CliCluster, BadRequestsExitTwo) {
 // clusters proposed are written, and it plans (and its best tree renders),
 // or asmplan says why: the clutch's housing is modelled through its hub and
 // first plate (import names both overlaps and the line that accepts them,
-// and with those lines the clutch plans), and the centrifugal pump's bearing
-// bracket cannot leave its casing.
+// and with those lines the clutch plans), and the centrifugal pump's casing
+// is interlocked with its bearing bracket (a collar behind a hole too small
+// for it): import, cluster and plan name the pair and the "leaves" line.
 TEST(CliRealProducts, EveryAssemblyPlansOrSaysWhy) {
   const auto root = test::sourceRoot() / "../shared/data";
   if (!std::filesystem::exists(root / "aplan")) GTEST_SKIP() << "no " << root;
-  const std::map<std::string, std::string> noPlan{{"003_multiplate_clutch", "cannot be taken apart"},
-                                                  {"005_centrifugal_pump", "no plan"}};
+  const std::map<std::string, std::string> noPlan{
+      {"003_multiplate_clutch", "1_001 and 2_001 interpenetrate"},
+      {"005_centrifugal_pump", "15_001 and 1_001 interlock"}};
   const auto dir = test::tempDir();
   int products = 0;
   for (const char* set : {"aplan", "more"})
@@ -93,14 +95,15 @@ TEST(CliRealProducts, EveryAssemblyPlansOrSaysWhy) {
       const std::string out = (dir / name).string();
       const Outcome imported = run("import " + source.string() + " --out " + out);
       // import plans what it wrote: 3 when no plan exists flat.
-      ASSERT_EQ(imported.code, name == "003_multiplate_clutch" ? 3 : 0)
-          << name << ": " << imported.err << imported.out;
+      const auto why = noPlan.find(name);
+      ASSERT_EQ(imported.code, why != noPlan.end() ? 3 : 0) << name << ": " << imported.err << imported.out;
       const Outcome clustered = run("cluster " + out + " --write");
       ASSERT_EQ(clustered.code, 0) << name << ": " << clustered.err;
       const Outcome plan = run("plan " + out);
-      if (auto it = noPlan.find(name); it != noPlan.end()) {
-        EXPECT_NE(plan.code, 0) << name;
-        EXPECT_NE((clustered.out + plan.err).find(it->second), std::string::npos) << name << ": " << clustered.out << plan.err;
+      if (why != noPlan.end()) {
+        EXPECT_EQ(plan.code, 3) << name;
+        for (const std::string& said : {imported.out, clustered.out, plan.err})
+          EXPECT_NE(said.find(why->second), std::string::npos) << name << ": " << said;
         continue;
       }
       ASSERT_EQ(plan.code, 0) << name << ": " << plan.err << clustered.out;
