@@ -10,6 +10,7 @@
 #include "app/DiagramRequest.hpp"
 #include "core/AtomicFile.hpp"
 #include "core/InputError.hpp"
+#include "core/NoPlanReason.hpp"
 #include "core/StateGraph.hpp"
 #include "render/Diagram.hpp"
 #include "render/Image.hpp"
@@ -93,17 +94,34 @@ Command addRenderCommand(CLI::App& app) {
                                "the graph of assembly states is drawn as PNG only");
             checkOutputFile(opts->out);  // before building and drawing, which can take long
             GraphSession& s = opts->session;
-            if (int rc = s.build(); rc != kOk) return rc;
-            const AndOrGraph& g = s.built.graph;
+            // A product that does not plan is drawn all the same, as far as
+            // its graph goes (the whole product alone when it cannot be
+            // taken apart at all), what is at fault tinted.
+            const int rc = s.build();
+            const bool unsplit = rc == kNoPlan && s.built.status == BuildStatus::NotAssemblable;
+            if (rc != kOk && !unsplit) return rc;
             const Product& p = s.analysis->product();
-            if (opts->states) return renderStates(g, *opts);
+            const AndOrGraph whole = unsplit ? wholeProductGraph(p, s.analysis->directions()) : AndOrGraph{};
+            const AndOrGraph& g = unsplit ? whole : s.built.graph;
+            if (opts->states) return unsplit ? rc : renderStates(g, *opts);
             std::string reason;
             render::DiagramOptions o = diagramOptions(g, p, {opts->highlights, opts->tree}, reason);
             if (!reason.empty()) {
               std::cerr << "asmplan: " << p.name << ": " << reason << "\n";
               return kNoPlan;
             }
-            o.title = opts->title;
+            const std::string noPlan = unsplit ? s.built.message : noPlanReason(p, g);
+            if (!noPlan.empty() && o.highlights.size() < render::kMaxHighlights) {
+              render::DiagramHighlight h;
+              for (std::uint32_t v = 0; v < g.nodeCount(); ++v)
+                if (g.nodeSize(v) > 1 && g.firstArc(v) == g.lastArc(v)) h.marked.push_back(v);
+              const PartSet fault = noPlanParts(*s.analysis, s.built);
+              h.name = "no plan: the stuck cards cannot be taken apart" +
+                       (fault.any() ? " (at fault: " + p.partSetName(fault) + ")" : std::string());
+              o.highlights.push_back(h);
+              if (opts->title.empty()) o.title = p.name + ": no assembly plan";
+            }
+            if (!opts->title.empty()) o.title = opts->title;
             o.thumbnails = !opts->noThumbnails;
             o.width = opts->width;
             o.height = opts->height;
@@ -118,7 +136,8 @@ Command addRenderCommand(CLI::App& app) {
             writeFileAtomically(opts->out, [&](std::ostream& os) {
               os.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
             });
-            std::cout << "wrote " << opts->out << "\n";
+            std::cout << "wrote " << opts->out << (noPlan.empty() ? "" : " (no plan: the cards marked stuck cannot be taken apart)")
+                      << "\n";
             return kOk;
           }};
 }

@@ -743,6 +743,19 @@ SplitEstimate estimateCandidateSplits(const Product& p) {
                                                           : estimateWith<8, false>(p);
 }
 
+namespace {
+
+// The descriptive data a graph copies from its product.
+void describe(AndOrGraph& g, const Product& p, const DirectionSet& directions) {
+  g.productName = p.name;
+  for (const auto& part : p.parts) g.partNames.push_back(part.name);
+  for (const auto& op : p.operations) g.operationNames.push_back(op.name);
+  g.directions = directions.vectors;
+  g.directionNames = directions.names;
+}
+
+}  // namespace
+
 BuildResult buildAndOrGraph(const Product& p, const SplitFeasibility& feasibility, const DirectionSet& directions,
                             const BuildOptions& options) {
   if (options.maxArity < 2) throw std::invalid_argument("buildAndOrGraph: maxArity must be at least 2");
@@ -759,13 +772,23 @@ BuildResult buildAndOrGraph(const Product& p, const SplitFeasibility& feasibilit
                   : n <= 128 ? run<2, false>(p, feasibility, options)
                   : n <= 256 ? run<4, false>(p, feasibility, options)
                              : run<8, false>(p, feasibility, options);
-  AndOrGraph& g = r.graph;
-  g.productName = p.name;
-  for (const auto& part : p.parts) g.partNames.push_back(part.name);
-  for (const auto& op : p.operations) g.operationNames.push_back(op.name);
-  g.directions = directions.vectors;
-  g.directionNames = directions.names;
+  describe(r.graph, p, directions);
   return r;
+}
+
+AndOrGraph wholeProductGraph(const Product& p, const DirectionSet& directions) {
+  if (p.partCount() < 1) throw std::invalid_argument("wholeProductGraph: the product has no parts");
+  AndOrGraph g;
+  AndOrGraphAssembler a(g);
+  const int n = p.partCount();
+  const int words = n <= 64 ? 1 : n <= 128 ? 2 : n <= 256 ? 4 : 8;  // as the builder stores them
+  a.words() = words;
+  const PartSet all = p.allParts();
+  for (int k = 0; k < words; ++k) a.masks().push_back(all.w[static_cast<std::size_t>(k)]);
+  a.dof().push_back(static_cast<std::int16_t>(internalDof(p, all)));
+  a.arcBegin() = {0, 0};
+  describe(g, p, directions);
+  return g;
 }
 
 }  // namespace asmplan

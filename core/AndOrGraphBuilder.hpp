@@ -88,4 +88,9 @@ SplitEstimate estimateCandidateSplits(const Product& p);
 BuildResult buildAndOrGraph(const Product& p, const SplitFeasibility& feasibility, const DirectionSet& directions,
                             const BuildOptions& options = {});
 
+// The graph of a product that cannot be taken apart at all (a build that
+// ended NotAssemblable): its one node, the whole product, without hyperarcs.
+// What `render` draws to show such a product.
+AndOrGraph wholeProductGraph(const Product& p, const DirectionSet& directions);
+
 }  // namespace asmplan

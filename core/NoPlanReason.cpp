@@ -64,6 +64,11 @@ std::string noPlanReason(const Product& p, const AndOrGraph& g) {
 PartSet noPlanParts(const ProductAnalysis& a, const BuildResult& r) {
   const Product& p = a.product();
   if (r.status == BuildStatus::NotAssemblable) {
+    if (!a.inseparablePairs().empty()) {
+      PartSet pairs;
+      for (auto [i, j] : a.inseparablePairs()) pairs.set(i), pairs.set(j);
+      return pairs;
+    }
     auto comps = liaisonComponents(p);
     if (comps.size() > 1) {
       std::stable_sort(comps.begin(), comps.end(), [](const PartSet& x, const PartSet& y) { return x.count() > y.count(); });

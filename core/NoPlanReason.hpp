@@ -17,7 +17,8 @@ std::string noPlanReason(const Product& p, const BuildResult& r);
 // The same for a built graph: which subassemblies cannot be taken apart.
 std::string noPlanReason(const Product& p, const AndOrGraph& g);
 
-// The parts to show when no plan exists: the parts outside the largest
+// The parts to show when no plan exists: the pairs that can never be
+// separated (core/Interlock.hpp), the parts outside the largest
 // component of a liaison graph that falls apart, the parts that fall out
 // of a whole product that does not stand, or the smallest subassembly
 // that cannot be taken apart. Empty when a plan exists or nothing smaller

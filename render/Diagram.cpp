@@ -198,7 +198,8 @@ DiagramPicture DiagramPainter::paint(const DiagramOptions& options) {
   Picture& pic = b.picture;
   std::vector<std::string> legend;
   for (std::size_t k = 0; k < o.highlights.size(); ++k)
-    legend.push_back(o.highlights[k].name + (o.highlights[k].marked.empty() ? "" : "; its blocks tinted"));
+    legend.push_back(o.highlights[k].name +
+                     (o.highlights[k].marked.empty() || o.highlights[k].trees.empty() ? "" : "; its blocks tinted"));
   const double titleH = 46, legendH = legend.empty() ? 18 : 14 + 16.0 * static_cast<double>(legend.size());
   std::string title = o.title;
   if (title.empty()) {
@@ -318,7 +319,8 @@ DiagramPicture DiagramPainter::paint(const DiagramOptions& options) {
     double y = y0 + h - pad - kLabel;
     pic.items.push_back(Picture::Text{x0 + pad, y, cd.heading, kLabel, kInk, Picture::Align::Left, true});
     if (cd.summaryLayer < 0 && !mk.empty())
-      pic.items.push_back(Picture::Text{x0 + w - pad, y, "block", kLabel, colourOf(mk[0]), Picture::Align::Right, true});
+      pic.items.push_back(Picture::Text{x0 + w - pad, y, o.highlights[mk[0]].trees.empty() ? "stuck" : "block", kLabel,
+                                        colourOf(mk[0]), Picture::Align::Right, true});
     if (o.thumbnails && cd.summaryLayer < 0) {
       {
         const std::uint8_t r = fill.a == 255 ? fill.r : static_cast<std::uint8_t>((fill.r * fill.a + 255 * (255 - fill.a)) / 255);

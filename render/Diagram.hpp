@@ -18,7 +18,7 @@ namespace asmplan::render {
 struct DiagramHighlight {
   std::string name;                               // for the legend: "best plans (cost 11)"
   std::vector<std::vector<std::uint32_t>> trees;  // each tree's hyperarcs, drawn in the highlight's colour
-  std::vector<std::uint32_t> marked;     // nodes marked as well (a configuration's blocks)
+  std::vector<std::uint32_t> marked;     // nodes marked as well (a configuration's blocks; alone: what is at fault)
 };
 
 struct DiagramOptions {

@@ -55,6 +55,48 @@ TEST(CliRender, SizeAndTreeAlone) {
   ASSERT_EQ(render("--synthetic complete:9 --highlight best --out " + (dir / "s.png").string()).code, 0);
 }
 
+// A product that does not plan is drawn as far as its graph goes, the
+// subassemblies that cannot be taken apart marked "stuck": a chain of three
+// caps whose overrides glue what is left after either end comes off; and
+// two caps in one place, which cannot be split at all (one card).
+TEST(CliRender, ProductWithoutAPlanIsDrawnWithWhatIsStuck) {
+  const auto dir = test::tempDir();
+  std::filesystem::create_directories(dir / "chain");
+  std::filesystem::copy(test::simpleProductDir() / "meshes", dir / "chain" / "meshes");
+  test::writeFile(dir / "chain" / "product.json", R"({"name": "chain",
+    "parts": [{"name": "a", "mesh": "meshes/cap.obj"},
+              {"name": "b", "mesh": "meshes/cap.obj", "pose": {"translation": [0, 0, 30]}},
+              {"name": "c", "mesh": "meshes/cap.obj", "pose": {"translation": [0, 0, 60]}}],
+    "liaisons": [{"parts": ["a", "b"], "joint": {"type": "rigid"}, "operation": "screw"},
+                 {"parts": ["b", "c"], "joint": {"type": "rigid"}, "operation": "screw"}],
+    "splits": [{"split": "a|b", "feasible": false, "reason": "glued"},
+               {"split": "b|c", "feasible": false, "reason": "glued"}]})");
+  const std::string chain = (dir / "chain").string();
+  ASSERT_EQ(render(chain + " --out " + (dir / "chain.svg").string()).code, 0);
+  const std::string svg = test::readFile(dir / "chain.svg");
+  EXPECT_NE(svg.find("chain: no assembly plan"), std::string::npos);
+  EXPECT_NE(svg.find("no plan: the stuck cards cannot be taken apart (at fault: a+b)"), std::string::npos);
+  std::size_t stuck = 0;
+  for (std::size_t at = svg.find(">stuck<"); at != std::string::npos; at = svg.find(">stuck<", at + 1)) ++stuck;
+  EXPECT_EQ(stuck, 2u) << "a+b and b+c";
+  ASSERT_EQ(render(chain + " --out " + (dir / "chain.png").string()).code, 0);
+  EXPECT_GT(render::readPng((dir / "chain.png").string()).width, 300);
+  EXPECT_EQ(render(chain + " --tree best --out " + (dir / "best.png").string()).code, 3);
+  EXPECT_FALSE(std::filesystem::exists(dir / "best.png"));
+
+  std::filesystem::create_directories(dir / "twins");
+  std::filesystem::copy(test::simpleProductDir() / "meshes", dir / "twins" / "meshes");
+  test::writeFile(dir / "twins" / "product.json", R"({"name": "twins",
+    "parts": [{"name": "a", "mesh": "meshes/cap.obj"}, {"name": "b", "mesh": "meshes/cap.obj"}],
+    "liaisons": [{"parts": ["a", "b"], "joint": {"type": "rigid"}, "operation": "screw"}]})");
+  const Outcome twins = render((dir / "twins").string() + " --out " + (dir / "twins.svg").string());
+  ASSERT_EQ(twins.code, 0) << twins.err;
+  EXPECT_NE(twins.err.find("a and b interpenetrate"), std::string::npos) << twins.err;  // why, on standard error
+  const std::string one = test::readFile(dir / "twins.svg");
+  EXPECT_NE(one.find("(at fault: a+b)"), std::string::npos);
+  EXPECT_NE(one.find(">stuck<"), std::string::npos);
+}
+
 TEST(CliRender, BadInputExitsTwoAndKeepsTheOldFile) {
   const auto dir = test::tempDir();
   const auto out = dir / "keep.png";
