@@ -87,6 +87,11 @@ int GraphSession::build() {
     std::cerr << "asmplan: " << name << ": " << built.message << clusterHint << "; --max-splits raises the limit\n";
     return kBadInput;
   }
+  if (built.status == BuildStatus::LimitReached && built.hyperarcsEstimated > 0) {
+    std::cerr << "asmplan: " << name << ": " << built.message << clusterHint
+              << "; or raise --max-hyperarcs or --max-memory\n";
+    return kBadInput;
+  }
   if (built.status == BuildStatus::LimitReached && built.nodesEstimated > 0) {
     std::cerr << "asmplan: " << name << ": " << built.message << clusterHint
               << "; or raise --max-nodes or --max-memory\n";

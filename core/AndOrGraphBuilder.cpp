@@ -13,6 +13,7 @@
 #include "core/Connectivity.hpp"
 #include "core/Hierarchy.hpp"
 #include "core/Mobility.hpp"
+#include "core/SplitMix64.hpp"
 #include "core/SubsetTable.hpp"
 
 namespace asmplan {
@@ -34,6 +35,52 @@ template <int W>
 constexpr double kNodeBytes = 2.0 * sizeof(BasicPartSet<W>) + 24;
 constexpr double kHyperarcBytes = 36;
 
+
+// A random path down the search tree of the connected sets of s that hold
+// its lowest part (each step adds a random non-empty subset of the
+// candidates, as enumerateConnected branches), for Knuth's estimator of the
+// tree: `weight` is the product of the branchings so far, the number of
+// tree nodes the current one stands for.
+template <typename Set>
+struct RandomPath {
+  RandomPath(const Set& within, const std::vector<Set>& adjacency, SplitMix64& rng, std::vector<int>& scratch)
+      : s(within), adj(adjacency), random(rng), idx(scratch) {
+    const int v0 = s.lowest();
+    c = Set::single(v0);
+    excluded = c;
+    nbrs = (adj[static_cast<std::size_t>(v0)] & s).minus(c);
+  }
+  // One step down; false at a leaf. `wide` when a step has 60 candidates or
+  // more (over 2^60 branches: the tree is beyond any limit).
+  bool step(bool& wide) {
+    const Set cand = nbrs.minus(excluded);
+    if (cand.none()) return false;
+    idx.clear();
+    cand.forEach([&](int i) { idx.push_back(i); });
+    const int m = static_cast<int>(idx.size());
+    if (m >= 60) {
+      wide = true;
+      return false;
+    }
+    weight *= std::ldexp(1.0, m) - 1;
+    std::uint64_t pick = 0;
+    while (pick == 0) pick = random.next() & ((std::uint64_t{1} << m) - 1);
+    Set t, tadj;
+    for (int b = 0; b < m; ++b)
+      if (pick >> b & 1) t.set(idx[static_cast<std::size_t>(b)]), tadj |= adj[static_cast<std::size_t>(idx[static_cast<std::size_t>(b)])];
+    excluded |= cand;
+    c |= t;
+    nbrs = ((nbrs | tadj) & s).minus(c);
+    return true;
+  }
+
+  const Set& s;
+  const std::vector<Set>& adj;
+  SplitMix64& random;
+  std::vector<int>& idx;
+  Set c, excluded, nbrs;
+  double weight = 1;
+};
 
 template <int W, bool Direct>
 class Builder {
@@ -106,6 +153,27 @@ class Builder {
       r.message = m.str();
       r.nodesEstimated = nodes;
       return r;
+    }
+    // Without geometry (a synthetic family) every binary split into two
+    // connected sides is a hyperarc; their number, estimated (within a few
+    // tens of percent), refuses a build clearly beyond the limits (1.5 times).
+    if (!p_.hasGeometry && p_.splitOverrides.empty() && levels_.empty() && opt_.maxArity == 2 &&
+        hyperarcBound() > 1.5 * std::min(static_cast<double>(opt_.maxHyperarcs),
+                                         opt_.maxBytes > 0 ? opt_.maxBytes / kHyperarcBytes : 1e300)) {
+      const double arcs = estimateHyperarcs();
+      const double arcBytes = arcs * kHyperarcBytes;
+      if (arcs > 1.5 * static_cast<double>(opt_.maxHyperarcs) || (opt_.maxBytes > 0 && bytes + arcBytes > 1.5 * opt_.maxBytes)) {
+        r.status = BuildStatus::LimitReached;
+        std::ostringstream m;
+        m.precision(3);
+        m << "the graph would have about " << arcs << " hyperarcs (every split into two connected sides, estimated), "
+          << byteSizeText(arcBytes) << " for them: far more than ";
+        if (arcs > 1.5 * static_cast<double>(opt_.maxHyperarcs)) m << "the limit of " << opt_.maxHyperarcs << " hyperarcs (--max-hyperarcs)";
+        else m << "the memory budget of " << byteSizeText(opt_.maxBytes) << " (--max-memory)";
+        r.message = m.str();
+        r.hyperarcsEstimated = arcs;
+        return r;
+      }
     }
     if (!opt_.expandRootUnits && !levels_.empty())
       for (const auto& u : hierarchy_.levels()[static_cast<std::size_t>(hierarchy_.levelOf(widen<kMaxParts / 64>(all)))].units)
@@ -489,42 +557,72 @@ class Builder {
     return total;
   }
 
+  // The hyperarcs if every split were feasible: over the connected sets S,
+  // the connected C holding S's lowest part (C != S). Knuth's estimator over
+  // the same search tree as estimateSplits, each set on a random path
+  // weighted by its splits (estimated in turn). An upper bound, close for
+  // dense liaison graphs, where the rest of a split is connected too.
+  // A quick upper bound of those hyperarcs: the connected sets S whose
+  // lowest part is v, times the connected sets holding v among the parts from
+  // v on (each of S's splits is one of them), summed over v. Within the
+  // limits, the estimate below is not needed.
+  double hyperarcBound() const {
+    double total = 0;
+    const Set all = root();
+    all.forEach([&](int v) {
+      const double c = estimateSplits(all.minus(Set::firstN(v)), adj_, 200);
+      total += c * c;
+    });
+    return total;
+  }
+  // 0 when it would take too long (long random paths: sparse graphs, whose
+  // bound above is small anyway).
+  double estimateHyperarcs() const {
+    double total = 0, work = 0;
+    const Set all = root();
+    std::vector<int> idx;
+    all.forEach([&](int v) {
+      if (total < 0) return;  // given up
+      const Set s = all.minus(Set::firstN(v));
+      SplitMix64 random{0x2545f4914f6cdd1dull + static_cast<std::uint64_t>(v)};
+      constexpr int kProbes = 60;
+      double sum = 0;
+      bool wide = false;
+      for (int k = 0; k < kProbes && !wide; ++k) {
+        RandomPath<Set> path(s, adj_, random, idx);
+        while (path.step(wide)) {
+          work += 40.0 * path.c.count() * n_;
+          if (work > 3e8) {
+            total = -1;
+            return;
+          }
+          sum += path.weight * estimateSplits(path.c, adj_, 40, true);
+        }
+      }
+      total += wide ? 1e300 : sum / kProbes;
+    });
+    return std::clamp(total, 0.0, 1e300);
+  }
+
   // How many sets enumerateConnected would emit for s, by Knuth's estimator
   // of a search tree's size: random paths from the root, each node's
   // branching multiplied along the way (unbiased; a fixed seed, so the same
   // answer every run). Milliseconds, where the enumeration takes hours.
-  double estimateSplits(const Set& s, const std::vector<Set>& adj, int probes = 2000) const {
-    const int v0 = s.lowest();
-    std::uint64_t state = 0x9e3779b97f4a7c15ull;
-    auto random = [&state] {  // splitmix64
-      std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-      z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-      z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-      return z ^ (z >> 31);
-    };
+  // With `binary`, only the sets C != s whose rest s \ C is connected too are
+  // counted: s's binary splits.
+  double estimateSplits(const Set& s, const std::vector<Set>& adj, int probes = 2000, bool binary = false) const {
+    SplitMix64 random{0x9e3779b97f4a7c15ull};
     double total = 0;
     std::vector<int> idx;
+    bool wide = false;
     for (int k = 0; k < probes; ++k) {
-      Set c = Set::single(v0), excluded = c, nbrs = (adj[v0] & s).minus(c);
-      double weight = 1, size = 1;
-      for (;;) {
-        const Set cand = nbrs.minus(excluded);
-        if (cand.none()) break;
-        idx.clear();
-        cand.forEach([&](int i) { idx.push_back(i); });
-        const int m = static_cast<int>(idx.size());
-        if (m >= 60) return 1e300;  // more than 2^60 at one step
-        weight *= std::ldexp(1.0, m) - 1;
-        size += weight;
-        std::uint64_t pick = 0;
-        while (pick == 0) pick = random() & ((std::uint64_t{1} << m) - 1);
-        Set t, tadj;
-        for (int b = 0; b < m; ++b)
-          if (pick >> b & 1) t.set(idx[static_cast<std::size_t>(b)]), tadj |= adj[idx[static_cast<std::size_t>(b)]];
-        excluded |= cand;
-        c |= t;
-        nbrs = ((nbrs | tadj) & s).minus(c);
+      RandomPath<Set> path(s, adj, random, idx);
+      double size = binary ? 0 : 1;
+      while (path.step(wide)) {
+        if (!binary) size += path.weight;
+        else if (!(path.c == s) && connectedSet(adj, s.minus(path.c))) size += path.weight;
       }
+      if (wide) return 1e300;
       total += size;
     }
     return total / probes;

@@ -66,6 +66,7 @@ struct BuildResult {
   std::string message;  // why, when not Complete
   double splitsEstimated = 0;  // set when refused up front for maxRootSplits
   double nodesEstimated = 0;   // the estimate of the nodes, when refused up front for it
+  double hyperarcsEstimated = 0;  // the estimate of the hyperarcs, when refused up front for it
   // How far the build got (when stopped by a limit or the deadline).
   std::uint64_t nodesFound = 0, nodesExpanded = 0, hyperarcsMade = 0;
 };

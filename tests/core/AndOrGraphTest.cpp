@@ -303,17 +303,55 @@ TEST(BuildLimits, MemoryBudgetRefusesUpFrontOrStopsTheBuild) {
   ASSERT_EQ(early.status, BuildStatus::LimitReached);
   EXPECT_GT(early.nodesEstimated, 10000);
   EXPECT_NE(early.message.find("memory budget"), std::string::npos) << early.message;
-  // The nodes fit, the 2.4 million hyperarcs of 36 bytes do not: stopped
-  // on the way, with the sizes it reached.
+  // The nodes fit, the 2.4 million hyperarcs of 36 bytes do not: refused
+  // up front for them (below); with k-connectors, whose hyperarcs are not
+  // estimated, stopped on the way, with the sizes it reached.
   o.maxBytes = 8e6;
+  const BuildResult refused = a.buildGraph(o);
+  ASSERT_EQ(refused.status, BuildStatus::LimitReached);
+  EXPECT_GT(refused.hyperarcsEstimated, 2e6);
+  EXPECT_EQ(refused.nodesFound, 0u);
+  o.maxArity = 3;
   const BuildResult late = a.buildGraph(o);
   ASSERT_EQ(late.status, BuildStatus::LimitReached);
   EXPECT_EQ(late.nodesEstimated, 0);
   EXPECT_GT(late.hyperarcsMade, 100000u);
   EXPECT_LT(late.hyperarcsMade * 36, 8'000'000u);
   EXPECT_NE(late.message.find("outgrew the memory budget of 7.6 MiB"), std::string::npos) << late.message;
+  o.maxArity = 2;
   o.maxBytes = 0;
   EXPECT_EQ(a.buildGraph(o).status, BuildStatus::Complete);
+}
+
+// A dense liaison graph defeats the node estimate (complete:20 has a
+// million nodes, well within the limits, but 1.7 billion hyperarcs): without
+// geometry every split into two connected sides is a hyperarc, and their
+// estimate refuses the build at once. It is close to the counts built.
+TEST(BuildLimits, DenseGraphIsRefusedUpFrontForItsHyperarcs) {
+  ProductAnalysis dense(syntheticProduct("complete:20"));
+  const BuildResult r = dense.buildGraph();
+  ASSERT_EQ(r.status, BuildStatus::LimitReached);
+  EXPECT_EQ(r.nodesFound, 0u) << "refused before building";
+  const double exact = (std::pow(3.0, 20) - std::pow(2.0, 21) + 1) / 2;  // 1 742 343 625
+  EXPECT_NEAR(r.hyperarcsEstimated / exact, 1.0, 0.15);
+  EXPECT_NE(r.message.find("--max-hyperarcs"), std::string::npos) << r.message;
+  BuildOptions o;
+  o.maxBytes = 1e9;
+  o.maxHyperarcs = 4000000000u;
+  const BuildResult budget = ProductAnalysis(syntheticProduct("complete:18")).buildGraph(o);  // 193 million, 7 GB
+  ASSERT_EQ(budget.status, BuildStatus::LimitReached);
+  EXPECT_NE(budget.message.find("memory budget"), std::string::npos) << budget.message;
+  for (const char* spec : {"complete:12", "chain:20", "star:12", "random:14:3:1", "random:16:5:2"}) {
+    ProductAnalysis a(syntheticProduct(spec));
+    o = BuildOptions{};
+    o.maxHyperarcs = 1;
+    const double estimate = a.buildGraph(o).hyperarcsEstimated;
+    const BuildResult built = a.buildGraph();
+    ASSERT_EQ(built.status, BuildStatus::Complete) << spec;
+    const double real = static_cast<double>(built.graph.hyperarcCount());
+    EXPECT_GT(estimate, 0.6 * real) << spec;
+    EXPECT_LT(estimate, 1.6 * real) << spec;
+  }
 }
 
 TEST(BuildLimits, DeadlineStopsTheBuildWithHowFarItGot) {
