@@ -37,6 +37,19 @@ void BM_CountComplete(benchmark::State& state) {
 }
 BENCHMARK(BM_CountComplete)->DenseRange(12, 16)->Unit(benchmark::kMillisecond)->Iterations(1);
 
+// The up-front refusal of a graph too large to build: complete:N has 2^N - 1
+// nodes, within the limits up to N = 24, but about 3^N / 2 hyperarcs, over
+// 400 million from N = 19. The cost is the hyperarc estimate's.
+void BM_RefusedForItsHyperarcs(benchmark::State& state) {
+  ProductAnalysis a(syntheticProduct("complete:" + std::to_string(state.range(0))));
+  for (auto _ : state) {
+    const BuildResult r = a.buildGraph();
+    if (r.status != BuildStatus::LimitReached || r.hyperarcsEstimated == 0) state.SkipWithError("not refused up front");
+    state.counters["hyperarcs_estimated"] = r.hyperarcsEstimated;
+  }
+}
+BENCHMARK(BM_RefusedForItsHyperarcs)->Arg(20)->Arg(24)->Unit(benchmark::kMillisecond);
+
 // Build and count together: the figure a user waits for.
 void BM_BuildAndCount(benchmark::State& state, const std::string& spec) {
   ProductAnalysis a(syntheticProduct(spec));

@@ -192,7 +192,7 @@ BENCHMARK_CAPTURE(BM_Plan, shear_mold, std::string("004_shear_mold"))->Unit(benc
 BENCHMARK_CAPTURE(BM_Plan, clutch_no_plan, std::string("003_multiplate_clutch"))->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_Plan, diaphragm_pump_refused, std::string("006_diaphragm_pump"))->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_Plan, toy_truck_refused, std::string("008_toy_truck"))->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK_CAPTURE(BM_Plan, centrifugal_pump_refused, std::string("005_centrifugal_pump"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Plan, centrifugal_pump_interlocked, std::string("005_centrifugal_pump"))->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 
