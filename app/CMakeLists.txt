@@ -21,6 +21,7 @@ add_library(asmplan_app STATIC
   ViewCommand.cpp
   ViewerScript.cpp
   ViewerSession.cpp
+  WrapText.cpp
 )
 target_include_directories(asmplan_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(asmplan_app PUBLIC asmplan::core asmplan::render PRIVATE asmplan::cad)

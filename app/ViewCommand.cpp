@@ -16,7 +16,9 @@
 #include "app/StopSignal.hpp"
 #include "app/ViewerScript.hpp"
 #include "app/ViewerSession.hpp"
+#include "core/AndOrGraphBuilder.hpp"
 #include "core/InputError.hpp"
+#include "core/NoPlanReason.hpp"
 #include "render/RenderError.hpp"
 #include "render/ScreenWindow.hpp"
 #include "render/Viewer.hpp"
@@ -289,13 +291,20 @@ Command addViewCommand(CLI::App& app) {
             if (!scripted && !opts->out.empty()) throw InputError("--out", "", "screenshots come from a script: give --script FILE");
             const auto actions = scripted ? parseViewerScript(readText(opts->script), opts->script) : std::vector<ScriptAction>{};
             GraphSession& s = opts->session;
-            if (int rc = s.build(); rc != kOk) return rc;
-            const AndOrGraph& g = s.built.graph;
+            // A product that does not plan is shown all the same: at rest,
+            // the parts at fault in red, its graph as far as it goes (the
+            // whole product alone when it cannot be taken apart at all).
+            const int rc = s.build();
+            const bool unsplit = rc == kNoPlan && s.built.status == BuildStatus::NotAssemblable;
+            if (rc != kOk && !unsplit) return rc;
             const Product& p = s.analysis->product();
+            const AndOrGraph whole = unsplit ? wholeProductGraph(p, s.analysis->directions()) : AndOrGraph{};
+            const AndOrGraph& g = unsplit ? whole : s.built.graph;
             ViewerSession session(*s.analysis, g, scripted ? opts->script : std::string("the panels"));
             if (!session.hasPlan()) {
-              std::cerr << "asmplan: " << p.name << ": no assembly plan: " << session.noPlanReason() << "\n";
-              return kNoPlan;
+              const std::string why = unsplit ? s.built.message : noPlanReason(p, g);
+              if (!unsplit) std::cerr << "asmplan: no assembly plan exists for " << p.name << ": " << why << "\n";
+              session.showNoPlan(why, noPlanParts(*s.analysis, s.built));
             }
             const int antialias = opts->antialias ? opts->antialias : windowed ? 1 : 2;
             RemovedIfEmpty createdOut;

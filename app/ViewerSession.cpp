@@ -1,5 +1,7 @@
 #include "app/ViewerSession.hpp"
 
+#include <algorithm>
+
 #include "app/PlanSelection.hpp"
 #include "core/ArmAssignment.hpp"
 #include "core/ArrivalOrders.hpp"
@@ -17,6 +19,7 @@ namespace {
 
 constexpr std::size_t kListed = 5;  // plans in the list
 constexpr int kArms = 2;
+constexpr std::size_t kInfoLines = 8;  // the reason for no plan, in the info panel
 
 }  // namespace
 
@@ -27,6 +30,34 @@ ViewerSession::ViewerSession(const ProductAnalysis& analysis, const AndOrGraph& 
   ko.k = kListed;
   kbest_ = bestAssemblyPlans(g_, p_, ko);
   if (hasPlan()) selectPlan(1, "line 0");
+}
+
+void ViewerSession::showNoPlan(const std::string& why, const PartSet& fault) {
+  noPlan_ = why;
+  c_ = {};
+  c_.title = "no assembly plan";
+  c_.info = {fault.any() ? "at fault (red): " + p_.partSetName(fault) : "no assembly plan"};
+  // The reason, a line an item, each item up to its first "; " (what is
+  // wrong, before how to fix it): the sidebar wraps them; the whole text
+  // went to standard error.
+  bool cut = false;
+  for (std::size_t at = 0; at < why.size();) {
+    const std::size_t end = std::min(why.find('\n', at), why.size());
+    std::string line = why.substr(at, end - at);
+    if (const std::size_t semi = line.find("; "); semi != std::string::npos) line.resize(semi), cut = true;
+    if (c_.info.size() > kInfoLines) {
+      c_.info.push_back("... and more");
+      cut = true;
+      break;
+    }
+    c_.info.push_back(line);
+    at = end + 1;
+  }
+  if (cut) c_.info.push_back("(the whole reason, with its fix, is on standard error)");
+  if (fault.any()) c_.tints = {{fault, {0.85f, 0.1f, 0.1f}}};
+  for (std::uint32_t v = 0; v < g_.nodeCount(); ++v)
+    if (g_.nodeSize(v) > 1 && g_.firstArc(v) == g_.lastArc(v)) c_.markedNodes.push_back(v);
+  c_.markedName = "no plan: the stuck cards cannot be taken apart";
 }
 
 void ViewerSession::listPlans(int selected) {
@@ -61,12 +92,16 @@ bool ViewerSession::apply(const ScriptAction& a) {
   const Product& p = p_;
   const AndOrGraph& g = g_;
   const int selected = c_.selectedPlan + 1;
+  auto needPlan = [&] {
+    if (!hasPlan()) throw InputError(file, place, "the product has no assembly plan: " + (noPlan_.empty() ? kbest_.reason : noPlan_));
+  };
   auto fresh = [&] {  // a new view, the plan list kept
     c_ = {};
     listPlans(selected);
   };
   switch (a.kind) {
     case ScriptAction::Plan:
+      needPlan();
       selectPlan(std::stoi(a.args[0]), place);
       return true;
     case ScriptAction::Release: {
@@ -122,6 +157,7 @@ bool ViewerSession::apply(const ScriptAction& a) {
       // The storyboard stays: the subassembly is shown alone in it.
       c_.shown = g.nodeParts(n);
       c_.markedNodes = {static_cast<std::uint32_t>(n)};
+      c_.markedName.clear();
       const std::size_t ways = g.lastArc(n) - g.firstArc(n);
       c_.info = {"n" + a.args[0] + ": " + g.nodeName(n), "internal degrees of freedom: " + std::to_string(g.nodeDof(n)),
                  std::to_string(ways) + (ways == 1 ? " way" : " ways") + " to split it"};
@@ -144,6 +180,7 @@ bool ViewerSession::apply(const ScriptAction& a) {
       return true;
     }
     case ScriptAction::Schedule: {
+      needPlan();
       const std::string spec = a.args[0] == "random" ? "sample:1:" + a.args[1] : a.args[0];
       const ArrivalOrder order = arrivalOrders(p, spec, file + ": " + place)[0];
       const JoinIndex joins(g);

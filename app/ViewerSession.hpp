@@ -25,6 +25,12 @@ class ViewerSession {
   bool hasPlan() const { return kbest_.status == PlanStatus::Solved; }
   const std::string& noPlanReason() const { return kbest_.reason; }
 
+  // A product without a plan: the product at rest, the parts at fault
+  // (`fault`) in red, the stuck subassemblies marked on the diagram and
+  // `why` in the info panel. Explain, click and break still work; plan,
+  // release and schedule say that there is no plan.
+  void showNoPlan(const std::string& why, const PartSet& fault);
+
   // Carries out plan, release, break, click, explain or schedule; returns
   // whether the storyboard changed (the playhead then starts again).
   // Throws InputError(file, "line N", reason) when the action cannot be done.
@@ -41,6 +47,7 @@ class ViewerSession {
   const AndOrGraph& g_;
   std::string file_;
   PlanResult kbest_;  // the five cheapest plans
+  std::string noPlan_;  // with no plan: why, as shown
   render::ViewerContent c_;
 };
 

@@ -54,7 +54,8 @@ std::string noPlanReason(const Product& p, const AndOrGraph& g) {
       ++listed;
     }
   }
-  if (listed) m += " has no feasible split (asmplan explain --split A|B shows what blocks a split)";
+  if (listed)
+    m += std::string(listed == 1 ? " has" : " have") + " no feasible split (asmplan explain --split A|B shows what blocks a split)";
   if (!p.subassemblies.empty() || !p.interchangeable.empty())
     m += "; only splits that keep the declared subassemblies and groups of interchangeable parts whole are "
          "considered: review them in product.json";

@@ -456,8 +456,10 @@ struct Viewer::Impl {
     for (const StoryStep& st : c.storyboard.steps)
       if (st.kind == StoryStep::Join || st.kind == StoryStep::Split) plan.trees[0].push_back(st.hyperarc);
     plan.marked = c.markedNodes;
-    if (!plan.trees[0].empty() || !plan.marked.empty()) d.highlights.push_back(plan);
-    if (!plan.trees[0].empty()) d.highlights.push_back(running);  // in the legend; drawn by the overlay
+    if (!c.markedName.empty()) plan = {c.markedName, {}, c.markedNodes};  // no plan: the stuck nodes
+    const bool planned = !plan.trees.empty() && !plan.trees[0].empty();
+    if (planned || !plan.marked.empty()) d.highlights.push_back(plan);
+    if (planned) d.highlights.push_back(running);  // in the legend; drawn by the overlay
     diagram = painter.paint(d);
     diagramZoomBuilt = dzoom;
     if (diagramNode) rtt->removeChild(diagramNode.get());

@@ -47,6 +47,7 @@ struct ViewerContent {
   PartSet shown;                  // parts drawn (none: all)
   std::vector<std::pair<PartSet, std::array<float, 3>>> tints;  // parts drawn in a colour (RGB 0..1)
   std::vector<std::uint32_t> markedNodes;                       // diagram nodes marked
+  std::string markedName;  // set: the marked nodes alone are what is at fault, named so in the legend
   std::vector<std::string> plans;  // the plan list, cheapest first
   int selectedPlan = -1;           // index into plans, -1: none
   std::vector<ScheduleChart> schedules;

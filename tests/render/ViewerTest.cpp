@@ -82,6 +82,46 @@ TEST(Viewer, WindowUnderXvfbShowsTheHeadlessFrames) {
       << test::readFile(dir / "err");
 }
 
+// A product without a plan is shown: the parts at fault in red, the reason
+// in the panel and on standard error; explain works, plan says why not.
+TEST(Viewer, ProductWithoutAPlanIsShownWithWhatIsStuck) {
+  const auto dir = test::tempDir();
+  std::filesystem::create_directories(dir / "chain");
+  std::filesystem::copy(test::simpleProductDir() / "meshes", dir / "chain" / "meshes");
+  test::writeFile(dir / "chain" / "product.json", R"({"name": "chain",
+    "parts": [{"name": "a", "mesh": "meshes/cap.obj"},
+              {"name": "b", "mesh": "meshes/cap.obj", "pose": {"translation": [0, 0, 30]}},
+              {"name": "c", "mesh": "meshes/cap.obj", "pose": {"translation": [0, 0, 60]}}],
+    "liaisons": [{"parts": ["a", "b"], "joint": {"type": "rigid"}, "operation": "screw"},
+                 {"parts": ["b", "c"], "joint": {"type": "rigid"}, "operation": "screw"}],
+    "splits": [{"split": "a|b", "feasible": false, "reason": "glued"},
+               {"split": "b|c", "feasible": false, "reason": "glued"}]})");
+  auto run = [&](const std::string& script) {
+    test::writeFile(dir / "s.view", script);
+    return shell(std::string(ASMPLAN_BINARY) + " view " + (dir / "chain").string() + " --script " +
+                 (dir / "s.view").string() + " --out " + (dir / "shots").string() + " > /dev/null 2> " +
+                 (dir / "err").string());
+  };
+  ASSERT_EQ(run("screenshot stuck\nexplain a|b\nscreenshot explain\n"), 0) << test::readFile(dir / "err");
+  EXPECT_NE(test::readFile(dir / "err").find("no assembly plan exists for chain"), std::string::npos);
+  auto red = [&](const std::string& name) {  // strongly red pixels in the 3D view, right of the sidebar
+    const auto img = render::readPng((dir / "shots" / (name + ".png")).string());
+    int n = 0;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = img.width / 4; x < img.width * 5 / 8; ++x) {
+        const std::uint8_t* px = img.at(x, y);
+        n += px[0] > 120 && px[1] < 60 && px[2] < 60;
+      }
+    return n;
+  };
+  EXPECT_GT(red("stuck"), 10000) << "the parts at fault, a and b, are drawn in red";
+  EXPECT_GT(red("explain"), 10000) << "b blocks a, drawn in red";
+  EXPECT_EQ(run("plan 1\n"), 2);
+  EXPECT_NE(test::readFile(dir / "err").find("s.view: line 1: the product has no assembly plan: every split"),
+            std::string::npos)
+      << test::readFile(dir / "err");
+}
+
 TEST(Viewer, ScriptErrorsNameTheLine) {
   auto message = [](const std::string& text) {
     try {
