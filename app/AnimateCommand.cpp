@@ -123,7 +123,8 @@ Command addAnimateCommand(CLI::App& app) {
               ProgressLine line("animating");
               const auto r = render::exportAnimation(animation, opts->out, kind, [&](int done, int total) {
                 if (stopRequested()) throw Interrupted{};
-                line.update("frame " + std::to_string(done) + " of " + std::to_string(total));
+                line.update("frame " + std::to_string(done) + " of " + std::to_string(total),
+                            total > 0 ? static_cast<double>(done) / total : -1);
               });
               std::cout << "wrote " << opts->out << ": " << r.frames << " frames, " << sb.duration << " s (" << r.codec
                         << ")\n";

@@ -15,6 +15,9 @@ namespace asmplan::app {
 
 namespace {
 
+// Above this bound of its nodes a build says up front that it may be long.
+constexpr double kLargeBuildNodes = 1e6;
+
 // Three quarters of this machine's memory: the default budget of a build.
 double defaultMemoryBudget() {
   const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);
@@ -64,12 +67,23 @@ int GraphSession::build() {
   deadline = Deadline::in(timeLimit);
   options.deadline = deadline;
   ProgressLine line("building the AND/OR graph");
-  if (line.enabled()) {
-    options.progress = [&line](std::uint64_t expanded, std::uint64_t found, std::uint64_t arcs) {
-      line.update(std::to_string(expanded) + " of " + std::to_string(found) + " nodes expanded, " +
-                  std::to_string(arcs) + " hyperarcs");
-    };
-  }
+  options.progress = [&line](std::uint64_t expanded, std::uint64_t found, std::uint64_t arcs) {
+    line.update(std::to_string(expanded) + " of " + std::to_string(found) + " nodes expanded, " +
+                std::to_string(arcs) + " hyperarcs");
+  };
+  // A build that may be long says so before it starts: its bound, and how
+  // to bound it in turn (the progress follows, on a terminal or every 30 s).
+  options.started = [this](const SplitEstimate& e) {
+    if (e.nodes < kLargeBuildNodes) return;
+    std::ostringstream m;
+    m.precision(2);
+    m << "asmplan: " << analysis->product().name << ": a large build ahead: up to about " << e.nodes
+      << " subassemblies (an upper bound from the liaison graph"
+      << (analysis->product().hasGeometry ? ": geometry rules many out" : "") << ") and " << e.splits
+      << " candidate splits of " << (e.level.empty() ? "the whole product" : "the subassembly \"" + e.level + "\"")
+      << "; it may take minutes. --time-limit SECONDS bounds it, Ctrl-C stops it\n";
+    std::cerr << m.str();
+  };
   built = analysis->buildGraph(options);
   const std::string& name = analysis->product().name;
   // A synthetic family has no product.json to cluster: only its size to

@@ -37,6 +37,17 @@ void BM_CountComplete(benchmark::State& state) {
 }
 BENCHMARK(BM_CountComplete)->DenseRange(12, 16)->Unit(benchmark::kMillisecond)->Iterations(1);
 
+// The states alone (partitions of the parts into nodes), the longest part of
+// `asmplan count` on real products: one-word part sets up to 64 parts.
+void BM_CountStates(benchmark::State& state, const std::string& spec) {
+  ProductAnalysis a(syntheticProduct(spec));
+  const BuildResult r = a.buildGraph();
+  for (auto _ : state) benchmark::DoNotOptimize(countStates(r.graph));
+  reportGraph(state, r.graph);
+}
+BENCHMARK_CAPTURE(BM_CountStates, complete16, std::string("complete:16"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CountStates, chain60, std::string("chain:60"))->Unit(benchmark::kMillisecond);
+
 // The up-front refusal of a graph too large to build: complete:N has 2^N - 1
 // nodes, within the limits up to N = 24, but about 3^N / 2 hyperarcs, over
 // 400 million from N = 19. The cost is the hyperarc estimate's.

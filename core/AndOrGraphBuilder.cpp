@@ -175,6 +175,7 @@ class Builder {
         return r;
       }
     }
+    if (opt_.started) opt_.started({splits, hierarchy_.levels()[worst].name, nodes});
     if (!opt_.expandRootUnits && !levels_.empty())
       for (const auto& u : hierarchy_.levels()[static_cast<std::size_t>(hierarchy_.levelOf(widen<kMaxParts / 64>(all)))].units)
         if (u.level >= 0) opaque_.insert(widen<W>(u.parts));

@@ -15,6 +15,17 @@
 
 namespace asmplan {
 
+// The estimate behind maxRootSplits: the candidate splits of the whole
+// product (flat) or of its largest level (with declared subassemblies or
+// interchangeable parts), and the name of that level ("" for the product).
+struct SplitEstimate {
+  double splits = 0;
+  std::string level;
+  // The connected subassemblies of every level, estimated the same way: an
+  // upper bound of the graph's nodes (geometry removes some).
+  double nodes = 0;
+};
+
 struct BuildOptions {
   int maxArity = 2;  // 2: binary hyperarcs; K > 2 also allows k-connectors up to K children
   // Defaults sized for a 24 GiB machine: a hyperarc takes 16 bytes.
@@ -51,6 +62,9 @@ struct BuildOptions {
   // nodes) with the nodes expanded so far, the nodes found and the
   // hyperarcs made. Unset: no calls.
   std::function<void(std::uint64_t expanded, std::uint64_t found, std::uint64_t hyperarcs)> progress;
+  // Called once the build has passed the up-front refusals, before it
+  // starts, with the estimate they used (to say how long it may take).
+  std::function<void(const SplitEstimate&)> started;
 };
 
 enum class BuildStatus {
@@ -71,16 +85,7 @@ struct BuildResult {
   std::uint64_t nodesFound = 0, nodesExpanded = 0, hyperarcsMade = 0;
 };
 
-// The estimate behind maxRootSplits: the candidate splits of the whole
-// product (flat) or of its largest level (with declared subassemblies or
-// interchangeable parts), and the name of that level ("" for the product).
-struct SplitEstimate {
-  double splits = 0;
-  std::string level;
-  // The connected subassemblies of every level, estimated the same way: an
-  // upper bound of the graph's nodes (geometry removes some).
-  double nodes = 0;
-};
+// The estimate behind the up-front refusals, without building.
 SplitEstimate estimateCandidateSplits(const Product& p);
 
 // The graph of `p` under `feasibility`; weights from the default cost model.

@@ -86,24 +86,32 @@ BigInt sequencesGeneral(const AndOrGraph& g) {
   return total;
 }
 
+// The states (partitions of the parts into node blocks), with part sets of
+// W words: one word for products of up to 64 parts, the common case, where
+// the memo and the subset tests are several times faster.
+template <int W>
 class StateCounter {
  public:
-  explicit StateCounter(const AndOrGraph& g) : g_(g), parts_(g.partCount()) {
+  using Set = BasicPartSet<W>;
+  explicit StateCounter(const AndOrGraph& g) : parts_(g.partCount()) {
     byLowest_.resize(parts_);
-    for (std::size_t v = 0; v < g.nodeCount(); ++v)
-      byLowest_[g.nodeParts(v).lowest()].push_back(static_cast<std::uint32_t>(v));
+    for (std::size_t v = 0; v < g.nodeCount(); ++v) {
+      const Set b = widen<W>(g.nodeParts(v));
+      byLowest_[b.lowest()].push_back(b);
+    }
     if (parts_ <= 22) {
       direct_.assign(std::size_t{1} << parts_, false);
       for (std::size_t v = 0; v < g.nodeCount(); ++v) direct_[g.nodeParts(v).w[0]] = true;
     }
+    memo_.reserve(g.nodeCount());
   }
 
-  BigInt count() { return parts_ == 0 ? BigInt(0) : f(PartSet::firstN(parts_)); }
+  BigInt count() { return parts_ == 0 ? BigInt(0) : f(Set::firstN(parts_)); }
 
  private:
   // f(R): partitions of R into node blocks. The block holding R's lowest part
   // is chosen first, so each partition is counted once.
-  const BigInt& f(const PartSet& r) {
+  const BigInt& f(const Set& r) {
     auto it = memo_.find(r);
     if (it != memo_.end()) return it->second;
     BigInt acc = 0;
@@ -120,27 +128,24 @@ class StateCounter {
         do {
           const std::uint64_t block = t | (std::uint64_t{1} << v);
           if (direct_[block]) {
-            PartSet b;
+            Set b;
             b.w[0] = block;
             acc += f(r.minus(b));
           }
           t = (t - others) & others;  // next subset of `others`
         } while (t != 0);
       } else {
-        for (std::uint32_t node : candidates) {
-          const PartSet b = g_.nodeParts(node);
+        for (const Set& b : candidates)
           if (b.subsetOf(r)) acc += f(r.minus(b));
-        }
       }
     }
     return memo_.emplace(r, std::move(acc)).first->second;
   }
 
-  const AndOrGraph& g_;
   int parts_;
-  std::vector<std::vector<std::uint32_t>> byLowest_;
+  std::vector<std::vector<Set>> byLowest_;
   std::vector<bool> direct_;
-  std::unordered_map<PartSet, BigInt, PartSetHash> memo_;
+  std::unordered_map<Set, BigInt, PartSetHash> memo_;
 };
 
 }  // namespace
@@ -182,8 +187,8 @@ BigInt countSequences(const AndOrGraph& g) {
 
 BigInt countStates(const AndOrGraph& g) {
   if (g.nodeCount() == 0) return 0;
-  StateCounter c(g);
-  return c.count();
+  if (g.partCount() <= 64) return StateCounter<1>(g).count();
+  return StateCounter<kMaxParts / 64>(g).count();
 }
 
 GraphCounts countAll(const AndOrGraph& g) {

@@ -255,16 +255,12 @@ double fitSeparation(const TriangleMesh& inner, const TriangleMesh& outer, const
 }
 
 std::string overlapAdvice(const std::string& a, const std::string& b, const Interference& f) {
-  auto vec = [](const Eigen::Vector3d& v) {
-    auto r = [](double x) { return fixedText(std::abs(x) < 5e-4 ? 0.0 : x, 3); };
-    return "[" + r(v.x()) + ", " + r(v.y()) + ", " + r(v.z()) + "]";
-  };
   std::string s = a + " and " + b + " interpenetrate in the assembled pose (" + f.evidence + ")";
   if (f.shape == Interference::Fit)
     return s + ": they block each other in every direction; to plan it as a " + (f.threaded ? "thread" : "press fit") +
-           ", add \"fit\": {\"axis\": " + vec(f.axis) + ", \"point\": " + vec(f.point) +
+           ", add \"fit\": {\"axis\": " + vectorText(f.axis) + ", \"point\": " + vectorText(f.point) +
            "} to their liaison in product.json";
-  s += ", " + fixedText(f.depth, 2) + " thick along " + vec(f.axis) + " around " + vec(f.centre);
+  s += ", " + fixedText(f.depth, 2) + " thick along " + vectorText(f.axis) + " around " + vectorText(f.centre);
   return s + ": they block each other in every direction; fix the meshes, or if the overlap is a modelling error, add "
              "\"overlap\": \"ignore\" to their liaison in product.json (then they never block each other)";
 }

@@ -34,11 +34,6 @@ std::vector<std::pair<int, int>> inseparablePairs(const Product& p, const Direct
 
 namespace {
 
-std::string vectorText(const Eigen::Vector3d& v) {
-  auto r = [](double x) { return fixedText(std::abs(x) < 5e-4 ? 0.0 : x, 3); };
-  return "[" + r(v.x()) + ", " + r(v.y()) + ", " + r(v.z()) + "]";
-}
-
 // A part as the blocking test sees it: its mesh in place, eroded by half the
 // contact tolerance, with its edge table and collision model.
 struct Placed {

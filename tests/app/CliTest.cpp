@@ -369,6 +369,17 @@ TEST(Cli, InsideOutMeshIsTurnedWithAWarning) {
 
 // --time-limit: the orders scheduled in time are the result, said to be
 // partial; the averages are over those orders. Without a limit, all.
+// A build whose bound is large says so before it starts, with how to bound
+// it; a small one says nothing.
+TEST(Cli, LargeBuildSaysSoUpFront) {
+  const Outcome r = run("count --synthetic random:30:2:1 --time-limit 0.5");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("random:30:2:1: a large build ahead: up to about 2e+06 subassemblies"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--time-limit SECONDS bounds it"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the time limit of 0.5 s ran out"), std::string::npos) << r.err;
+  EXPECT_EQ(run("count --synthetic chain:60").err, "");
+}
+
 TEST(CliSchedule, TimeLimitGivesThePartialResultAsSuch) {
   const Outcome r = run("schedule --synthetic complete:9 --orders sample:5000:1 --time-limit 1 --json");
   ASSERT_EQ(r.code, 0) << r.err;

@@ -354,6 +354,25 @@ TEST(BuildLimits, DenseGraphIsRefusedUpFrontForItsHyperarcs) {
   }
 }
 
+// A build that passed the refusals announces its estimate before it starts
+// (the CLI then says when it may be long); a refused one does not.
+TEST(BuildLimits, StartedReceivesTheEstimateOfTheBuild) {
+  const Product p = syntheticProduct("random:14:3:1");
+  ProductAnalysis a(p);
+  std::vector<SplitEstimate> seen;
+  BuildOptions o;
+  o.started = [&](const SplitEstimate& e) { seen.push_back(e); };
+  ASSERT_EQ(a.buildGraph(o).status, BuildStatus::Complete);
+  ASSERT_EQ(seen.size(), 1u);
+  const SplitEstimate alone = estimateCandidateSplits(p);
+  EXPECT_EQ(seen[0].splits, alone.splits);
+  EXPECT_EQ(seen[0].nodes, alone.nodes);
+  EXPECT_GE(seen[0].nodes, static_cast<double>(a.buildGraph().graph.nodeCount()) * 0.9) << "an upper bound, estimated";
+  o.maxRootSplits = 1;
+  EXPECT_EQ(a.buildGraph(o).status, BuildStatus::LimitReached);
+  EXPECT_EQ(seen.size(), 1u) << "not called when refused";
+}
+
 TEST(BuildLimits, DeadlineStopsTheBuildWithHowFarItGot) {
   ProductAnalysis a(syntheticProduct("complete:16"));
   BuildOptions o;
