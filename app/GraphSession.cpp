@@ -9,6 +9,7 @@
 #include "app/ExitCodes.hpp"
 #include "app/ProgressLine.hpp"
 #include "core/ByteSize.hpp"
+#include "core/GreedyDisassembly.hpp"
 #include "core/NoPlanReason.hpp"
 
 namespace asmplan::app {
@@ -98,6 +99,28 @@ int GraphSession::build() {
                     "interchangeable parts in product.json; or check its liaisons (asmplan blocking, the "
                     "\"detected\" notes of an import)";
   if (built.status == BuildStatus::LimitReached && built.splitsEstimated > 0) {
+    // Too large to build flat: if taking it apart greedily gets stuck,
+    // that is where to look before clustering.
+    if (!clustered && prod.hasGeometry) {
+      const GreedyDisassembly greedy = greedyDisassembly(*analysis);
+      if (greedy.outcome != GreedyDisassembly::Apart && greedy.stuck.any()) {
+        std::cerr << "asmplan: " << name << ": " << built.message << ". Before clustering, look at "
+                  << prod.partSetName(greedy.stuck) << ": "
+                  << (greedy.outcome == GreedyDisassembly::Stuck
+                          ? "every order of taking off what can leave, one part or group at a time, ends at a set "
+                            "that no split separates; the first is these "
+                          : "taking off what can leave, one part or group at a time, first stops at these ")
+                  << greedy.stuck.count() << " parts: " << greedy.why
+                  << (greedy.outcome == GreedyDisassembly::Stuck ? "" : " (other orders were not all tried)")
+                  << " (asmplan explain --split A|B shows why a split is blocked)"
+                  << (greedy.outcome == GreedyDisassembly::Stuck
+                          ? ". Clusters only remove splits: they cannot separate it either; --max-splits raises the "
+                            "limit, to build the whole graph and be sure"
+                          : clusterHint + "; --max-splits raises the limit")
+                  << "\n";
+        return kBadInput;
+      }
+    }
     std::cerr << "asmplan: " << name << ": " << built.message << clusterHint << "; --max-splits raises the limit\n";
     return kBadInput;
   }

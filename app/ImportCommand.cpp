@@ -15,6 +15,7 @@
 #include "core/CadAssembly.hpp"
 #include "core/InputError.hpp"
 #include "core/MeshWriter.hpp"
+#include "core/GreedyDisassembly.hpp"
 #include "core/NoPlanReason.hpp"
 #include "core/PlanSearch.hpp"
 #include "core/ProductAnalysis.hpp"
@@ -90,9 +91,20 @@ int checkPlans(const ImportedProduct& imp, const fs::path& out) {
   const BuildResult built = analysis.buildGraph(o);
   const std::string dir = out.string();
   if (built.status == BuildStatus::LimitReached || built.status == BuildStatus::TimeLimit) {
+    // Too large to plan flat here: whether it comes apart at all says if
+    // clusters can help.
+    const GreedyDisassembly greedy = greedyDisassembly(analysis);
     std::cout << "  check: not planned here: " << built.message
-              << (built.status == BuildStatus::TimeLimit ? " while building the AND/OR graph" : "")
-              << "; asmplan cluster " << dir << " proposes subassemblies that plan\n";
+              << (built.status == BuildStatus::TimeLimit ? " while building the AND/OR graph" : "");
+    if (greedy.outcome == GreedyDisassembly::Apart)
+      std::cout << "; it does come apart (a plan exists): asmplan cluster " << dir << " proposes subassemblies that plan\n";
+    else if (greedy.stuck.any())
+      std::cout << "; and taking off what can leave, one part or group at a time, "
+                << (greedy.outcome == GreedyDisassembly::Stuck ? "always ends at a set no split separates, first "
+                                                               : "first stops at ")
+                << p.partSetName(greedy.stuck) << ": " << greedy.why << "\n";
+    else
+      std::cout << "; asmplan cluster " << dir << " proposes subassemblies that plan\n";
     return kOk;
   }
   if (built.status != BuildStatus::Complete) {

@@ -17,6 +17,7 @@ add_library(asmplan_core STATIC
   FamilySizes.cpp
   FixedSequence.cpp
   GraphJson.cpp
+  GreedyDisassembly.cpp
   Hierarchy.cpp
   Interference.cpp
   JoinIndex.cpp

@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "core/Connectivity.hpp"
+#include "core/GreedyDisassembly.hpp"
 #include "core/Hierarchy.hpp"
 #include "core/MeshShape.hpp"
 #include "core/NoPlanReason.hpp"
@@ -423,6 +424,16 @@ ClusterProposal proposeClusters(const ProductAnalysis& analysis, const ClusterOp
       continue;
     }
     out.unresolved.push_back(v.why);
+    // Where to look: the parts a greedy disassembly of the flat product
+    // cannot separate, unless it shows that the product does come apart.
+    if (p.hasGeometry && p.subassemblies.empty()) {
+      const GreedyDisassembly greedy = greedyDisassembly(analysis);
+      if (greedy.outcome != GreedyDisassembly::Apart && greedy.stuck.any())
+        out.unresolved.push_back(std::string(greedy.outcome == GreedyDisassembly::Stuck
+                                                 ? "every order of taking off what can leave ends at a set no split separates; the first is "
+                                                 : "taking off what can leave, one part or group at a time, first stops at ") +
+                                 p.partSetName(greedy.stuck) + ": " + greedy.why);
+    }
     break;
   }
   std::stable_sort(out.subassemblies.begin(), out.subassemblies.end(), [](const ProposedSet& a, const ProposedSet& b) {

@@ -13,6 +13,7 @@ add_executable(asmplan_core_tests
   core/HierarchyTest.cpp
   core/InterferenceTest.cpp
   core/InterlockTest.cpp
+  core/GreedyDisassemblyTest.cpp
   core/CountsTest.cpp
   core/DirectionalBlockingTest.cpp
   core/ImportTest.cpp

@@ -380,6 +380,32 @@ TEST(Cli, LargeBuildSaysSoUpFront) {
   EXPECT_EQ(run("count --synthetic chain:60").err, "");
 }
 
+// A product too large to build flat that a greedy disassembly cannot take
+// apart is refused with the parts to look at before clustering.
+TEST(Cli, RefusedProductNamesWhereItIsStuck) {
+  const auto dir = test::tempDir();
+  std::filesystem::create_directories(dir / "chain");
+  std::filesystem::copy(test::simpleProductDir() / "meshes", dir / "chain" / "meshes");
+  test::writeFile(dir / "chain" / "product.json", R"({"name": "chain",
+    "parts": [{"name": "a", "mesh": "meshes/cap.obj"},
+              {"name": "b", "mesh": "meshes/cap.obj", "pose": {"translation": [0, 0, 30]}},
+              {"name": "c", "mesh": "meshes/cap.obj", "pose": {"translation": [0, 0, 60]}}],
+    "liaisons": [{"parts": ["a", "b"], "joint": {"type": "rigid"}, "operation": "screw"},
+                 {"parts": ["b", "c"], "joint": {"type": "rigid"}, "operation": "screw"}],
+    "splits": [{"split": "a|b", "feasible": false, "reason": "glued"},
+               {"split": "b|c", "feasible": false, "reason": "glued"}]})");
+  const Outcome r = run("plan " + (dir / "chain").string() + " --max-splits 1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("(--max-splits). Before clustering, look at b+c: every order of taking off what can leave"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("declares that split infeasible (glued)"), std::string::npos) << r.err;
+  const Outcome simple = run("plan " + test::simpleProductDir().string() + " --max-splits 1");
+  EXPECT_EQ(simple.code, 2);
+  EXPECT_EQ(simple.err.find("Before clustering"), std::string::npos) << "it comes apart: " << simple.err;
+  EXPECT_NE(simple.err.find("Plan it in subassemblies"), std::string::npos) << simple.err;
+}
+
 TEST(CliSchedule, TimeLimitGivesThePartialResultAsSuch) {
   const Outcome r = run("schedule --synthetic complete:9 --orders sample:5000:1 --time-limit 1 --json");
   ASSERT_EQ(r.code, 0) << r.err;
