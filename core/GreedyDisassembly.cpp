@@ -13,8 +13,8 @@ namespace {
 
 class Greedy {
  public:
-  explicit Greedy(const ProductAnalysis& a)
-      : a_(a), p_(a.product()), b_(*a.blocking()), adj_(p_.adjacency()) {}
+  Greedy(const ProductAnalysis& a, const std::vector<PartSet>& whole)
+      : a_(a), p_(a.product()), b_(*a.blocking()), adj_(p_.adjacency()), whole_(whole) {}
 
   enum class Outcome { Apart, Stuck, Unknown };
 
@@ -134,6 +134,7 @@ class Greedy {
 
   // q and every part of s that blocks it along d, transitively: the
   // smallest set holding q that can leave s along d.
+  // A set that stays whole inside s and meets the move goes all along.
   PartSet closure(int q, const PartSet& s, int d) const {
     PartSet c = PartSet::single(q), frontier = c;
     while (frontier.any()) {
@@ -142,6 +143,9 @@ class Greedy {
       next = (next & s).minus(c);
       c |= next;
       frontier = next;
+      if (frontier.none())
+        for (const PartSet& w : whole_)
+          if (w.subsetOf(s) && !(w == s) && w.intersects(c) && !w.subsetOf(c)) frontier |= w.minus(c), c |= w;
     }
     return c;
   }
@@ -170,6 +174,7 @@ class Greedy {
   const Product& p_;
   const DirectionalBlocking& b_;
   std::vector<PartSet> adj_;
+  const std::vector<PartSet>& whole_;
   std::unordered_set<PartSet, PartSetHash> apart_, stuck_;
   PartSet deadEnd_;
   long tried_ = 0;
@@ -177,7 +182,7 @@ class Greedy {
 
 }  // namespace
 
-GreedyDisassembly greedyDisassembly(const ProductAnalysis& analysis) {
+GreedyDisassembly greedyDisassembly(const ProductAnalysis& analysis, const std::vector<PartSet>& whole) {
   GreedyDisassembly r;
   const Product& p = analysis.product();
   if (!analysis.blocking()) {
@@ -186,7 +191,7 @@ GreedyDisassembly greedyDisassembly(const ProductAnalysis& analysis) {
     if (r.outcome == GreedyDisassembly::Stuck) r.stuck = p.allParts();
     return r;
   }
-  Greedy g(analysis);
+  Greedy g(analysis, whole);
   const Greedy::Outcome o = g.apart(p.allParts());
   r.outcome = o == Greedy::Outcome::Apart   ? GreedyDisassembly::Apart
               : o == Greedy::Outcome::Stuck ? GreedyDisassembly::Stuck

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "core/PartSet.hpp"
 #include "core/ProductAnalysis.hpp"
@@ -28,6 +29,8 @@ struct GreedyDisassembly {
 
 // Needs geometry (the blocking relation); without it, Apart when the liaison
 // graph is connected. At most about a second for a hundred parts.
-GreedyDisassembly greedyDisassembly(const ProductAnalysis& analysis);
+// `whole`: sets of parts that stay whole (subassemblies to check): a move
+// takes all of such a set or none of it, except inside the set itself.
+GreedyDisassembly greedyDisassembly(const ProductAnalysis& analysis, const std::vector<PartSet>& whole = {});
 
 }  // namespace asmplan

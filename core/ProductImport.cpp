@@ -15,6 +15,7 @@
 #include "core/DirectionalBlocking.hpp"
 #include "core/Hierarchy.hpp"
 #include "core/InputError.hpp"
+#include "core/GreedyDisassembly.hpp"
 #include "core/Interference.hpp"
 #include "core/JsonReader.hpp"
 #include "core/MeshErosion.hpp"
@@ -237,6 +238,39 @@ double extent(const TriangleMesh& m, const Eigen::Vector3d& axis) {
 // then -z, -y, -x, +z, +y, +x (CAD's up is +z). The base is
 // the largest part at the bottom (within 2% of the product's height of its
 // lowest point), which a fixture holds.
+// The CAD file's subassemblies that keep a plan: when the flat product comes
+// apart (core/GreedyDisassembly), each is kept, in the tree's order, only if
+// it still does with it and those kept before it whole; the others are left
+// out with the reason. Products that do not come apart flat keep them all.
+void keepPlannableSubassemblies(Product& p, ImportedProduct& out) {
+  if (p.subassemblies.empty() || !out.analysis->blocking() ||
+      greedyDisassembly(*out.analysis).outcome != GreedyDisassembly::Apart)
+    return;
+  std::vector<PartSet> kept;
+  bool dropped = false;
+  for (std::size_t k = 0; k < p.subassemblies.size();) {
+    kept.push_back(p.subassemblies[k].parts);
+    const GreedyDisassembly g = greedyDisassembly(*out.analysis, kept);
+    if (g.outcome == GreedyDisassembly::Apart) {
+      ++k;
+      continue;
+    }
+    kept.pop_back();
+    const PartSet& s = p.subassemblies[k].parts;
+    out.leftOut.push_back("subassembly " + p.subassemblies[k].name + " of the CAD file: " +
+                          (g.stuck.any() && g.stuck.subsetOf(s) ? "it cannot itself be taken apart"
+                                                                 : "the product does not come apart with it kept whole") +
+                          (g.stuck.any() ? " (" + p.partSetName(g.stuck) + " stays stuck: " + g.why + ")" : std::string()));
+    p.subassemblies.erase(p.subassemblies.begin() + static_cast<std::ptrdiff_t>(k));
+    out.subassemblyEvidence.erase(out.subassemblyEvidence.begin() + static_cast<std::ptrdiff_t>(k));
+    dropped = true;
+  }
+  if (dropped) {
+    const std::shared_ptr<const ProductAnalysis> before = out.analysis;
+    out.analysis = std::make_shared<const ProductAnalysis>(p, *before);
+  }
+}
+
 void proposeStability(Product& p, ImportedProduct& out, const ProductAnalysis& analysis) {
   p.hasGravity = true;
   const Eigen::Vector3d axes[] = {Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitX()};
@@ -552,6 +586,7 @@ ImportedProduct importProduct(const std::string& sourcePath, const ImportOptions
     const ProductAnalysis geometry(p);
     if (o.stability) proposeStability(p, out, geometry);
     out.analysis = std::make_shared<const ProductAnalysis>(p, geometry);
+    keepPlannableSubassemblies(p, out);
   }
 
   // The contact graph's components.

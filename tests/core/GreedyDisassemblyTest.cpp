@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/Connectivity.hpp"
 #include "core/PartSetSyntax.hpp"
 #include "core/PlanSearch.hpp"
 #include "core/ProductLoader.hpp"
@@ -25,6 +26,29 @@ TEST(GreedyDisassembly, SimpleProductComesApart) {
   EXPECT_EQ(g.outcome, GreedyDisassembly::Apart);
   EXPECT_TRUE(g.stuck.none());
   EXPECT_TRUE(plans(a));
+}
+
+// Sets kept whole (subassemblies to check): coming apart with a connected
+// subset of the simple product kept whole agrees with planning the product
+// with that subset declared a subassembly, for every such subset.
+TEST(GreedyDisassembly, KeptWholeAgreesWithDeclaredSubassemblies) {
+  const Product simple = loadProduct((test::simpleProductDir() / "product.json").string());
+  const ProductAnalysis flat(simple);
+  const auto adj = simple.adjacency();
+  int apart = 0, stuck = 0;
+  for (std::uint64_t m = 1; m < (1u << simple.partCount()) - 1; ++m) {
+    PartSet s;
+    s.w[0] = m;
+    if (s.count() < 2 || !connectedSet(adj, s)) continue;
+    Product declared = simple;
+    declared.subassemblies.push_back({"kept", s});
+    const ProductAnalysis a(declared, flat);
+    const GreedyDisassembly g = greedyDisassembly(flat, {s});
+    EXPECT_EQ(g.outcome == GreedyDisassembly::Apart, plans(a)) << simple.partSetName(s);
+    (g.outcome == GreedyDisassembly::Apart ? apart : stuck)++;
+  }
+  EXPECT_GT(apart, 0);
+  EXPECT_GT(stuck, 0) << "some subassemblies of the simple product leave no plan";
 }
 
 TEST(GreedyDisassembly, GluedChainIsStuckAndSaysWhy) {
