@@ -261,11 +261,10 @@ DirectionalBlocking DirectionalBlocking::compute(const Product& p, const Directi
   b.sweeps_ = swept;
   // A declared path: the part leaves its partner along it, and the partner
   // leaves the part the opposite way, whatever the straight sweeps found.
-  for (const auto& l : p.liaisons) {
-    if (!l.hasLeaves) continue;
-    const int mover = l.leavesPart, other = mover == l.a ? l.b : l.a;
-    const int d = directions.find(l.leavesAlong);
-    if (d < 0) throw std::logic_error("DirectionalBlocking: a liaison's \"leaves\" is not a candidate direction");
+  for (const auto& w : p.declaredWaysOut()) {
+    const int mover = w.part, other = w.from;
+    const int d = directions.find(w.along);
+    if (d < 0) throw std::logic_error("DirectionalBlocking: a declared \"leaves\" is not a candidate direction");
     b.blockers_[static_cast<std::size_t>(d) * n + mover].reset(other);
     if (const int od = directions.opposite[d]; od >= 0) b.blockers_[static_cast<std::size_t>(od) * n + other].reset(mover);
   }

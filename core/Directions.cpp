@@ -57,8 +57,7 @@ DirectionSet candidateDirections(const Product& p) {
     if (jointHasAxis(l.joint.type)) set.add(l.joint.axis);
   for (const auto& l : p.liaisons)  // a thread or a press fit goes in along its axis
     if (l.hasFit) set.add(l.fit.axis);
-  for (const auto& l : p.liaisons)  // a path the model declares
-    if (l.hasLeaves) set.add(l.leavesAlong);
+  for (const auto& w : p.declaredWaysOut()) set.add(w.along);  // a path the model declares
   for (const auto& d : p.extraDirections) set.add(d);
   if (p.hasGravity) set.add(p.gravity);  // what falls, falls along it
   for (const auto& o : p.splitOverrides)

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/Connectivity.hpp"
+#include "core/Interlock.hpp"
 
 namespace asmplan {
 
@@ -26,11 +27,18 @@ class Greedy {
     if (stuck_.count(s)) return Outcome::Stuck;
     if (++tried_ > kBudget) return Outcome::Unknown;
     std::vector<PartSet> moves;
+    auto consider = [&](const PartSet& c) {
+      if (c != s && std::find(moves.begin(), moves.end(), c) == moves.end() && separable(c, s.minus(c)))
+        moves.push_back(c);
+    };
     s.forEach([&](int q) {
       for (int d = 0; d < b_.directionCount(); ++d) {
-        const PartSet c = closure(q, s, d);
-        if (c != s && std::find(moves.begin(), moves.end(), c) == moves.end() && separable(c, s.minus(c)))
-          moves.push_back(c);
+        const PartSet c = closure(PartSet::single(q), s, d);
+        consider(c);
+        // A move that would leave parts hanging on nothing takes them along
+        // (a gland on its casing): the same move with them, if it stays free.
+        if (const PartSet rest = s.minus(c); rest.any() && !connectedSet(adj_, rest))
+          consider(closure(c | outsideLargestPiece(rest), s, d));
       }
     });
     std::stable_sort(moves.begin(), moves.end(), [](const PartSet& a, const PartSet& b) { return a.count() < b.count(); });
@@ -61,12 +69,13 @@ class Greedy {
     int moves = 0;
     s.forEach([&](int q) {
       for (int d = 0; d < b_.directionCount() && moves < kListed; ++d) {
-        const PartSet c = closure(q, s, d);
+        const PartSet c = closure(PartSet::single(q), s, d);
         if (c == s || c.lowest() != q || c.count() > 3) continue;
         const PartSet rest = s.minus(c);
         std::string what;
         if (!connectedSet(adj_, rest)) {
-          what = p_.partSetName(outsideLargestPiece(rest)) + " would hang on nothing (no liaison to the rest)";
+          const PartSet hanging = outsideLargestPiece(rest);
+          what = p_.partSetName(hanging) + " would hang on nothing (no liaison to the rest)" + takenAlong(hanging, c, s, d);
         } else if (!connectedSet(adj_, c)) {
           what = "it is not connected by liaisons";
         } else if (const SplitOverride* o = a_.feasibility().overrideFor(c, rest); o && !o->feasible) {
@@ -111,6 +120,27 @@ class Greedy {
   static constexpr int kListed = 2;
   static constexpr long kBudget = 5000;
 
+  // Why the hanging parts cannot go along with the move: what blocks them
+  // that way, and the entries of the top-level "leaves" that would declare
+  // a way out the straight test cannot see.
+  std::string takenAlong(const PartSet& hanging, const PartSet& c, const PartSet& s, int d) const {
+    const PartSet others = s.minus(c).minus(hanging);
+    PartSet by;
+    hanging.forEach([&](int h) { by |= b_.blockers(d, h) & others; });
+    if (by.none()) return "";
+    std::string ways;
+    hanging.forEach([&](int h) {
+      (b_.blockers(d, h) & others).forEach([&](int j) {
+        ways += (ways.empty() ? "" : ", ") + wayOutLine(p_.parts[static_cast<std::size_t>(h)].name,
+                                                      p_.parts[static_cast<std::size_t>(j)].name,
+                                                      a_.directions().vectors[static_cast<std::size_t>(d)]);
+      });
+    });
+    return ", and taken along they are blocked by " + p_.partSetName(by) +
+           " (if they leave it by a way the straight test cannot see, add " + ways +
+           " to the product's \"leaves\" in product.json)";
+  }
+
   // Directions as a user reads them: all, all but a few, a few, or how many
   // with the first of them.
   std::string directionsText(const std::vector<int>& dirs) const {
@@ -132,11 +162,11 @@ class Greedy {
     return std::to_string(n) + " of the " + std::to_string(m) + " directions (" + list(dirs, 4) + ", ...)";
   }
 
-  // q and every part of s that blocks it along d, transitively: the
-  // smallest set holding q that can leave s along d.
-  // A set that stays whole inside s and meets the move goes all along.
-  PartSet closure(int q, const PartSet& s, int d) const {
-    PartSet c = PartSet::single(q), frontier = c;
+  // `from` and every part of s that blocks it along d, transitively: the
+  // smallest set holding `from` that can leave s along d. A set that stays
+  // whole inside s and meets the move goes all along.
+  PartSet closure(const PartSet& from, const PartSet& s, int d) const {
+    PartSet c = from, frontier = c;
     while (frontier.any()) {
       PartSet next;
       frontier.forEach([&](int i) { next |= b_.blockers(d, i); });

@@ -1,7 +1,8 @@
 // A quick look at whether a product comes apart, from the blocking relation
 // alone, without building its AND/OR graph: take off, again and again, the
 // smallest part or group that can leave the rest along a candidate direction
-// (a part and what blocks it that way), as long as both sides stay connected
+// (a part and what blocks it that way, with the parts that would otherwise
+// hang on nothing), as long as both sides stay connected
 // and stable; take each group apart the same way; on a dead end, try the
 // other moves. Coming apart proves that a plan exists; a dead end names a set
 // of parts that no split separates: where to look when a product too large

@@ -127,10 +127,16 @@ std::string inseparableAdvice(const Product& p, int a, int b, const DirectionalB
     s += "; the farthest " + mover + " goes straight is " + fixedText(mv.travel, 1) + " along " + vectorText(mv.direction) +
          ", where it meets " + other + " near " + vectorText(mv.where);
   }
-  if (!p.liaisonBetween(a, b)) return s + "; fix the meshes (the two share no liaison)";
+  if (!p.liaisonBetween(a, b))
+    return s + "; fix the meshes, or if " + mover + " leaves " + other + " by a way the straight test cannot see, add " +
+           wayOutLine(mover, other, mv.direction) + " to the product's \"leaves\" in product.json";
   return s + "; fix the meshes, or if " + mover + " leaves " + other + " by a way the straight test cannot see, add " +
          "\"leaves\": {\"part\": \"" + mover + "\", \"along\": " + vectorText(mv.direction) +
          "} to their liaison in product.json";
+}
+
+std::string wayOutLine(const std::string& part, const std::string& from, const Eigen::Vector3d& along) {
+  return "{\"part\": \"" + part + "\", \"from\": \"" + from + "\", \"along\": " + vectorText(along) + "}";
 }
 
 std::string inseparableReason(const Product& p, const DirectionalBlocking& blocking,

@@ -38,6 +38,11 @@ InterlockMove farthestMove(const Product& p, int a, int b);
 // "overlap": "ignore" for an overlap, "leaves" for an interlock.
 std::string inseparableAdvice(const Product& p, int a, int b, const DirectionalBlocking& blocking);
 
+// The entry of product.json's top-level "leaves" that declares a way out
+// the straight test cannot see, for two parts without a liaison:
+// {"part": P, "from": Q, "along": [x, y, z]}.
+std::string wayOutLine(const std::string& part, const std::string& from, const Eigen::Vector3d& along);
+
 // Why the product has no plan when some pairs are inseparable (at most
 // four described in full), or "" when there are none.
 std::string inseparableReason(const Product& p, const DirectionalBlocking& blocking,

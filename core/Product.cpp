@@ -28,6 +28,14 @@ std::string Product::partSetName(const PartSet& s) const {
   return out;
 }
 
+std::vector<Product::WayOut> Product::declaredWaysOut() const {
+  std::vector<WayOut> ways;
+  for (const auto& l : liaisons)
+    if (l.hasLeaves) ways.push_back({l.leavesPart, l.leavesPart == l.a ? l.b : l.a, l.leavesAlong});
+  ways.insert(ways.end(), waysOut.begin(), waysOut.end());
+  return ways;
+}
+
 const Liaison* Product::liaisonBetween(int i, int j) const {
   for (const auto& l : liaisons)
     if ((l.a == i && l.b == j) || (l.a == j && l.b == i)) return &l;

@@ -83,6 +83,16 @@ struct Product {
   std::vector<Liaison> liaisons;
   std::vector<Operation> operations;
   std::vector<Eigen::Vector3d> extraDirections;  // unit vectors
+  // product.json top-level "leaves": [{"part": P, "from": Q, "along": v}]:
+  // P leaves Q along v by a path the straight-line test cannot see, for two
+  // parts that share no liaison (a gland inside a bracket's collar).
+  struct WayOut {
+    int part = -1, from = -1;
+    Eigen::Vector3d along = Eigen::Vector3d::UnitZ();  // unit
+  };
+  std::vector<WayOut> waysOut;
+  // Every declared way out: the liaisons' "leaves" and the top-level ones.
+  std::vector<WayOut> declaredWaysOut() const;
   std::vector<PartSet> unstable;
   // Stability from geometry (product.json "stability", core/Stability.hpp):
   // the direction gravity pulls in the assembled pose (unit), and the base

@@ -163,7 +163,8 @@ Product loadProduct(const std::string& path, const LoadOptions& options) {
   const nlohmann::json doc = parseJsonFile(fname);
   const JsonReader root(doc, fname);
   root.onlyKeys({"name", "units", "contact_tolerance", "parts", "liaisons", "operations", "disassembly",
-                 "directions", "unstable", "stability", "splits", "subassemblies", "interchangeable", "format"});
+                 "directions", "leaves", "unstable", "stability", "splits", "subassemblies", "interchangeable",
+                 "format"});
 
   Product p;
   p.sourceFile = fname;
@@ -308,6 +309,27 @@ Product loadProduct(const std::string& path, const LoadOptions& options) {
 
   if (auto ds = root.optionalField("directions")) {
     for (std::size_t k = 0; k < ds->arraySize(); ++k) p.extraDirections.push_back(unitVector(ds->at(k)));
+  }
+
+  if (auto ws = root.optionalField("leaves")) {
+    for (std::size_t k = 0; k < ws->arraySize(); ++k) {
+      const auto w = ws->at(k);
+      w.requireObject();
+      w.onlyKeys({"part", "from", "along"});
+      Product::WayOut way;
+      for (const char* key : {"part", "from"}) {
+        const auto f = w.field(key);
+        const std::string name = f.string();
+        const auto it = index.find(name);
+        if (it == index.end()) f.fail("unknown part \"" + name + "\"");
+        (std::string(key) == "part" ? way.part : way.from) = it->second;
+      }
+      if (way.part == way.from) w.fail("a part cannot leave itself: \"part\" and \"from\" name the same part");
+      if (p.liaisonBetween(way.part, way.from))
+        w.fail("the two parts share a liaison: give \"leaves\": {\"part\", \"along\"} in that liaison instead");
+      way.along = unitVector(w.field("along"));
+      p.waysOut.push_back(way);
+    }
   }
 
   if (auto us = root.optionalField("unstable")) {

@@ -2,6 +2,7 @@
 // ../shared/data taken from its meshes to a plan, as a user runs them.
 #include <filesystem>
 #include <map>
+#include <regex>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -141,6 +142,45 @@ TEST(CliRealProducts, ClutchPlansOnceItsOverlapsAreAccepted) {
   const Outcome plan = run("plan " + out);
   EXPECT_EQ(plan.code, 0) << plan.err;
   EXPECT_NE(plan.out.find("best assembly plan: cost"), std::string::npos);
+}
+
+// The centrifugal pump, fixed by doing what asmplan says: three interlocked
+// pairs get the "leaves" line of the import's check on their liaisons; the
+// plan then names the gland halves that would hang on nothing, with the
+// entries of the top-level "leaves"; with them it clusters and plans.
+TEST(CliRealProducts, CentrifugalPumpPlansOnceItsWaysOutAreDeclared) {
+  const auto data = test::sourceRoot() / "../shared/data/aplan/005_centrifugal_pump";
+  if (!std::filesystem::exists(data)) GTEST_SKIP() << "no " << data;
+  if (!test::runsRealAssembly(data)) GTEST_SKIP() << "88 parts: under the sanitizers only the release suite runs it";
+  const std::string out = (test::tempDir() / "pump").string();
+  const Outcome imported = run("import " + data.string() + " --out " + out);
+  ASSERT_EQ(imported.code, 3) << imported.err;
+  nlohmann::ordered_json doc = nlohmann::ordered_json::parse(test::readFile(out + "/product.json"));
+  const std::regex pair(R"re((\S+) and (\S+) interlock: [^\n]*add "leaves": (\{[^}]*\}) to their liaison)re");
+  int edited = 0;
+  for (auto m = std::sregex_iterator(imported.out.begin(), imported.out.end(), pair); m != std::sregex_iterator(); ++m)
+    for (auto& l : doc["liaisons"]) {
+      const auto a = l["parts"][0].get<std::string>(), b = l["parts"][1].get<std::string>();
+      if ((a == (*m)[1] && b == (*m)[2]) || (a == (*m)[2] && b == (*m)[1]))
+        l["leaves"] = nlohmann::ordered_json::parse((*m)[3].str()), ++edited;
+    }
+  ASSERT_EQ(edited, 3) << imported.out;
+  test::writeFile(out + "/product.json", doc.dump(1));
+  const Outcome stuck = run("plan " + out);
+  ASSERT_EQ(stuck.code, 2) << stuck.err;
+  EXPECT_NE(stuck.err.find("11_001+12_001 would hang on nothing"), std::string::npos) << stuck.err;
+  std::smatch ways;
+  ASSERT_TRUE(std::regex_search(stuck.err, ways, std::regex(R"re(add (\{"part"[^;]*\}) to the product's "leaves")re")))
+      << stuck.err;
+  doc["leaves"] = nlohmann::ordered_json::parse("[" + ways[1].str() + "]");
+  EXPECT_EQ(doc["leaves"].size(), 2u) << ways[1];
+  test::writeFile(out + "/product.json", doc.dump(1));
+  EXPECT_EQ(run("plan " + out).err.find("Before clustering"), std::string::npos) << "it comes apart now";
+  const Outcome clustered = run("cluster " + out + " --write");
+  ASSERT_EQ(clustered.code, 0) << clustered.err;
+  const Outcome plan = run("plan " + out);
+  EXPECT_EQ(plan.code, 0) << plan.err;
+  EXPECT_NE(plan.out.find("best assembly plan: cost"), std::string::npos) << plan.out;
 }
 
 }  // namespace

@@ -64,6 +64,31 @@ TEST(Interlock, DeclaredWayOutMakesItPlan) {
   EXPECT_EQ(bestAssemblyPlans(r.graph, p, {}).status, PlanStatus::Solved);
 }
 
+// The same pair without a liaison between them, both held by a frame: the
+// advice is an entry of the top-level "leaves", and with it the pin leaves.
+TEST(Interlock, UnliaisedPairTakesATopLevelWayOut) {
+  const auto pin = test::lathe({{0, -14}, {7, -14}, {7, -10}, {4, -10}, {4, 20}, {7, 20}, {7, 24}, {0, 24}}, 48);
+  const auto ring = test::lathe({{5, 0}, {25, 0}, {25, 5}, {5, 5}}, 48);
+  Product p = test::meshProduct({{"pin", pin}, {"ring", ring}, {"frame", test::box({100, 0, 0}, {110, 10, 10})}});
+  test::addLiaison(p, "pin", "frame");
+  test::addLiaison(p, "ring", "frame");
+  {
+    const ProductAnalysis a(p);
+    ASSERT_EQ(a.inseparablePairs().size(), 1u);
+    EXPECT_NE(a.inseparableReason().find("add {\"part\": \"pin\", \"from\": \"ring\", \"along\": [0.000, 0.000, "
+                                         "-1.000]} to the product's \"leaves\""),
+              std::string::npos)
+        << a.inseparableReason();
+  }
+  p.waysOut.push_back({0, 1, Eigen::Vector3d(0, 0, -1)});
+  const ProductAnalysis a(p);
+  EXPECT_TRUE(a.inseparablePairs().empty());
+  const int down = a.directions().find(Eigen::Vector3d(0, 0, -1)), up = a.directions().find(Eigen::Vector3d(0, 0, 1));
+  EXPECT_FALSE(a.blocking()->blockers(down, 0).test(1));
+  EXPECT_FALSE(a.blocking()->blockers(up, 1).test(0));
+  EXPECT_TRUE(a.blocking()->blockers(up, 0).test(1));
+}
+
 TEST(Interlock, DeepOverlapIsInseparableAndNamedAsAnOverlap) {
   Product p = test::meshProduct({{"a", test::box({0, 0, 0}, {10, 10, 10})}, {"b", test::box({5, 0, 0}, {15, 10, 10})}});
   test::addLiaison(p, "a", "b");
