@@ -384,16 +384,7 @@ TEST(Cli, LargeBuildSaysSoUpFront) {
 // apart is refused with the parts to look at before clustering.
 TEST(Cli, RefusedProductNamesWhereItIsStuck) {
   const auto dir = test::tempDir();
-  std::filesystem::create_directories(dir / "chain");
-  std::filesystem::copy(test::simpleProductDir() / "meshes", dir / "chain" / "meshes");
-  test::writeFile(dir / "chain" / "product.json", R"({"name": "chain",
-    "parts": [{"name": "a", "mesh": "meshes/cap.obj"},
-              {"name": "b", "mesh": "meshes/cap.obj", "pose": {"translation": [0, 0, 30]}},
-              {"name": "c", "mesh": "meshes/cap.obj", "pose": {"translation": [0, 0, 60]}}],
-    "liaisons": [{"parts": ["a", "b"], "joint": {"type": "rigid"}, "operation": "screw"},
-                 {"parts": ["b", "c"], "joint": {"type": "rigid"}, "operation": "screw"}],
-    "splits": [{"split": "a|b", "feasible": false, "reason": "glued"},
-               {"split": "b|c", "feasible": false, "reason": "glued"}]})");
+  test::writeChain(dir, test::gluedChainSplits());
   const Outcome r = run("plan " + (dir / "chain").string() + " --max-splits 1");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("(--max-splits). Before clustering, look at b+c: every order of taking off what can leave"),

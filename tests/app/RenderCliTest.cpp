@@ -61,16 +61,7 @@ TEST(CliRender, SizeAndTreeAlone) {
 // two caps in one place, which cannot be split at all (one card).
 TEST(CliRender, ProductWithoutAPlanIsDrawnWithWhatIsStuck) {
   const auto dir = test::tempDir();
-  std::filesystem::create_directories(dir / "chain");
-  std::filesystem::copy(test::simpleProductDir() / "meshes", dir / "chain" / "meshes");
-  test::writeFile(dir / "chain" / "product.json", R"({"name": "chain",
-    "parts": [{"name": "a", "mesh": "meshes/cap.obj"},
-              {"name": "b", "mesh": "meshes/cap.obj", "pose": {"translation": [0, 0, 30]}},
-              {"name": "c", "mesh": "meshes/cap.obj", "pose": {"translation": [0, 0, 60]}}],
-    "liaisons": [{"parts": ["a", "b"], "joint": {"type": "rigid"}, "operation": "screw"},
-                 {"parts": ["b", "c"], "joint": {"type": "rigid"}, "operation": "screw"}],
-    "splits": [{"split": "a|b", "feasible": false, "reason": "glued"},
-               {"split": "b|c", "feasible": false, "reason": "glued"}]})");
+  test::writeChain(dir, test::gluedChainSplits());
   const std::string chain = (dir / "chain").string();
   ASSERT_EQ(render(chain + " --out " + (dir / "chain.svg").string()).code, 0);
   const std::string svg = test::readFile(dir / "chain.svg");

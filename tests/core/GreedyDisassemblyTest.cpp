@@ -53,28 +53,19 @@ TEST(GreedyDisassembly, KeptWholeAgreesWithDeclaredSubassemblies) {
 
 TEST(GreedyDisassembly, GluedChainIsStuckAndSaysWhy) {
   const auto dir = test::tempDir();
-  std::filesystem::create_directories(dir / "chain");
-  std::filesystem::copy(test::simpleProductDir() / "meshes", dir / "chain" / "meshes");
-  const std::string parts = R"("parts": [{"name": "a", "mesh": "meshes/cap.obj"},
-              {"name": "b", "mesh": "meshes/cap.obj", "pose": {"translation": [0, 0, 30]}},
-              {"name": "c", "mesh": "meshes/cap.obj", "pose": {"translation": [0, 0, 60]}}],
-    "liaisons": [{"parts": ["a", "b"], "joint": {"type": "rigid"}, "operation": "screw"},
-                 {"parts": ["b", "c"], "joint": {"type": "rigid"}, "operation": "screw"}])";
-  test::writeFile(dir / "chain" / "product.json", R"({"name": "chain", )" + parts + R"(,
-    "splits": [{"split": "a|b", "feasible": false, "reason": "glued"},
-               {"split": "b|c", "feasible": false, "reason": "glued"}]})");
-  const ProductAnalysis glued(loadProduct((dir / "chain" / "product.json").string()));
+  const auto chain = test::writeChain(dir, test::gluedChainSplits());
+  const ProductAnalysis glued(loadProduct((chain / "product.json").string()));
   const GreedyDisassembly g = greedyDisassembly(glued);
   EXPECT_EQ(g.outcome, GreedyDisassembly::Stuck) << "every order tried: a first, then c first";
   const Product& p = glued.product();
-  EXPECT_TRUE(g.stuck == parsePartSet(p, "b+c", "test", "") || g.stuck == parsePartSet(p, "a+b", "test", "")) << p.partSetName(g.stuck);
+  EXPECT_TRUE(g.stuck == parsePartSet(p, "b+c", "test", "") || g.stuck == parsePartSet(p, "a+b", "test", ""))
+      << p.partSetName(g.stuck);
   EXPECT_NE(g.why.find("product.json declares that split infeasible (glued)"), std::string::npos) << g.why;
   EXPECT_FALSE(plans(glued));
 
   // One glued pair only: it comes apart the other way round.
-  test::writeFile(dir / "chain" / "product.json", R"({"name": "chain", )" + parts + R"(,
-    "splits": [{"split": "a|b", "feasible": false, "reason": "glued"}]})");
-  const ProductAnalysis half(loadProduct((dir / "chain" / "product.json").string()));
+  test::writeChain(dir, R"([{"split": "a|b", "feasible": false, "reason": "glued"}])");
+  const ProductAnalysis half(loadProduct((chain / "product.json").string()));
   EXPECT_EQ(greedyDisassembly(half).outcome, GreedyDisassembly::Apart);
   EXPECT_TRUE(plans(half));
 }

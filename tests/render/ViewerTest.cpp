@@ -86,16 +86,7 @@ TEST(Viewer, WindowUnderXvfbShowsTheHeadlessFrames) {
 // in the panel and on standard error; explain works, plan says why not.
 TEST(Viewer, ProductWithoutAPlanIsShownWithWhatIsStuck) {
   const auto dir = test::tempDir();
-  std::filesystem::create_directories(dir / "chain");
-  std::filesystem::copy(test::simpleProductDir() / "meshes", dir / "chain" / "meshes");
-  test::writeFile(dir / "chain" / "product.json", R"({"name": "chain",
-    "parts": [{"name": "a", "mesh": "meshes/cap.obj"},
-              {"name": "b", "mesh": "meshes/cap.obj", "pose": {"translation": [0, 0, 30]}},
-              {"name": "c", "mesh": "meshes/cap.obj", "pose": {"translation": [0, 0, 60]}}],
-    "liaisons": [{"parts": ["a", "b"], "joint": {"type": "rigid"}, "operation": "screw"},
-                 {"parts": ["b", "c"], "joint": {"type": "rigid"}, "operation": "screw"}],
-    "splits": [{"split": "a|b", "feasible": false, "reason": "glued"},
-               {"split": "b|c", "feasible": false, "reason": "glued"}]})");
+  test::writeChain(dir, test::gluedChainSplits());
   auto run = [&](const std::string& script) {
     test::writeFile(dir / "s.view", script);
     return shell(std::string(ASMPLAN_BINARY) + " view " + (dir / "chain").string() + " --script " +

@@ -90,6 +90,21 @@ bool runsRealAssembly(const std::filesystem::path& source) {
   return parts <= 20;
 }
 
+std::filesystem::path writeChain(const std::filesystem::path& dir, const std::string& splits) {
+  const auto chain = dir / "chain";
+  std::filesystem::create_directories(chain);
+  std::filesystem::copy(simpleProductDir() / "meshes", chain / "meshes",
+                        std::filesystem::copy_options::overwrite_existing | std::filesystem::copy_options::recursive);
+  writeFile(chain / "product.json", R"({"name": "chain",
+    "parts": [{"name": "a", "mesh": "meshes/cap.obj"},
+              {"name": "b", "mesh": "meshes/cap.obj", "pose": {"translation": [0, 0, 30]}},
+              {"name": "c", "mesh": "meshes/cap.obj", "pose": {"translation": [0, 0, 60]}}],
+    "liaisons": [{"parts": ["a", "b"], "joint": {"type": "rigid"}, "operation": "screw"},
+                 {"parts": ["b", "c"], "joint": {"type": "rigid"}, "operation": "screw"}])" +
+                                          (splits.empty() ? std::string() : ",\n    \"splits\": " + splits) + "}");
+  return chain;
+}
+
 std::filesystem::path tempDir() {
   static TempRoot root;
   static int counter = 0;

@@ -31,6 +31,16 @@ std::filesystem::path simpleProductDir();
 bool sanitized();
 bool runsRealAssembly(const std::filesystem::path& source);
 
+// A product folder `dir`/chain: three caps a, b, c stacked along z, liaised
+// a-b and b-c, with the split overrides `splits` (a JSON array, "" for
+// none): "[{\"split\": \"a|b\", \"feasible\": false, ...}]". Glued both
+// ways (gluedChainSplits), it has no plan. Returns the folder.
+std::filesystem::path writeChain(const std::filesystem::path& dir, const std::string& splits);
+inline const char* gluedChainSplits() {
+  return R"([{"split": "a|b", "feasible": false, "reason": "glued"},
+             {"split": "b|c", "feasible": false, "reason": "glued"}])";
+}
+
 // A fresh temporary folder, removed at the end of the test process.
 std::filesystem::path tempDir();
 void writeFile(const std::filesystem::path& path, const std::string& text);
