@@ -82,7 +82,7 @@ int GraphSession::build() {
       << " subassemblies (an upper bound from the liaison graph"
       << (analysis->product().hasGeometry ? ": geometry rules many out" : "") << ") and " << e.splits
       << " candidate splits of " << (e.level.empty() ? "the whole product" : "the subassembly \"" + e.level + "\"")
-      << "; it may take minutes. --time-limit SECONDS bounds it, Ctrl-C stops it\n";
+      << "; if it runs long, --time-limit SECONDS bounds it and Ctrl-C stops it\n";
     std::cerr << m.str();
   };
   built = analysis->buildGraph(options);
