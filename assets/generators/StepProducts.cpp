@@ -261,9 +261,12 @@ void bracketProduct(Assembly& a) {
 // z and moved to x = 200, so every level's location matters.
 void nestedProduct(Assembly& a) {
   // In the housing's frame: a box 100 x 80 x 80 with a cavity open at the top
-  // and a bore for the shaft through the end walls, along x at z = 40.
-  const TopoDS_Shape casing = cut(box(-50, -40, 0, 50, 40, 80),
-                                  {box(-45, -35, 5, 45, 35, 81), cylinder(gp_Pnt(-51, 0, 40), gp_Dir(1, 0, 0), 5, 102)});
+  // and, in each end wall, a slot open at the top whose round bottom holds
+  // the shaft, along x at z = 40: the rotor is lowered in, then the cover
+  // laid on (a closed bore would leave the wheels no way in).
+  const TopoDS_Shape casing =
+      cut(box(-50, -40, 0, 50, 40, 80), {box(-45, -35, 5, 45, 35, 81), cylinder(gp_Pnt(-51, 0, 40), gp_Dir(1, 0, 0), 5, 102),
+                                         box(-51, -5, 40, 51, 5, 81)});
   const TopoDS_Shape shaft = cylinder(gp_Pnt(0, 0, -60), gp_Dir(0, 0, 1), 5, 120);
   const TopoDS_Shape wheel = cut(cylinder(gp_Pnt(0, 0, -5), gp_Dir(0, 0, 1), 25, 10),
                                  {cylinder(gp_Pnt(0, 0, -6), gp_Dir(0, 0, 1), 5, 12)});

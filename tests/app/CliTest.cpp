@@ -369,6 +369,21 @@ TEST(Cli, InsideOutMeshIsTurnedWithAWarning) {
 
 // --time-limit: the orders scheduled in time are the result, said to be
 // partial; the averages are over those orders. Without a limit, all.
+// Every committed CAD example imports into a product that plans, the
+// gearbox with its two subassemblies from the file's tree kept.
+TEST(Cli, CadExamplesImportIntoProductsThatPlan) {
+  const auto dir = test::tempDir();
+  for (const char* file : {"simple.step", "bracket.step", "nested.step", "simple.igs"}) {
+    const std::string out = (dir / file).string();
+    const Outcome r = run("import " + (test::sourceRoot() / "assets/products/step" / file).string() + " --out " + out);
+    EXPECT_EQ(r.code, 0) << file << ": " << r.err;
+    EXPECT_NE(r.out.find("check: it plans"), std::string::npos) << file << ": " << r.out;
+  }
+  const auto gearbox = nlohmann::json::parse(test::readFile(dir / "nested.step" / "product.json"));
+  ASSERT_TRUE(gearbox.contains("subassemblies"));
+  EXPECT_EQ(gearbox["subassemblies"].size(), 2u) << gearbox["subassemblies"].dump();
+}
+
 // A build whose bound is large says so before it starts, with how to bound
 // it; a small one says nothing.
 TEST(Cli, LargeBuildSaysSoUpFront) {
