@@ -22,6 +22,7 @@
 #include "core/DirectionalBlocking.hpp"
 #include "core/Directions.hpp"
 #include "core/PlanSearch.hpp"
+#include "core/GreedyDisassembly.hpp"
 #include "core/ProductAnalysis.hpp"
 #include "core/ProductImport.hpp"
 
@@ -53,6 +54,21 @@ void BM_Blocking(benchmark::State& state, std::string name) {
   for (auto _ : state) benchmark::DoNotOptimize(DirectionalBlocking::compute(p, dirs));
   state.counters["directions"] = dirs.size();
   state.counters["parts"] = p.partCount();
+}
+
+// The greedy disassembly of the imported product (the blocking relation
+// computed before the timing): what a refusal or the import's check adds.
+void BM_Greedy(benchmark::State& state, std::string name) {
+  if (!haveData(state, name)) return;
+  const ProductAnalysis a(importProduct(folderOf(name).string(), {}).product);
+  if (!a.inseparablePairs().empty()) {
+    state.SkipWithError("pairs that can never be separated: nothing to take apart");
+    return;
+  }
+  GreedyDisassembly g;
+  for (auto _ : state) g = greedyDisassembly(a);
+  state.counters["apart"] = g.outcome == GreedyDisassembly::Apart;
+  state.counters["stuck_parts"] = static_cast<double>(g.stuck.count());
 }
 
 // The proposed clusters of the imported product (blocking included).
@@ -176,6 +192,7 @@ void BM_Pipeline(benchmark::State& state, std::string source) {
 #define PRODUCT(id, folder)                                                                                  \
   BENCHMARK_CAPTURE(BM_Import, id, std::string(folder))->Unit(benchmark::kMillisecond)->Iterations(1);       \
   BENCHMARK_CAPTURE(BM_Blocking, id, std::string(folder))->Unit(benchmark::kMillisecond)->Iterations(1);     \
+  BENCHMARK_CAPTURE(BM_Greedy, id, std::string(folder))->Unit(benchmark::kMillisecond);                      \
   BENCHMARK_CAPTURE(BM_Cluster, id, std::string(folder))->Unit(benchmark::kMillisecond)->Iterations(1);      \
   BENCHMARK_CAPTURE(BM_PlanClustered, id, std::string(folder))->Unit(benchmark::kMillisecond)->Iterations(1);
 PRODUCT(pen_simple, "001_bourjault_pen_simple")
