@@ -2,7 +2,7 @@
 // ../shared/data taken from its meshes to a plan, as a user runs them.
 #include <filesystem>
 #include <map>
-#include <regex>
+#include <sstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -156,24 +156,34 @@ TEST(CliRealProducts, CentrifugalPumpPlansOnceItsWaysOutAreDeclared) {
   const Outcome imported = run("import " + data.string() + " --out " + out);
   ASSERT_EQ(imported.code, 3) << imported.err;
   nlohmann::ordered_json doc = nlohmann::ordered_json::parse(test::readFile(out + "/product.json"));
-  const std::regex pair(R"re((\S+) and (\S+) interlock: [^\n]*add "leaves": (\{[^}]*\}) to their liaison)re");
+  // Each interlock's line: "  - A and B interlock: ... add "leaves": {...} to their liaison".
   int edited = 0;
-  for (auto m = std::sregex_iterator(imported.out.begin(), imported.out.end(), pair); m != std::sregex_iterator(); ++m)
+  std::istringstream lines(imported.out);
+  for (std::string line; std::getline(lines, line);) {
+    const std::size_t names = line.find("- "), verb = line.find(" interlock: "), json = line.find("\"leaves\": {");
+    if (names == std::string::npos || verb == std::string::npos || json == std::string::npos) continue;
+    const std::string both = line.substr(names + 2, verb - names - 2);
+    const std::size_t sep = both.find(" and ");
+    const std::string first = both.substr(0, sep), second = both.substr(sep + 5);
+    const std::size_t open = line.find('{', json), close = line.find('}', open);
     for (auto& l : doc["liaisons"]) {
       const auto a = l["parts"][0].get<std::string>(), b = l["parts"][1].get<std::string>();
-      if ((a == (*m)[1] && b == (*m)[2]) || (a == (*m)[2] && b == (*m)[1]))
-        l["leaves"] = nlohmann::ordered_json::parse((*m)[3].str()), ++edited;
+      if ((a == first && b == second) || (a == second && b == first))
+        l["leaves"] = nlohmann::ordered_json::parse(line.substr(open, close - open + 1)), ++edited;
     }
+  }
   ASSERT_EQ(edited, 3) << imported.out;
   test::writeFile(out + "/product.json", doc.dump(1));
   const Outcome stuck = run("plan " + out);
   ASSERT_EQ(stuck.code, 2) << stuck.err;
   EXPECT_NE(stuck.err.find("11_001+12_001 would hang on nothing"), std::string::npos) << stuck.err;
-  std::smatch ways;
-  ASSERT_TRUE(std::regex_search(stuck.err, ways, std::regex(R"re(add (\{"part"[^;]*\}) to the product's "leaves")re")))
-      << stuck.err;
-  doc["leaves"] = nlohmann::ordered_json::parse("[" + ways[1].str() + "]");
-  EXPECT_EQ(doc["leaves"].size(), 2u) << ways[1];
+  // "... add {"part": ...}, {"part": ...} to the product's "leaves" ...".
+  const std::size_t from = stuck.err.find("add {\"part\""), to = stuck.err.find(" to the product's \"leaves\"");
+  ASSERT_NE(from, std::string::npos) << stuck.err;
+  ASSERT_NE(to, std::string::npos) << stuck.err;
+  const std::string ways = stuck.err.substr(from + 4, to - from - 4);
+  doc["leaves"] = nlohmann::ordered_json::parse("[" + ways + "]");
+  EXPECT_EQ(doc["leaves"].size(), 2u) << ways;
   test::writeFile(out + "/product.json", doc.dump(1));
   EXPECT_EQ(run("plan " + out).err.find("Before clustering"), std::string::npos) << "it comes apart now";
   const Outcome clustered = run("cluster " + out + " --write");
