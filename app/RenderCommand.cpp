@@ -113,8 +113,7 @@ Command addRenderCommand(CLI::App& app) {
             const std::string noPlan = unsplit ? s.built.message : noPlanReason(p, g);
             if (!noPlan.empty() && o.highlights.size() < render::kMaxHighlights) {
               render::DiagramHighlight h;
-              for (std::uint32_t v = 0; v < g.nodeCount(); ++v)
-                if (g.nodeSize(v) > 1 && g.firstArc(v) == g.lastArc(v)) h.marked.push_back(v);
+              h.marked = stuckNodes(g);
               const PartSet fault = noPlanParts(*s.analysis, s.built);
               h.name = "no plan: the stuck cards cannot be taken apart" +
                        (fault.any() ? " (at fault: " + p.partSetName(fault) + ")" : std::string());

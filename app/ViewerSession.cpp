@@ -7,6 +7,7 @@
 #include "core/ArrivalOrders.hpp"
 #include "core/FixedSequence.hpp"
 #include "core/InputError.hpp"
+#include "core/NoPlanReason.hpp"
 #include "core/PartSetSyntax.hpp"
 #include "core/PrecedenceDiagram.hpp"
 #include "core/SplitExplanation.hpp"
@@ -55,8 +56,7 @@ void ViewerSession::showNoPlan(const std::string& why, const PartSet& fault) {
   }
   if (cut) c_.info.push_back("(the whole reason, with its fix, is on standard error)");
   if (fault.any()) c_.tints = {{fault, {0.85f, 0.1f, 0.1f}}};
-  for (std::uint32_t v = 0; v < g_.nodeCount(); ++v)
-    if (g_.nodeSize(v) > 1 && g_.firstArc(v) == g_.lastArc(v)) c_.markedNodes.push_back(v);
+  c_.markedNodes = stuckNodes(g_);
   c_.markedName = "no plan: the stuck cards cannot be taken apart";
 }
 

@@ -40,6 +40,13 @@ std::string noPlanReason(const Product& p, const BuildResult& r) {
   return noPlanReason(p, r.graph);
 }
 
+std::vector<std::uint32_t> stuckNodes(const AndOrGraph& g) {
+  std::vector<std::uint32_t> stuck;
+  for (std::uint32_t v = 0; v < g.nodeCount(); ++v)
+    if (g.nodeSize(v) > 1 && g.firstArc(v) == g.lastArc(v)) stuck.push_back(v);
+  return stuck;
+}
+
 std::string noPlanReason(const Product& p, const AndOrGraph& g) {
   if (g.nodeCount() == 0) return "the graph is empty";
   const auto ok = completableNodes(g);
@@ -48,11 +55,10 @@ std::string noPlanReason(const Product& p, const AndOrGraph& g) {
     return "no split of the whole product is feasible (asmplan explain --split A|B shows what blocks a split)";
   std::string m = "every split of the whole product leads to a subassembly that cannot be taken apart:";
   int listed = 0;
-  for (std::size_t v = 0; v < g.nodeCount() && listed < 3; ++v) {
-    if (g.nodeSize(v) > 1 && g.firstArc(v) == g.lastArc(v)) {
-      m += (listed ? "," : "") + std::string(" ") + p.partSetName(g.nodeParts(v));
-      ++listed;
-    }
+  for (std::uint32_t v : stuckNodes(g)) {
+    if (listed == 3) break;
+    m += (listed ? "," : "") + std::string(" ") + p.partSetName(g.nodeParts(v));
+    ++listed;
   }
   if (listed)
     m += std::string(listed == 1 ? " has" : " have") + " no feasible split (asmplan explain --split A|B shows what blocks a split)";

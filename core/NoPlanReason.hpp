@@ -1,7 +1,9 @@
 // Says why a product has no assembly plan, in words a user can act on.
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/AndOrGraphBuilder.hpp"
 #include "core/Product.hpp"
@@ -11,6 +13,10 @@ namespace asmplan {
 
 // Whether every node can be taken down to single parts, per node (bottom-up).
 std::vector<bool> completableNodes(const AndOrGraph& g);
+
+// The nodes that cannot be taken apart: subassemblies of two parts or more
+// without a hyperarc (what render and view mark "stuck").
+std::vector<std::uint32_t> stuckNodes(const AndOrGraph& g);
 
 // Empty when a plan exists; otherwise one sentence (or a few) saying why not.
 std::string noPlanReason(const Product& p, const BuildResult& r);
