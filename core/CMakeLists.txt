@@ -8,6 +8,7 @@ add_library(asmplan_core STATIC
   ClusterProposal.cpp
   ComponentGaps.cpp
   ContactDetection.cpp
+  FastenerDetection.cpp
   CostModel.cpp
   Counts.cpp
   DirectionalBlocking.cpp
@@ -44,6 +45,7 @@ add_library(asmplan_core STATIC
   Product.cpp
   ProductAnalysis.cpp
   ProductImport.cpp
+  RayHits.cpp
   ProductLoader.cpp
   SplitExplanation.cpp
   SplitFeasibility.cpp

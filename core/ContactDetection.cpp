@@ -57,6 +57,46 @@ void touching(const TriangleMesh& m, const Eigen::AlignedBox3d& box, const std::
   }
 }
 
+// Side faces on a few flat sides around `axis` (a square tenon, a key, a
+// panel in a groove): a prismatic contact, free only along the axis. A
+// meshed cylinder has many sides a few degrees apart; these face at most
+// four directions up to sign (eight sides), each at least 40 degrees from
+// the others, each side over 5% of the side area.
+bool prismatic(Contact& c, const Eigen::Vector3d& axis, const std::vector<Eigen::Vector3d>& normals,
+               const std::vector<double>& areas, double total, double side, double end) {
+  struct Side {
+    Eigen::Vector3d normal;
+    double area;
+  };
+  std::vector<Side> sides;
+  const double twoDegrees = std::cos(2 * 3.14159265358979323846 / 180);
+  for (std::size_t t = 0; t < normals.size(); ++t) {
+    if (std::abs(normals[t].dot(axis)) >= 0.2) continue;
+    const Eigen::Vector3d across = (normals[t] - normals[t].dot(axis) * axis).normalized();
+    auto same = std::find_if(sides.begin(), sides.end(), [&](const Side& f) { return f.normal.dot(across) > twoDegrees; });
+    if (same == sides.end()) sides.push_back({across, areas[t]});
+    else same->area += areas[t];
+    if (sides.size() > 64) return false;  // a meshed curve
+  }
+  std::erase_if(sides, [&](const Side& f) { return f.area < 0.05 * side; });
+  std::vector<Eigen::Vector3d> lines;  // the sides' directions up to sign
+  for (const Side& f : sides)
+    if (std::none_of(lines.begin(), lines.end(), [&](const Eigen::Vector3d& l) { return std::abs(l.dot(f.normal)) > twoDegrees; }))
+      lines.push_back(f.normal);
+  const double fortyDegrees = std::cos(40 * 3.14159265358979323846 / 180);
+  if (lines.size() < 2 || lines.size() > 4) return false;
+  for (std::size_t a = 0; a < lines.size(); ++a)
+    for (std::size_t b = a + 1; b < lines.size(); ++b)
+      if (std::abs(lines[a].dot(lines[b])) > fortyDegrees) return false;
+  c.kind = Contact::Prismatic;
+  c.axis = axis;
+  c.evidence = "the touching faces are " + std::to_string(sides.size()) + " flat sides around one axis, facing " +
+               std::to_string(lines.size()) + " directions (" + fixedText(100 * side / total, 0) +
+               "% of their area: a square or keyed fit, or a panel in a groove)" +
+               (end > 0 ? ", with a shoulder face across it" : "");
+  return true;
+}
+
 void classify(Contact& c, const std::vector<Eigen::Vector3d>& normals, const std::vector<double>& areas,
               const std::vector<Eigen::Vector3d>& centres) {
   double total = 0;
@@ -90,6 +130,7 @@ void classify(Contact& c, const std::vector<Eigen::Vector3d>& normals, const std
       else if (along > 0.95) end += areas[t];
     }
     if (side / total < 0.3 || (side + end) / total < 0.9) continue;
+    if (prismatic(c, axis, normals, areas, total, side, end)) return;
     // The circle through the side faces' centres, in the plane across the axis (Kasa's fit).
     const Eigen::Vector3d u = axis.unitOrthogonal(), w = axis.cross(u);
     Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
@@ -126,6 +167,7 @@ const char* contactKindName(Contact::Kind k) {
   switch (k) {
     case Contact::Planar: return "planar";
     case Contact::Cylindrical: return "cylindrical";
+    case Contact::Prismatic: return "prismatic";
     case Contact::Overlap: return "overlap";
     case Contact::Other: return "other";
   }

@@ -13,6 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/DirectionalBlocking.hpp"
+#include "core/FastenerDetection.hpp"
+#include "core/FixedText.hpp"
 #include "core/Hierarchy.hpp"
 #include "core/InputError.hpp"
 #include "core/GreedyDisassembly.hpp"
@@ -25,6 +27,7 @@
 #include "core/PlanSearch.hpp"
 #include "core/PoseJson.hpp"
 #include "core/ProductAnalysis.hpp"
+#include "core/RayHits.hpp"
 #include "core/Stability.hpp"
 
 namespace asmplan {
@@ -162,33 +165,6 @@ int operationIndex(Product& p, const std::string& name, int complexity) {
   return static_cast<int>(p.operations.size() - 1);
 }
 
-// Extent of a mesh along a unit axis.
-// Whether the contact's axis, at the contact, runs through m's solid (a pin
-// or a bolt in a hole) rather than through a bore of it (a sleeve on a
-// shaft): the parity of a ray across the axis through m's triangles.
-// The distances along the ray from o along d at which it crosses m.
-std::vector<double> rayHits(const TriangleMesh& m, const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
-  std::vector<double> hits;
-  for (const auto& t : m.triangles) {
-    const Eigen::Vector3d &a = m.vertices[t[0]], e1 = m.vertices[t[1]] - a, e2 = m.vertices[t[2]] - a;
-    const Eigen::Vector3d h = d.cross(e2);
-    const double det = e1.dot(h);
-    if (std::abs(det) < 1e-12) continue;
-    const Eigen::Vector3d q = o - a;
-    const double u = q.dot(h) / det;
-    if (u < 0 || u > 1) continue;
-    const Eigen::Vector3d r = q.cross(e1);
-    const double v = d.dot(r) / det;
-    if (v < 0 || u + v > 1) continue;
-    if (const double t = e2.dot(r) / det; t > 0) hits.push_back(t);
-  }
-  return hits;
-}
-
-bool axisInsideSolid(const TriangleMesh& m, const Contact& c) {
-  return rayHits(m, c.point, c.axis.unitOrthogonal()).size() % 2 == 1;
-}
-
 // Whether part i lies in a bore of part j about a coordinate axis, with no
 // contact needed: a rod in a tube. It is long along the axis (3 times its
 // width), inside j's bounding box, and j surrounds it closely with nothing
@@ -223,11 +199,6 @@ std::optional<Eigen::Vector3d> boreAxis(const std::vector<TriangleMesh>& meshes,
   return std::nullopt;
 }
 
-double extent(const TriangleMesh& m, const Eigen::Vector3d& axis) {
-  double lo = 1e300, hi = -1e300;
-  for (const auto& v : m.vertices) lo = std::min(lo, v.dot(axis)), hi = std::max(hi, v.dot(axis));
-  return hi - lo;
-}
 
 // Gravity along the axis the parts are stacked along, in the sense under
 // which most of them rest on each other: of the six axis senses under which
@@ -276,7 +247,7 @@ void proposeStability(Product& p, ImportedProduct& out, const ProductAnalysis& a
   const Eigen::Vector3d axes[] = {Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitX()};
   double stacked[3] = {0, 0, 0};
   for (const auto& c : out.contacts)
-    if (c.kind == Contact::Planar || c.kind == Contact::Cylindrical)
+    if (c.kind == Contact::Planar || c.kind == Contact::Cylindrical || c.kind == Contact::Prismatic)
       for (int k = 0; k < 3; ++k)
         if (std::abs(c.axis.dot(axes[k])) > 0.95) stacked[k] += c.area;
   struct Choice {
@@ -424,49 +395,60 @@ ImportedProduct importProduct(const std::string& sourcePath, const ImportOptions
     }
     return same->dot(axis) > 0 ? *same : -*same;
   };
+  auto interference = [&](int i, int j) {
+    const TriangleMesh a = erode(meshes[static_cast<std::size_t>(i)], p.contactTolerance / 2);
+    const TriangleMesh b = erode(meshes[static_cast<std::size_t>(j)], p.contactTolerance / 2);
+    return analyseInterference(a, b, 4 * p.contactTolerance);
+  };
+  const std::vector<std::pair<int, int>> deep = DirectionalBlocking::findOverlaps(p).deep;
+  // A shallow overlap (the blocking test takes it for a fit with no
+  // clearance) whose crossing faces turn about one axis is a cylindrical
+  // contact: a shank drawn a little larger than its hole.
+  for (auto& c : contacts) {
+    if (c.kind != Contact::Overlap || std::count(deep.begin(), deep.end(), std::pair{c.a, c.b})) continue;
+    const Interference f = interference(c.a, c.b);
+    if (f.shape != Interference::Fit) continue;
+    c.kind = Contact::Cylindrical;
+    c.axis = f.axis, c.point = f.point, c.radius = f.radius;
+    c.evidence = "the meshes interpenetrate a little about one axis (radius " + fixedText(f.radius) +
+                 "): drawn with no clearance, the surfaces turn about it";
+  }
   for (auto& c : contacts)
-    if (c.kind == Contact::Planar || c.kind == Contact::Cylindrical) c.axis = snapped(c.axis);  // (a cylinder keeps its fitted point)
+    if (c.kind != Contact::Overlap && c.kind != Contact::Other) c.axis = snapped(c.axis);  // (a cylinder keeps its fitted point)
 
-  // Fasteners: long along an axis that their cylindrical contacts with two
-  // or more parts share.
-  std::vector<char> fastener(p.parts.size(), 0);
-  std::vector<Eigen::Vector3d> fastenerAxis(p.parts.size(), Eigen::Vector3d::UnitZ());
-  for (int i = 0; i < p.partCount(); ++i) {
-    std::vector<const Contact*> cyl, heads;
-    for (const auto& c : contacts)
-      if ((c.a == i || c.b == i) && c.kind == Contact::Cylindrical) cyl.push_back(&c);
-    if (cyl.empty()) continue;
-    const Eigen::Vector3d axis = cyl[0]->axis;
-    bool coaxial = true;
-    for (const Contact* c : cyl) {
-      const Eigen::Vector3d off = c->point - cyl[0]->point;
-      const double across = (off - off.dot(axis) * axis).norm();
-      coaxial = coaxial && std::abs(c->axis.dot(axis)) > 0.99 && across < std::max(0.5 * cyl[0]->radius, 10 * p.contactTolerance);
-    }
-    // A head seated on a face across the axis counts as holding a part too.
-    for (const auto& c : contacts)
-      if ((c.a == i || c.b == i) && c.kind == Contact::Planar && std::abs(c.axis.dot(axis)) > 0.99) heads.push_back(&c);
-    if (cyl.size() + heads.size() < 2) continue;
-    const TriangleMesh& m = meshes[static_cast<std::size_t>(i)];
-    const Eigen::Vector3d u = axis.unitOrthogonal(), w = axis.cross(u);
-    const double along = extent(m, axis), width = std::max(extent(m, u), extent(m, w));
-    // Small beside what it joins, and sitting in their holes (the contacts
-    // are on its own outer radius, not inside it).
-    bool small = true, inHoles = false;
-    for (const auto* list : {&cyl, &heads})
-      for (const Contact* c : *list) {
-        const int other = c->a == i ? c->b : c->a;
-        small = small && m.bounds().diagonal().norm() < 0.5 * meshes[static_cast<std::size_t>(other)].bounds().diagonal().norm();
-      }
-    // The contact is on its own outer surface: its axis runs through it (a
-    // bolt whose head is far wider than its shank counts too).
-    for (const Contact* c : cyl) inHoles = inHoles || c->radius > 0.3 * width || axisInsideSolid(m, *c);
-    if (coaxial && small && inHoles && along >= 1.5 * width) {
-      fastener[static_cast<std::size_t>(i)] = 1;
-      fastenerAxis[static_cast<std::size_t>(i)] = axis;
-      out.fasteners.push_back(i);
+  // Deep interpenetrations: threads and press fits are fits (rigid,
+  // screwed or pressed, free along their axis); any other shape is a defect
+  // to report, with the line of product.json that accepts it.
+  struct FoundFit {
+    int a, b;
+    Interference f;
+  };
+  std::vector<FoundFit> fits;
+  for (auto [i, j] : deep) {
+    fits.push_back({std::min(i, j), std::max(i, j), interference(i, j)});
+    if (i > j) fits.back().f.inner = 1 - fits.back().f.inner;
+    if (fits.back().f.shape != Interference::Fit) {
+      out.overlaps.push_back(overlapAdvice(p.parts[static_cast<std::size_t>(i)].name, p.parts[static_cast<std::size_t>(j)].name,
+                                           fits.back().f));
+      fits.pop_back();
+    } else {
+      fits.back().f.axis = snapped(fits.back().f.axis);
     }
   }
+
+  // Fasteners, from the contacts and the fits (a thread holds as a shank does).
+  std::vector<Contact> holding = contacts;
+  for (const FoundFit& f : fits) {
+    Contact c;
+    c.a = f.a, c.b = f.b;
+    c.kind = Contact::Cylindrical;
+    c.axis = f.f.axis, c.point = f.f.point, c.radius = f.f.radius;
+    holding.push_back(c);
+  }
+  const Fasteners fasteners = findFasteners(meshes, holding, p.contactTolerance);
+  out.fasteners = fasteners.parts();
+  std::vector<std::string> names;
+  for (const auto& part : p.parts) names.push_back(part.name);
 
   // Parts in a bore of another without touching it: a cylindrical liaison.
   std::set<std::pair<int, int>> touching;
@@ -491,18 +473,18 @@ ImportedProduct importProduct(const std::string& sourcePath, const ImportOptions
     Liaison l;
     l.a = c.a, l.b = c.b;
     std::string why = std::string(contactKindName(c.kind)) + " contact: " + c.evidence;
-    const int f = fastener[static_cast<std::size_t>(c.a)] ? c.a : fastener[static_cast<std::size_t>(c.b)] ? c.b : -1;
-    const bool held = f >= 0 && (c.kind == Contact::Cylindrical ||
-                                 (c.kind == Contact::Planar && std::abs(c.axis.dot(fastenerAxis[static_cast<std::size_t>(f)])) > 0.99));
-    if (held) {
+    if (const int f = fasteners.holding(c); f >= 0) {
       l.joint.type = JointType::Rigid;
       l.operation = operationIndex(p, "screw", 4);
-      why += "; " + p.parts[static_cast<std::size_t>(f)].name +
-             " looks like a fastener (long along its axis, small, in the holes of the parts it holds): screwed, rigid";
+      why += "; " + fasteners.why(f, names);
     } else if (c.kind == Contact::Cylindrical) {
       l.joint.type = JointType::Cylindrical;
       l.joint.axis = c.axis;
       l.joint.point = c.point;
+      l.operation = operationIndex(p, "insert", 2);
+    } else if (c.kind == Contact::Prismatic) {
+      l.joint.type = JointType::Prismatic;
+      l.joint.axis = c.axis;
       l.operation = operationIndex(p, "insert", 2);
     } else if (c.kind == Contact::Planar) {
       l.joint.type = JointType::Planar;
@@ -520,31 +502,23 @@ ImportedProduct importProduct(const std::string& sourcePath, const ImportOptions
     out.evidence.push_back(why);
   }
 
-  // Deep interpenetrations: threads and press fits become fits (rigid,
-  // screwed or pressed, free along their axis); any other shape is a defect
-  // to report, with the line of product.json that accepts it.
-  for (auto [i, j] : DirectionalBlocking::findOverlaps(p).deep) {
-    const TriangleMesh a = erode(meshes[static_cast<std::size_t>(i)], p.contactTolerance / 2);
-    const TriangleMesh b = erode(meshes[static_cast<std::size_t>(j)], p.contactTolerance / 2);
-    const Interference f = analyseInterference(a, b, 4 * p.contactTolerance);
+  for (std::size_t n = 0; n < fits.size(); ++n) {
+    const FoundFit& found = fits[n];
+    const Interference& f = found.f;
     std::size_t k = 0;
-    while (k < p.liaisons.size() && !(p.liaisons[k].a == std::min(i, j) && p.liaisons[k].b == std::max(i, j))) ++k;
+    while (k < p.liaisons.size() && !(p.liaisons[k].a == found.a && p.liaisons[k].b == found.b)) ++k;
     if (k == p.liaisons.size()) continue;  // (every interpenetrating pair is in contact)
-    if (f.shape != Interference::Fit) {
-      out.overlaps.push_back(overlapAdvice(p.parts[static_cast<std::size_t>(i)].name,
-                                           p.parts[static_cast<std::size_t>(j)].name, f));
-      continue;
-    }
     Liaison& l = p.liaisons[k];
     l.joint = Joint{};  // rigid
     l.operation = f.threaded ? operationIndex(p, "screw", 4) : operationIndex(p, "press", 3);
     l.hasFit = true;
-    l.fit.axis = snapped(f.axis);
+    l.fit.axis = f.axis;
     l.fit.point = f.point;
-    l.fit.inside = f.inner == 0 ? i : j;
+    l.fit.inside = f.inner == 0 ? found.a : found.b;
     out.evidence[k] = std::string("interpenetrating: ") + f.evidence + "; " +
                       p.parts[static_cast<std::size_t>(l.fit.inside)].name + " is inside: " +
                       (f.threaded ? "screwed" : "pressed") + ", rigid, free along the axis while it goes in";
+    if (const int fastener = fasteners.holding(holding[contacts.size() + n]); fastener >= 0) out.evidence[k] += "; " + fasteners.why(fastener, names);
   }
 
   // A CAD file's assembly tree: each inner node a declared subassembly
@@ -646,11 +620,16 @@ std::string importedProductJson(const ImportedProduct& imported, const std::vect
     const Liaison& l = p.liaisons[k];
     J joint;
     joint["type"] = std::string(jointTypeName(l.joint.type));
-    if (l.joint.type == JointType::Cylindrical) {
-      joint["axis"] = vec(l.joint.axis);
-      joint["point"] = vec(l.joint.point);
-    } else if (l.joint.type == JointType::Planar) {
-      joint["normal"] = vec(l.joint.axis);
+    switch (l.joint.type) {  // the fields ProductLoader reads for each type
+      case JointType::Rigid: break;
+      case JointType::Cylindrical:
+      case JointType::Revolute:
+        joint["axis"] = vec(l.joint.axis);
+        joint["point"] = vec(l.joint.point);
+        break;
+      case JointType::Prismatic: joint["axis"] = vec(l.joint.axis); break;
+      case JointType::Spherical: joint["centre"] = vec(l.joint.point); break;
+      case JointType::Planar: joint["normal"] = vec(l.joint.axis); break;
     }
     J liaison = {{"parts", {p.parts[static_cast<std::size_t>(l.a)].name, p.parts[static_cast<std::size_t>(l.b)].name}},
                  {"joint", joint},

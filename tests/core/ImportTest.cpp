@@ -166,6 +166,84 @@ TEST(Import, BoltWithAWideHeadIsAFastener) {
   }
 }
 
+// A bolt through clearance holes of two plates (its shank touches neither),
+// its head on the upper plate, a nut on its end under the lower plate: both
+// are fasteners, every liaison they have is screwed, and the plates lie on
+// each other. The nut's bore is drawn either 0.3 smaller than the shank
+// (a shallow overlap, a zero-clearance fit) or as a ringed thread crossing
+// the bolt's (1.5 deep: a fit found in the interpenetration).
+TEST(Import, BoltInClearanceHolesAndItsNutAreFasteners) {
+  for (const bool threaded : {false, true}) {
+    const auto dir = test::tempDir() / (threaded ? "clearance-threaded" : "clearance");
+    std::filesystem::create_directories(dir);
+    std::vector<std::pair<double, double>> bolt{{0, -3}}, nut{{threaded ? 4.5 : 3.7, 0}, {10, 0}, {10, 10}};
+    for (int z = -3; z <= 10; ++z) bolt.push_back({threaded && z % 2 != 0 ? 5.0 : 4.0, z});
+    bolt.insert(bolt.end(), {{4, 30}, {8, 30}, {8, 34}, {0, 34}});
+    for (int z = 10; z >= 1; --z) nut.push_back({threaded ? (z % 2 == 0 ? 4.5 : 3.5) : 3.7, z});
+    writeStl(test::lathe(bolt, 48), (dir / "bolt.stl").string());
+    writeStl(test::lathe(nut, 48), (dir / "nut.stl").string());
+    writeStl(test::lathe({{5.5, 20}, {40, 20}, {40, 30}, {5.5, 30}}, 48), (dir / "upper.stl").string());
+    writeStl(test::lathe({{5.5, 10}, {40, 10}, {40, 20}, {5.5, 20}}, 48), (dir / "lower.stl").string());
+    const ImportedProduct imp = importProduct(dir.string(), {});
+    const Product& p = imp.product;
+    std::set<std::string> fasteners;
+    for (int f : imp.fasteners) fasteners.insert(p.parts[static_cast<std::size_t>(f)].name);
+    EXPECT_EQ(fasteners, (std::set<std::string>{"bolt", "nut"})) << threaded;
+    ASSERT_EQ(p.liaisons.size(), 4u) << threaded;
+    for (std::size_t k = 0; k < p.liaisons.size(); ++k) {
+      const auto& l = p.liaisons[k];
+      const std::string a = p.parts[static_cast<std::size_t>(l.a)].name, b = p.parts[static_cast<std::size_t>(l.b)].name;
+      const bool plates = fasteners.count(a) == 0 && fasteners.count(b) == 0;
+      EXPECT_EQ(p.operations[static_cast<std::size_t>(l.operation)].name, plates ? "place" : "screw")
+          << a << "-" << b << ": " << imp.evidence[k];
+      EXPECT_EQ(l.joint.type, plates ? JointType::Planar : JointType::Rigid) << a << "-" << b;
+      if (a == "bolt" && b == "nut") {
+        EXPECT_EQ(l.hasFit, threaded) << imp.evidence[k];
+        EXPECT_NE(imp.evidence[k].find("looks like a fastener"), std::string::npos) << imp.evidence[k];
+      }
+      if ((a == "nut" || b == "nut") && a != "bolt") {
+        EXPECT_NE(imp.evidence[k].find("nut looks like a nut"), std::string::npos) << imp.evidence[k];
+      }
+    }
+    EXPECT_TRUE(imp.overlaps.empty()) << threaded;
+    EXPECT_EQ(bestAssemblyPlans(ProductAnalysis(p).buildGraph().graph, p, PlanOptions{}).status, PlanStatus::Solved) << threaded;
+  }
+}
+
+// A peg in a hole of the same section, both drawn with `sides` flat sides:
+// a square, a hexagon or an octagon is a prismatic fit along the peg (it
+// cannot turn), a finely meshed circle a cylindrical one.
+TEST(Import, SquarePegIsPrismaticAndRoundPegCylindrical) {
+  for (const int sides : {4, 6, 8, 32}) {
+    const auto dir = test::tempDir() / ("peg" + std::to_string(sides));
+    std::filesystem::create_directories(dir);
+    writeStl(test::lathe({{0, 0}, {5, 0}, {5, 30}, {0, 30}}, sides), (dir / "peg.stl").string());
+    writeStl(test::lathe({{5, 5}, {20, 5}, {20, 20}, {5, 20}}, sides), (dir / "block.stl").string());
+    const ImportedProduct imp = importProduct(dir.string(), {});
+    const Product& p = imp.product;
+    ASSERT_EQ(p.liaisons.size(), 1u) << sides;
+    const Joint& j = p.liaisons[0].joint;
+    EXPECT_EQ(j.type, sides == 32 ? JointType::Cylindrical : JointType::Prismatic) << sides << ": " << imp.evidence[0];
+    EXPECT_NEAR(std::abs(j.axis.z()), 1, 1e-9) << sides;
+    EXPECT_EQ(p.operations[static_cast<std::size_t>(p.liaisons[0].operation)].name, "insert");
+    if (sides != 32) {
+      EXPECT_NE(imp.evidence[0].find(std::to_string(sides) + " flat sides"), std::string::npos) << imp.evidence[0];
+    }
+    // The product.json written reads back with the same joint.
+    const auto out = dir / "product";
+    std::filesystem::create_directories(out / "meshes");
+    std::vector<std::string> meshes;
+    for (const auto& part : p.parts) {
+      writeStl(*part.mesh, (out / "meshes" / (part.name + ".stl")).string());
+      meshes.push_back("meshes/" + part.name + ".stl");
+    }
+    test::writeFile(out / "product.json", importedProductJson(imp, meshes));
+    const Product back = loadProduct(out.string());
+    EXPECT_EQ(back.liaisons[0].joint.type, j.type);
+    EXPECT_TRUE(back.liaisons[0].joint.axis.isApprox(j.axis));
+  }
+}
+
 TEST(Import, BadSourcesNameTheProblem) {
   const auto dir = test::tempDir();
   EXPECT_THROW(importProduct((dir / "missing").string(), {}), InputError);
