@@ -244,14 +244,27 @@ double fitSeparation(const TriangleMesh& inner, const TriangleMesh& outer, const
   if (!(step > 0)) return 0;
   const auto fixedModel = fclModel<fcl::OBBd>(outer.vertices, outer.triangles);
   if (most <= 0) most = 0.5 * reach;
-  for (double depth = step;; depth = std::min(1.5 * depth, most)) {  // ends with `most` itself
-    TriangleMesh m = drawnTowardsAxis(inner, point, axis, depth);
-    if (!fclCollide(fclModel<fcl::OBBd>(m.vertices, m.triangles), fixedModel)) {
-      if (drawn) *drawn = std::move(m);
-      return depth;
-    }
-    if (depth >= most) return 0;
+  auto frees = [&](double depth, TriangleMesh* m) {
+    *m = drawnTowardsAxis(inner, point, axis, depth);
+    return !fclCollide(fclModel<fcl::OBBd>(m->vertices, m->triangles), fixedModel);
+  };
+  // A lesser draw only leaves the inner part wider: when `most` does not
+  // free them none does (most pairs that are no fit end there, after one
+  // test), and the least draw that does is found by bisecting the steps.
+  std::vector<double> depths;
+  for (double depth = step; depth < most; depth *= 1.5) depths.push_back(depth);
+  depths.push_back(most);
+  TriangleMesh best;
+  if (!frees(most, &best)) return 0;
+  std::size_t lo = 0, hi = depths.size() - 1;  // depths[hi] frees them
+  while (lo < hi) {
+    const std::size_t mid = (lo + hi) / 2;
+    TriangleMesh m;
+    if (frees(depths[mid], &m)) hi = mid, best = std::move(m);
+    else lo = mid + 1;
   }
+  if (drawn) *drawn = std::move(best);
+  return depths[hi];
 }
 
 std::string overlapAdvice(const std::string& a, const std::string& b, const Interference& f) {

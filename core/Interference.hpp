@@ -48,7 +48,9 @@ inline constexpr double kFitDepthShare = 0.4;
 
 // The least of step, 1.5 step, 2.25 step ... and `most` (0: half of
 // `inner`'s largest distance from the axis) that draws `inner` clear of
-// `outer`, or 0; the drawn mesh in `drawn` when given.
+// `outer`, or 0 when `most` does not (it is tried first, then the steps
+// are bisected: a deeper draw never meets more); the drawn mesh in `drawn`
+// when given.
 double fitSeparation(const TriangleMesh& inner, const TriangleMesh& outer, const Eigen::Vector3d& point,
                      const Eigen::Vector3d& axis, double step, double most = 0, TriangleMesh* drawn = nullptr);
 

@@ -1,7 +1,9 @@
 #include "core/Interlock.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <thread>
 
 #include <Eigen/Geometry>
 #include <fcl/narrowphase/collision.h>
@@ -10,6 +12,7 @@
 #include "core/Interference.hpp"
 #include "core/MeshErosion.hpp"
 #include "core/SilhouetteSweep.hpp"
+#include "core/WorkerThreads.hpp"
 
 namespace asmplan {
 
@@ -96,20 +99,34 @@ InterlockMove farthestMove(const Product& p, int a, int b) {
   Eigen::AlignedBox3d both = m.box;
   both.extend(o.box);
   const double length = 2.0 * both.diagonal().norm() + 1.0;
+  // How far it goes along each sense, by bisection (each step sweeps the
+  // part anew): 5 steps for every sense, then the other 9 only for those
+  // that may still go farthest.
+  struct Sense {
+    Eigen::Vector3d v;
+    double lo = 0, hi = 0;
+    int steps = 0;
+  };
+  std::vector<Sense> senses;
+  for (const auto& axis : candidates)
+    for (const Eigen::Vector3d& v : {axis, Eigen::Vector3d(-axis)})
+      if (meets(m, o, v, 0, length, nullptr)) senses.push_back({v, 0, length, 0});  // (else not blocked along v after all)
+  auto bisect = [&](Sense& s, int until) {
+    for (; s.steps < until && s.hi - s.lo > 0.01 * p.contactTolerance; ++s.steps) {
+      const double mid = (s.lo + s.hi) / 2;
+      (meets(m, o, s.v, 0, mid, nullptr) ? s.hi : s.lo) = mid;
+    }
+  };
+  double coarse = 0;
+  for (Sense& s : senses) bisect(s, 5), coarse = std::max(coarse, s.lo);
   best.travel = -1;
-  for (const auto& axis : candidates) {
-    for (const Eigen::Vector3d& v : {axis, Eigen::Vector3d(-axis)}) {
-      if (!meets(m, o, v, 0, length, nullptr)) continue;  // (not blocked along v after all)
-      double lo = 0, hi = length;
-      for (int k = 0; k < 14 && hi - lo > 0.01 * p.contactTolerance; ++k) {
-        const double mid = (lo + hi) / 2;
-        (meets(m, o, v, 0, mid, nullptr) ? hi : lo) = mid;
-      }
-      if (lo > best.travel) {
-        best.travel = lo;
-        best.direction = v;
-        meets(m, o, v, lo, hi + p.contactTolerance, &best.where);
-      }
+  for (Sense& s : senses) {
+    if (s.hi <= coarse && s.lo < coarse) continue;  // (another goes farther)
+    bisect(s, 14);
+    if (s.lo > best.travel) {
+      best.travel = s.lo;
+      best.direction = s.v;
+      meets(m, o, s.v, s.lo, s.hi + p.contactTolerance, &best.where);
     }
   }
   best.travel = std::max(best.travel - p.contactTolerance, 0.0);  // (the meshes as tested lose it between them)
@@ -144,8 +161,17 @@ std::string inseparableReason(const Product& p, const DirectionalBlocking& block
   if (pairs.empty()) return "";
   std::string s = pairs.size() == 1 ? "a pair of parts can never be separated:"
                                     : std::to_string(pairs.size()) + " pairs of parts can never be separated:";
-  for (std::size_t k = 0; k < pairs.size() && k < 4; ++k)
-    s += "\n  - " + inseparableAdvice(p, pairs[k].first, pairs[k].second, blocking);
+  // Each clause sweeps its parts many times: the pairs share the workers.
+  std::vector<std::string> advice(std::min<std::size_t>(pairs.size(), 4));
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t k; (k = next++) < advice.size();) advice[k] = inseparableAdvice(p, pairs[k].first, pairs[k].second, blocking);
+  };
+  std::vector<std::thread> pool;
+  for (unsigned k = 1; k < std::min<std::size_t>(workerThreads(), advice.size()); ++k) pool.emplace_back(work);
+  work();
+  for (auto& th : pool) th.join();
+  for (const std::string& a : advice) s += "\n  - " + a;
   if (pairs.size() > 4) s += "\n  - and " + std::to_string(pairs.size() - 4) + " more (asmplan blocking lists them)";
   return s;
 }
