@@ -24,7 +24,13 @@ std::vector<double> rayHits(const TriangleMesh& m, const Eigen::Vector3d& o, con
 }
 
 bool insideSolid(const TriangleMesh& m, const Eigen::Vector3d& point, const Eigen::Vector3d& across) {
-  return rayHits(m, point, across).size() % 2 == 1;
+  // Three rays near `across`, tilted by odd amounts, vote: a ray through an
+  // edge or a vertex counts a crossing twice (a lathed mesh has vertices
+  // exactly on the axes a caller would choose).
+  const Eigen::Vector3d tilts[] = {{0.0123, 0.0345, -0.0217}, {-0.0291, 0.0173, 0.0311}, {0.0237, -0.0197, 0.0143}};
+  int odd = 0;
+  for (const Eigen::Vector3d& t : tilts) odd += rayHits(m, point, (across.normalized() + t).normalized()).size() % 2;
+  return odd >= 2;
 }
 
 double extent(const TriangleMesh& m, const Eigen::Vector3d& axis) {

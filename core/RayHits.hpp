@@ -14,8 +14,8 @@ namespace asmplan {
 // The distances t > 0 at which the ray o + t d crosses a triangle of m.
 std::vector<double> rayHits(const TriangleMesh& m, const Eigen::Vector3d& o, const Eigen::Vector3d& d);
 
-// Whether the point lies inside m's solid: an odd number of crossings of a
-// ray from it (along `across`, a direction that grazes no edge).
+// Whether the point lies inside m's solid: an odd number of crossings of
+// rays from it, in directions close to `across`.
 bool insideSolid(const TriangleMesh& m, const Eigen::Vector3d& point, const Eigen::Vector3d& across);
 
 // The extent of m along a unit axis (highest minus lowest vertex).

@@ -21,6 +21,7 @@
 #include "core/PlanSearch.hpp"
 #include "core/ProductImport.hpp"
 #include "core/ProductLoader.hpp"
+#include "core/RayHits.hpp"
 #include "tests/support/TestProducts.hpp"
 
 namespace asmplan {
@@ -207,6 +208,21 @@ TEST(Import, BoltInClearanceHolesAndItsNutAreFasteners) {
     }
     EXPECT_TRUE(imp.overlaps.empty()) << threaded;
     EXPECT_EQ(bestAssemblyPlans(ProductAnalysis(p).buildGraph().graph, p, PlanOptions{}).status, PlanStatus::Solved) << threaded;
+  }
+}
+
+// Inside a pin, outside through a sleeve's bore, even along rays aimed
+// straight at the lathed meshes' vertices and edges (the axes a caller
+// picks), which a single ray would count twice.
+TEST(Import, InsideSolidIsNotFooledByVertices) {
+  for (const int sides : {4, 8, 48}) {
+    const TriangleMesh pin = test::lathe({{0, 0}, {5, 0}, {5, 30}, {0, 30}}, sides);
+    const TriangleMesh sleeve = test::lathe({{5, 0}, {20, 0}, {20, 30}, {5, 30}}, sides);
+    for (const Eigen::Vector3d& across : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(1, 1, 0)}) {
+      EXPECT_TRUE(insideSolid(pin, {0, 0, 15}, across)) << sides;
+      EXPECT_FALSE(insideSolid(sleeve, {0, 0, 15}, across)) << sides;
+      EXPECT_FALSE(insideSolid(pin, {0, 0, 40}, across)) << sides;
+    }
   }
 }
 
