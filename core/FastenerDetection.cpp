@@ -55,7 +55,9 @@ std::vector<int> Fasteners::parts() const {
 int Fasteners::holding(const Contact& c) const {
   auto holds = [&](int f) {
     if (role[static_cast<std::size_t>(f)] == None) return false;
-    if (c.kind == Contact::Planar) return parallel(c.axis, axis[static_cast<std::size_t>(f)]);  // a head or a seat
+    // A bolt's head holds what it rests on; a nut's seat only rests until
+    // the nut is screwed onto its bolt (that liaison holds).
+    if (c.kind == Contact::Planar) return role[static_cast<std::size_t>(f)] == Bolt && parallel(c.axis, axis[static_cast<std::size_t>(f)]);
     return c.kind != Contact::Overlap;  // a shank, a thread, a head with its shank (an overlap is a fit or a defect)
   };
   const bool a = holds(c.a), b = holds(c.b);
@@ -63,11 +65,18 @@ int Fasteners::holding(const Contact& c) const {
   return a ? c.a : b ? c.b : -1;
 }
 
+int Fasteners::seatedNut(const Contact& c) const {
+  if (c.kind != Contact::Planar) return -1;
+  for (const int f : {c.a, c.b})
+    if (role[static_cast<std::size_t>(f)] == Nut && parallel(c.axis, axis[static_cast<std::size_t>(f)])) return f;
+  return -1;
+}
+
 std::string Fasteners::why(int f, const std::vector<std::string>& names) const {
   if (role[static_cast<std::size_t>(f)] == Nut)
     return names[static_cast<std::size_t>(f)] + " looks like a nut (a ring on " +
            names[static_cast<std::size_t>(bolt[static_cast<std::size_t>(f)])] +
-           ", seated on a face across its axis): screwed, rigid";
+           ", seated on a face across its axis)";
   return names[static_cast<std::size_t>(f)] +
          " looks like a fastener (long along its axis, small, held about it by the parts it joins): screwed, rigid";
 }

@@ -10,8 +10,10 @@
 //   times as wide as its bore's radius (not a plate), on a bolt's
 //   shank or thread (the contact is on its bore), seated on a face across
 //   that axis of a part at least twice its size.
-// A fastener's contacts on its shank, thread, head or seat are screwed and
-// rigid; a side touch (a face along its axis) is not.
+// A fastener's contacts on its shank, thread or head are screwed and rigid;
+// a nut's seat stays a planar contact, placed (it holds nothing until the
+// nut is screwed onto its bolt, so a nut under a plate falls until then),
+// and so does a side touch (a face along the axis).
 #pragma once
 
 #include <string>
@@ -32,9 +34,12 @@ struct Fasteners {
 
   std::vector<int> parts() const;  // the fasteners, ascending
   // The fastener that contact c makes fast (the bolt when it joins a bolt
-  // and its nut), or -1.
+  // and its nut; none for a nut's seat), or -1.
   int holding(const Contact& c) const;
-  // Why part f (a fastener) is one, in words: "looks like a fastener (...)".
+  // The nut whose seat contact c is (a planar contact across its axis), or -1.
+  int seatedNut(const Contact& c) const;
+  // Why part f (a fastener) is one, in words: "F looks like a fastener
+  // (...): screwed, rigid", or for a nut "F looks like a nut (...)".
   std::string why(int f, const std::vector<std::string>& names) const;
 };
 

@@ -490,6 +490,9 @@ ImportedProduct importProduct(const std::string& sourcePath, const ImportOptions
       l.joint.type = JointType::Planar;
       l.joint.axis = c.axis;
       l.operation = operationIndex(p, "place", 1);
+      if (const int nut = fasteners.seatedNut(c); nut >= 0)
+        why += "; " + fasteners.why(nut, names) + ": its seat is placed, and holds once it is screwed onto " +
+               names[static_cast<std::size_t>(fasteners.bolt[static_cast<std::size_t>(nut)])];
     } else if (c.kind == Contact::Overlap) {
       l.joint.type = JointType::Rigid;
       l.operation = operationIndex(p, "press", 3);

@@ -169,8 +169,9 @@ TEST(Import, BoltWithAWideHeadIsAFastener) {
 
 // A bolt through clearance holes of two plates (its shank touches neither),
 // its head on the upper plate, a nut on its end under the lower plate: both
-// are fasteners, every liaison they have is screwed, and the plates lie on
-// each other. The nut's bore is drawn either 0.3 smaller than the shank
+// are fasteners, the bolt's head and the thread are screwed, the nut's seat
+// and the plates are placed. With gravity along -z the nut, under the lower
+// plate, falls until it is screwed on: the plan puts it on last. The nut's bore is drawn either 0.3 smaller than the shank
 // (a shallow overlap, a zero-clearance fit) or as a ringed thread crossing
 // the bolt's (1.5 deep: a fit found in the interpenetration).
 TEST(Import, BoltInClearanceHolesAndItsNutAreFasteners) {
@@ -194,10 +195,10 @@ TEST(Import, BoltInClearanceHolesAndItsNutAreFasteners) {
     for (std::size_t k = 0; k < p.liaisons.size(); ++k) {
       const auto& l = p.liaisons[k];
       const std::string a = p.parts[static_cast<std::size_t>(l.a)].name, b = p.parts[static_cast<std::size_t>(l.b)].name;
-      const bool plates = fasteners.count(a) == 0 && fasteners.count(b) == 0;
-      EXPECT_EQ(p.operations[static_cast<std::size_t>(l.operation)].name, plates ? "place" : "screw")
+      const bool placed = (fasteners.count(a) == 0 && fasteners.count(b) == 0) || (a == "lower" && b == "nut");
+      EXPECT_EQ(p.operations[static_cast<std::size_t>(l.operation)].name, placed ? "place" : "screw")
           << a << "-" << b << ": " << imp.evidence[k];
-      EXPECT_EQ(l.joint.type, plates ? JointType::Planar : JointType::Rigid) << a << "-" << b;
+      EXPECT_EQ(l.joint.type, placed ? JointType::Planar : JointType::Rigid) << a << "-" << b;
       if (a == "bolt" && b == "nut") {
         EXPECT_EQ(l.hasFit, threaded) << imp.evidence[k];
         EXPECT_NE(imp.evidence[k].find("looks like a fastener"), std::string::npos) << imp.evidence[k];
@@ -207,7 +208,16 @@ TEST(Import, BoltInClearanceHolesAndItsNutAreFasteners) {
       }
     }
     EXPECT_TRUE(imp.overlaps.empty()) << threaded;
-    EXPECT_EQ(bestAssemblyPlans(ProductAnalysis(p).buildGraph().graph, p, PlanOptions{}).status, PlanStatus::Solved) << threaded;
+    Product standing = p;
+    standing.hasGravity = true;
+    standing.gravity = -Eigen::Vector3d::UnitZ();
+    standing.base = -1;
+    const BuildResult built = ProductAnalysis(standing).buildGraph();
+    ASSERT_EQ(built.status, BuildStatus::Complete);
+    const auto nodes = graphByNames(standing, built.graph);
+    EXPECT_FALSE(nodes.count("lower+nut")) << "the nut hangs under the plate";
+    EXPECT_TRUE(nodes.count("bolt+lower+upper"));  // the bolt through both plates, then the nut
+    EXPECT_EQ(bestAssemblyPlans(built.graph, standing, PlanOptions{}).status, PlanStatus::Solved) << threaded;
   }
 }
 
