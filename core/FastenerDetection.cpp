@@ -55,9 +55,9 @@ std::vector<int> Fasteners::parts() const {
 int Fasteners::holding(const Contact& c) const {
   auto holds = [&](int f) {
     if (role[static_cast<std::size_t>(f)] == None) return false;
-    // A bolt's head holds what it rests on; a nut's seat only rests until
-    // the nut is screwed onto its bolt (that liaison holds).
-    if (c.kind == Contact::Planar) return role[static_cast<std::size_t>(f)] == Bolt && parallel(c.axis, axis[static_cast<std::size_t>(f)]);
+    // A head or a nut's face on the part it clamps (a seat); a face along
+    // the axis is a side touch.
+    if (c.kind == Contact::Planar) return parallel(c.axis, axis[static_cast<std::size_t>(f)]);
     return c.kind != Contact::Overlap;  // a shank, a thread, a head with its shank (an overlap is a fit or a defect)
   };
   const bool a = holds(c.a), b = holds(c.b);
@@ -65,18 +65,23 @@ int Fasteners::holding(const Contact& c) const {
   return a ? c.a : b ? c.b : -1;
 }
 
-int Fasteners::seatedNut(const Contact& c) const {
+int Fasteners::seated(const Contact& c) const {
   if (c.kind != Contact::Planar) return -1;
   for (const int f : {c.a, c.b})
-    if (role[static_cast<std::size_t>(f)] == Nut && parallel(c.axis, axis[static_cast<std::size_t>(f)])) return f;
+    if (role[static_cast<std::size_t>(f)] != None && parallel(c.axis, axis[static_cast<std::size_t>(f)])) return f;
   return -1;
 }
 
-std::string Fasteners::why(int f, const std::vector<std::string>& names) const {
+std::string Fasteners::seatNote(int f, const std::vector<std::string>& names) const {
+  const std::string& name = names[static_cast<std::size_t>(f)];
   if (role[static_cast<std::size_t>(f)] == Nut)
-    return names[static_cast<std::size_t>(f)] + " looks like a nut (a ring on " +
-           names[static_cast<std::size_t>(bolt[static_cast<std::size_t>(f)])] +
-           ", seated on a face across its axis)";
+    return name + " looks like a nut (a ring on " + names[static_cast<std::size_t>(bolt[static_cast<std::size_t>(f)])] +
+           ", seated on a face across its axis): its seat, screwed and rigid, holds once it is screwed on";
+  return name + " looks like a fastener (long along its axis, small, held about it by the parts it joins): its head "
+                "rests here, screwed, rigid";
+}
+
+std::string Fasteners::why(int f, const std::vector<std::string>& names) const {
   return names[static_cast<std::size_t>(f)] +
          " looks like a fastener (long along its axis, small, held about it by the parts it joins): screwed, rigid";
 }

@@ -10,10 +10,12 @@
 //   times as wide as its bore's radius (not a plate), on a bolt's
 //   shank or thread (the contact is on its bore), seated on a face across
 //   that axis of a part at least twice its size.
-// A fastener's contacts on its shank, thread or head are screwed and rigid;
-// a nut's seat stays a planar contact, placed (it holds nothing until the
-// nut is screwed onto its bolt, so a nut under a plate falls until then),
-// and so does a side touch (a face along the axis).
+// A fastener's contacts on its shank, thread, head and seat are screwed
+// and rigid. A nut's face on the part it clamps is marked a seat
+// (Liaison::seat): it holds nothing until the nut is screwed on, so a nut
+// under a plate falls until then. (A bolt's head still holds the part it
+// rests on, even pointing up.) A side touch (a face along the axis) stays
+// a planar contact.
 #pragma once
 
 #include <string>
@@ -34,13 +36,18 @@ struct Fasteners {
 
   std::vector<int> parts() const;  // the fasteners, ascending
   // The fastener that contact c makes fast (the bolt when it joins a bolt
-  // and its nut; none for a nut's seat), or -1.
+  // and its nut), or -1.
   int holding(const Contact& c) const;
-  // The nut whose seat contact c is (a planar contact across its axis), or -1.
-  int seatedNut(const Contact& c) const;
-  // Why part f (a fastener) is one, in words: "F looks like a fastener
-  // (...): screwed, rigid", or for a nut "F looks like a nut (...)".
+  // The fastener whose seat contact c is (a planar contact across its
+  // axis: a head or a nut's face), or -1.
+  int seated(const Contact& c) const;
+  // Why part f (a bolt) holds a contact, in words: "F looks like a
+  // fastener (...): screwed, rigid".
   std::string why(int f, const std::vector<std::string>& names) const;
+  // What a seat of fastener f (a nut's face, a bolt's head) is, in words:
+  // "F looks like a nut (...): its seat, ..." or "F looks like a fastener
+  // (...): its head rests here, ...".
+  std::string seatNote(int f, const std::vector<std::string>& names) const;
 };
 
 // `contacts` as detectContacts gives them, with each fit (a thread or a

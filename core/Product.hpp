@@ -52,6 +52,10 @@ struct Liaison {
   // product.json "overlap": "ignore": the meshes overlap by a modelling
   // error; the two parts never block each other.
   bool overlapIgnored = false;
+  // product.json "seat": true: a fastener's head or a nut's face on the
+  // part it clamps. Rigid once the fastener is screwed in, it holds
+  // nothing before: stability does not count it as a hold.
+  bool seat = false;
   // product.json "leaves": {"part": P, "along": v}: P leaves the other part
   // along v, by a path the straight-line test cannot see (a screw drawn out
   // through a window, a casing freed of a collar the model makes too big).

@@ -476,7 +476,9 @@ ImportedProduct importProduct(const std::string& sourcePath, const ImportOptions
     if (const int f = fasteners.holding(c); f >= 0) {
       l.joint.type = JointType::Rigid;
       l.operation = operationIndex(p, "screw", 4);
-      why += "; " + fasteners.why(f, names);
+      const int seated = fasteners.seated(c);  // a bolt's head or a nut's seat
+      l.seat = seated >= 0 && fasteners.role[static_cast<std::size_t>(seated)] == Fasteners::Nut;
+      why += "; " + (seated >= 0 ? fasteners.seatNote(seated, names) : fasteners.why(f, names));
     } else if (c.kind == Contact::Cylindrical) {
       l.joint.type = JointType::Cylindrical;
       l.joint.axis = c.axis;
@@ -490,9 +492,6 @@ ImportedProduct importProduct(const std::string& sourcePath, const ImportOptions
       l.joint.type = JointType::Planar;
       l.joint.axis = c.axis;
       l.operation = operationIndex(p, "place", 1);
-      if (const int nut = fasteners.seatedNut(c); nut >= 0)
-        why += "; " + fasteners.why(nut, names) + ": its seat is placed, and holds once it is screwed onto " +
-               names[static_cast<std::size_t>(fasteners.bolt[static_cast<std::size_t>(nut)])];
     } else if (c.kind == Contact::Overlap) {
       l.joint.type = JointType::Rigid;
       l.operation = operationIndex(p, "press", 3);
@@ -637,6 +636,7 @@ std::string importedProductJson(const ImportedProduct& imported, const std::vect
     J liaison = {{"parts", {p.parts[static_cast<std::size_t>(l.a)].name, p.parts[static_cast<std::size_t>(l.b)].name}},
                  {"joint", joint},
                  {"operation", p.operations[static_cast<std::size_t>(l.operation)].name}};
+    if (l.seat) liaison["seat"] = true;
     if (l.hasFit)
       liaison["fit"] = {{"axis", vec(l.fit.axis)},
                         {"point", vec(l.fit.point)},

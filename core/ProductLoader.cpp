@@ -238,7 +238,7 @@ Product loadProduct(const std::string& path, const LoadOptions& options) {
     std::map<std::pair<int, int>, std::size_t> seen;
     for (std::size_t k = 0; k < ls->arraySize(); ++k) {
       const auto lr = ls->at(k);
-      lr.onlyKeys({"parts", "joint", "operation", "fit", "overlap", "leaves", "detected"});
+      lr.onlyKeys({"parts", "joint", "operation", "fit", "overlap", "leaves", "seat", "detected"});
       if (auto d = lr.optionalField("detected")) d->onlyKeys({"guess", "review"});  // what import guessed, for the reader
       const auto pf = lr.field("parts");
       if (pf.arraySize() != 2) pf.fail("a liaison joins exactly two parts");
@@ -289,6 +289,10 @@ Product loadProduct(const std::string& path, const LoadOptions& options) {
         if (o->string() != "ignore") o->fail("the only value is \"ignore\" (the meshes overlap by a modelling error)");
         if (l.hasFit) o->fail("a liaison is a \"fit\" or has its \"overlap\" ignored, not both");
         l.overlapIgnored = true;
+      }
+      if (auto s = lr.optionalField("seat")) {
+        l.seat = s->boolean();
+        if (l.seat && l.joint.type != JointType::Rigid) s->fail("a seat is a fastener's rigid liaison: its joint must be rigid");
       }
       if (auto v = lr.optionalField("leaves")) {
         v->requireObject();

@@ -20,7 +20,7 @@ Stability::Stability(const Product& p, const DirectionSet& directions, const Dir
   for (int i = 0; i < p.partCount(); ++i)
     blocking->blockers(gravity_, i).forEach([&](int j) { supports_[static_cast<std::size_t>(j)].set(i); });
   for (const auto& l : p.liaisons)
-    if (l.joint.type == JointType::Rigid || l.hasFit || l.overlapIgnored) {
+    if ((l.joint.type == JointType::Rigid && !l.seat) || l.hasFit || l.overlapIgnored) {
       supports_[static_cast<std::size_t>(l.a)].set(l.b);
       supports_[static_cast<std::size_t>(l.b)].set(l.a);
     }

@@ -9,7 +9,7 @@
 // by its largest part (by volume). From the held part, a part stays up when
 // a part that stays up lies under it (blocks it moving along gravity, the
 // blocking relation the planner computes) or is rigidly joined to it (a
-// rigid liaison or a fit). What does not stay up falls: translating along
+// rigid liaison that is no fastener's seat, or a fit). What does not stay up falls: translating along
 // gravity, it meets nothing that stays.
 #pragma once
 

@@ -34,12 +34,12 @@ target_link_libraries(asmplan_core_tests PRIVATE asmplan_test_support asmplan::c
 gtest_discover_tests(asmplan_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
 
 # Tests of the executables and the committed assets.
-add_executable(asmplan_app_tests app/CliTest.cpp app/PaperReportTest.cpp app/ClusterCliTest.cpp app/ErrorCatalogueTest.cpp app/ReproducibleOutputTest.cpp app/InterruptTest.cpp app/DocsTest.cpp app/RenderCliTest.cpp assets/SimpleProductMeshesTest.cpp assets/StepProductsTest.cpp)
+add_executable(asmplan_app_tests app/CliTest.cpp app/PaperReportTest.cpp app/ClusterCliTest.cpp app/ErrorCatalogueTest.cpp app/ReproducibleOutputTest.cpp app/InterruptTest.cpp app/DocsTest.cpp app/RenderCliTest.cpp assets/SimpleProductMeshesTest.cpp assets/StepProductsTest.cpp assets/BoltedPlatesTest.cpp)
 target_link_libraries(asmplan_app_tests PRIVATE asmplan_test_support asmplan::render asmplan::cad GTest::gtest_main)
 target_compile_definitions(asmplan_app_tests PRIVATE
   ASMPLAN_BINARY="$<TARGET_FILE:asmplan>" ASMPLAN_MAKE_SIMPLE="$<TARGET_FILE:asmplan-make-simple>"
-  ASMPLAN_MAKE_STEP="$<TARGET_FILE:asmplan-make-step>")
-add_dependencies(asmplan_app_tests asmplan asmplan-make-simple asmplan-make-step)
+  ASMPLAN_MAKE_STEP="$<TARGET_FILE:asmplan-make-step>" ASMPLAN_MAKE_BOLTED="$<TARGET_FILE:asmplan-make-bolted>")
+add_dependencies(asmplan_app_tests asmplan asmplan-make-simple asmplan-make-step asmplan-make-bolted)
 gtest_discover_tests(asmplan_app_tests PROPERTIES LABELS app DISCOVERY_TIMEOUT 60)
 
 # Renderer tests: headless GL on OSMesa (label gl), golden images in tests/golden.

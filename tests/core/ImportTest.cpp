@@ -169,9 +169,10 @@ TEST(Import, BoltWithAWideHeadIsAFastener) {
 
 // A bolt through clearance holes of two plates (its shank touches neither),
 // its head on the upper plate, a nut on its end under the lower plate: both
-// are fasteners, the bolt's head and the thread are screwed, the nut's seat
-// and the plates are placed. With gravity along -z the nut, under the lower
-// plate, falls until it is screwed on: the plan puts it on last. The nut's bore is drawn either 0.3 smaller than the shank
+// are fasteners, and every liaison they have is screwed and rigid (the
+// nut's face on the lower plate is a seat), the plates are placed. With
+// gravity along -z the nut, under the lower plate, falls until it is
+// screwed on (a seat holds nothing before): the plan puts it on last. The nut's bore is drawn either 0.3 smaller than the shank
 // (a shallow overlap, a zero-clearance fit) or as a ringed thread crossing
 // the bolt's (1.5 deep: a fit found in the interpenetration).
 TEST(Import, BoltInClearanceHolesAndItsNutAreFasteners) {
@@ -195,7 +196,8 @@ TEST(Import, BoltInClearanceHolesAndItsNutAreFasteners) {
     for (std::size_t k = 0; k < p.liaisons.size(); ++k) {
       const auto& l = p.liaisons[k];
       const std::string a = p.parts[static_cast<std::size_t>(l.a)].name, b = p.parts[static_cast<std::size_t>(l.b)].name;
-      const bool placed = (fasteners.count(a) == 0 && fasteners.count(b) == 0) || (a == "lower" && b == "nut");
+      const bool placed = fasteners.count(a) == 0 && fasteners.count(b) == 0;
+      EXPECT_EQ(l.seat, a == "lower" && b == "nut") << a << "-" << b;
       EXPECT_EQ(p.operations[static_cast<std::size_t>(l.operation)].name, placed ? "place" : "screw")
           << a << "-" << b << ": " << imp.evidence[k];
       EXPECT_EQ(l.joint.type, placed ? JointType::Planar : JointType::Rigid) << a << "-" << b;
@@ -205,6 +207,9 @@ TEST(Import, BoltInClearanceHolesAndItsNutAreFasteners) {
       }
       if ((a == "nut" || b == "nut") && a != "bolt") {
         EXPECT_NE(imp.evidence[k].find("nut looks like a nut"), std::string::npos) << imp.evidence[k];
+      }
+      if (a == "bolt" && b == "upper") {
+        EXPECT_NE(imp.evidence[k].find("its head rests here"), std::string::npos) << imp.evidence[k];
       }
     }
     EXPECT_TRUE(imp.overlaps.empty()) << threaded;
