@@ -438,6 +438,7 @@ ImportedProduct importProduct(const std::string& sourcePath, const ImportOptions
 
   // Fasteners, from the contacts and the fits (a thread holds as a shank does).
   std::vector<Contact> holding = contacts;
+  const std::size_t firstFit = holding.size();  // (contacts grows below: parts in bores)
   for (const FoundFit& f : fits) {
     Contact c;
     c.a = f.a, c.b = f.b;
@@ -520,7 +521,8 @@ ImportedProduct importProduct(const std::string& sourcePath, const ImportOptions
     out.evidence[k] = std::string("interpenetrating: ") + f.evidence + "; " +
                       p.parts[static_cast<std::size_t>(l.fit.inside)].name + " is inside: " +
                       (f.threaded ? "screwed" : "pressed") + ", rigid, free along the axis while it goes in";
-    if (const int fastener = fasteners.holding(holding[contacts.size() + n]); fastener >= 0) out.evidence[k] += "; " + fasteners.why(fastener, names);
+    if (const int fastener = fasteners.holding(holding[firstFit + n]); fastener >= 0)
+      out.evidence[k] += "; " + fasteners.why(fastener, names);
   }
 
   // A CAD file's assembly tree: each inner node a declared subassembly
