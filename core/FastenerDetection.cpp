@@ -43,6 +43,10 @@ int nutSeat(const std::vector<TriangleMesh>& meshes, const std::vector<Contact>&
   return -1;
 }
 
+std::string looksLikeABolt(const std::string& name) {
+  return name + " looks like a fastener (long along its axis, small, held about it by the parts it joins)";
+}
+
 }  // namespace
 
 std::vector<int> Fasteners::parts() const {
@@ -77,13 +81,11 @@ std::string Fasteners::seatNote(int f, const std::vector<std::string>& names) co
   if (role[static_cast<std::size_t>(f)] == Nut)
     return name + " looks like a nut (a ring on " + names[static_cast<std::size_t>(bolt[static_cast<std::size_t>(f)])] +
            ", seated on a face across its axis): its seat, screwed and rigid, holds once it is screwed on";
-  return name + " looks like a fastener (long along its axis, small, held about it by the parts it joins): its head "
-                "rests here, screwed, rigid";
+  return looksLikeABolt(name) + ": its head rests here, screwed, rigid";
 }
 
 std::string Fasteners::why(int f, const std::vector<std::string>& names) const {
-  return names[static_cast<std::size_t>(f)] +
-         " looks like a fastener (long along its axis, small, held about it by the parts it joins): screwed, rigid";
+  return looksLikeABolt(names[static_cast<std::size_t>(f)]) + ": screwed, rigid";
 }
 
 Fasteners findFasteners(const std::vector<TriangleMesh>& meshes, const std::vector<Contact>& contacts, double tolerance) {
