@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -53,12 +54,31 @@ void checkVertex(const std::string& path, const std::string& place, unsigned ind
                                       " (in the product's units): a unit or export error");
 }
 
-void checkTriangles(const std::string& path, const aiScene* scene, const MeshLimits& limits) {
-  std::size_t faces = 0;
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) faces += scene->mMeshes[m]->mNumFaces;
+void checkTriangleCount(const std::string& path, unsigned long long faces, const MeshLimits& limits) {
   if (faces > limits.maxTriangles)
     throw InputError(path, "", "the mesh has " + std::to_string(faces) + " triangles, more than the limit of " +
                                    std::to_string(limits.maxTriangles) + ": simplify it");
+}
+
+void checkTriangles(const std::string& path, const aiScene* scene, const MeshLimits& limits) {
+  std::size_t faces = 0;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) faces += scene->mMeshes[m]->mNumFaces;
+  checkTriangleCount(path, faces, limits);
+}
+
+// An OFF file declares its face count in its header, and assimp allocates
+// for it before reading a face: a count past the limit is refused first.
+void checkOffHeader(const std::string& path, const MeshLimits& limits) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(256, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  const std::size_t at = head.find("OFF");
+  if (at == std::string::npos || at > 8) return;
+  const char* p = head.c_str() + at + 3;
+  std::strtoull(p, const_cast<char**>(&p), 10);  // the vertex count
+  const unsigned long long faces = std::strtoull(p, nullptr, 10);  // saturates at ULLONG_MAX
+  checkTriangleCount(path, faces, limits);
 }
 
 // Why assimp gave no scene, in our words where we know its wording: a file
@@ -76,6 +96,7 @@ InputError readError(const std::string& path, const Assimp::Importer& importer) 
 
 TriangleMesh loadMesh(const std::string& path, const MeshLimits& limits) {
   checkFile(path, limits);
+  checkOffHeader(path, limits);
 
   Assimp::Importer importer;
   // Points and lines are dropped; node transforms are applied so that a
@@ -110,6 +131,7 @@ TriangleMesh loadMesh(const std::string& path, const MeshLimits& limits) {
 
 std::vector<std::pair<std::string, TriangleMesh>> loadMeshParts(const std::string& path, const MeshLimits& limits) {
   checkFile(path, limits);
+  checkOffHeader(path, limits);
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const aiScene* scene =
