@@ -9,6 +9,7 @@
 
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
+#include "app/NumberCheck.hpp"
 #include "app/StopSignal.hpp"
 #include "app/GraphSession.hpp"
 #include "app/AnimationRequest.hpp"
@@ -55,16 +56,15 @@ Command addAnimateCommand(CLI::App& app) {
   sub->add_option("--plan", opts->plan, "best, release:PART[+PART], recover:CONFIG, tree:IDS, or none (the product as it is; with no plan, the parts at fault marked)")->capture_default_str();
   sub->add_option("--broken", opts->broken,
                   "recover: the block that fell apart into the configuration's blocks (default: the whole product)");
-  sub->add_option("--out", opts->out, "FILE.mp4, FILE.gif or DIR/ (PNG frames)")->required();
-  sub->add_option("--fps", opts->fps, "frames per second")->check(CLI::Range(1.0, 120.0))->capture_default_str();
-  sub->add_option("--width", opts->width, "frame width in pixels")->check(CLI::Range(64, 4096))->capture_default_str();
-  sub->add_option("--height", opts->height, "frame height in pixels")->check(CLI::Range(64, 4096))->capture_default_str();
-  sub->add_option("--duration-scale", opts->durationScale, "every step's duration multiplied by this")
-      ->check(CLI::Range(0.1, 10.0))
-      ->capture_default_str();
-  sub->add_option("--antialias", opts->antialias, "supersampling factor: 1 (off) to 4")
-      ->check(CLI::Range(1, 4))
-      ->capture_default_str();
+  sub->add_option("-o,--out", opts->out, "FILE.mp4, FILE.gif or DIR/ (PNG frames)")->required();
+  checkNumber(sub->add_option("--fps", opts->fps, "frames per second")->capture_default_str(), 1, 120, false, "FPS");
+  checkNumber(sub->add_option("--width", opts->width, "frame width in pixels")->capture_default_str(), 64, 4096, true, "PIXELS");
+  checkNumber(sub->add_option("--height", opts->height, "frame height in pixels")->capture_default_str(), 64, 4096, true, "PIXELS");
+  checkNumber(sub->add_option("--duration-scale", opts->durationScale, "every step's duration multiplied by this")
+                  ->capture_default_str(),
+              0.1, 10, false, "FACTOR");
+  checkNumber(sub->add_option("--antialias", opts->antialias, "supersampling factor: 1 (off) to 4")->capture_default_str(),
+              1, 4, true, "N");
   sub->add_flag("--orbit", opts->orbit, "turn the view slowly about the vertical");
   sub->add_option("--layout", opts->layout, "3d, or split: the AND/OR diagram beside the 3D view")
       ->check(CLI::IsMember({"3d", "split"}))

@@ -1,5 +1,5 @@
 // asmplan blocking PRODUCT [--directions +x,-x,...] [--json]: the directional
-// blocking relation (reference §3), computed by the code the planner uses:
+// blocking relation (concepts §3), computed by the code the planner uses:
 // for each direction d and each part i, the parts that block i when i
 // translates along d to infinity.
 #include <algorithm>

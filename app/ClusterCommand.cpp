@@ -12,6 +12,7 @@
 
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
+#include "app/NumberCheck.hpp"
 #include "app/ProductArgument.hpp"
 #include "core/AndOrGraphBuilder.hpp"
 #include "core/AtomicFile.hpp"
@@ -56,8 +57,9 @@ Command addClusterCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "cluster", "propose subassemblies and interchangeable parts that make a large product plannable");
   opts->product.addTo(sub);
-  sub->add_option("--max-units", opts->maxUnits, "most units (parts, groups, subassemblies) planned together")
-      ->check(CLI::Range(3, 24));
+  checkNumber(sub->add_option("--max-units", opts->maxUnits, "most units (parts, groups, subassemblies) planned together")
+                  ->capture_default_str(),
+              3, 24, true, "N");
   sub->add_flag("--write", opts->write, "write the proposal into product.json (replacing its own)");
   sub->add_flag("--json", opts->json, "print the proposal as JSON");
   return {sub, [opts]() -> int {

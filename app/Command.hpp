@@ -14,6 +14,7 @@ struct Command {
 };
 
 Command addGraphCommand(CLI::App& app);
+Command addPartsCommand(CLI::App& app);
 Command addCountCommand(CLI::App& app);
 Command addExplainCommand(CLI::App& app);
 Command addBlockingCommand(CLI::App& app);
@@ -25,5 +26,7 @@ Command addRenderCommand(CLI::App& app);
 Command addAnimateCommand(CLI::App& app);
 Command addViewCommand(CLI::App& app);
 Command addReproduceCommand(CLI::App& app);
+Command addCompletionCommand(CLI::App& app);
+Command addManualCommand(CLI::App& app);
 
 }  // namespace asmplan::app

@@ -4,6 +4,8 @@
 
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
+#include "app/OutputTarget.hpp"
+#include "app/NumberCheck.hpp"
 #include "app/GraphSession.hpp"
 #include "core/AtomicFile.hpp"
 #include "core/GraphJson.hpp"
@@ -58,12 +60,13 @@ Command addGraphCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("graph", "build the AND/OR graph of all assembly plans and count it");
   opts->session.addTo(sub);
   sub->add_flag("--json", opts->json, "print the graph as JSON (see docs/graph-json.md)");
-  sub->add_option("--out", opts->out, "also write the JSON graph to this file");
+  sub->add_option("-o,--out", opts->out, "also write the JSON graph to this file (- : to standard output, alone)");
   sub->add_flag("--states", opts->states, "include the graph of assembly states in the JSON (small products)");
-  sub->add_option("--max-states", opts->maxStates, "refuse --states beyond this many configurations")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{10'000'000}));
+  checkNumber(sub->add_option("--max-states", opts->maxStates, "refuse --states beyond this many configurations")
+                  ->capture_default_str(),
+              1, 1e7, true, "N");
   return {sub, [opts]() -> int {
-            if (!opts->out.empty()) checkOutputFile(opts->out);  // before the build, which can take long
+            if (!opts->out.empty()) checkOutputTarget(opts->out);  // before the build, which can take long
             GraphSession& s = opts->session;
             if (int rc = s.build(); rc != kOk) return rc;
             const GraphCounts counts = countAll(s.built.graph);
@@ -78,6 +81,11 @@ Command addGraphCommand(CLI::App& app) {
               states = buildStateGraph(s.built.graph, opts->maxStates);
             }
             const StateGraph* sg = states ? &*states : nullptr;
+            if (isStandardOutput(opts->out)) {  // the JSON alone, for a pipe
+              writeGraphJson(std::cout, s.built.graph, counts, p, sg);
+              std::cout.flush();
+              return s.checkPlanExists(counts);
+            }
             if (!opts->out.empty())
               writeFileAtomically(opts->out,
                                   [&](std::ostream& os) { writeGraphJson(os, s.built.graph, counts, p, sg); });

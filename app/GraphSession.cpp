@@ -1,5 +1,6 @@
 #include "app/GraphSession.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -7,6 +8,7 @@
 #include <unistd.h>
 
 #include "app/ExitCodes.hpp"
+#include "app/NumberCheck.hpp"
 #include "app/ProgressLine.hpp"
 #include "core/ByteSize.hpp"
 #include "core/GreedyDisassembly.hpp"
@@ -26,38 +28,65 @@ double defaultMemoryBudget() {
   return 0.75 * static_cast<double>(pages) * static_cast<double>(size);
 }
 
+// "8G", "512M", "1.5g", "2GiB", "1048576": bytes (units of 1024), or -1.
+double parseByteSize(const std::string& text) {
+  const std::size_t digits = text.find_first_not_of("0123456789.");
+  if (digits == 0 || text.empty()) return -1;
+  char* end = nullptr;
+  const std::string number = text.substr(0, digits);
+  const double v = std::strtod(number.c_str(), &end);
+  if (end != number.c_str() + number.size()) return -1;
+  std::string unit = digits == std::string::npos ? "" : text.substr(digits);
+  for (char& c : unit) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (unit.size() > 1 && unit.back() == 'b') unit.pop_back();  // "kb", "gib"
+  if (unit.size() > 1 && unit.back() == 'i') unit.pop_back();  // "ki", "gi"
+  if (unit.empty() || unit == "b") return v;
+  const std::string prefixes = "kmgtp";
+  const std::size_t power = unit.size() == 1 ? prefixes.find(unit[0]) : std::string::npos;
+  return power == std::string::npos ? -1 : v * std::pow(1024.0, static_cast<double>(power + 1));
+}
+
 }  // namespace
 
 void GraphSession::addTo(CLI::App* sub) {
   product.addTo(sub);
-  sub->add_option("--max-arity", maxArity, "largest number of children of a hyperarc (2: binary; up to 8)")
-      ->check(CLI::Range(2, 8));
-  sub->add_option("--max-nodes", limits.maxNodes, "stop when the graph has more nodes than this")
-      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{4'000'000'000}))
-      ->capture_default_str();
-  sub->add_option("--max-hyperarcs", limits.maxHyperarcs, "stop when the graph has more hyperarcs than this")
-      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{4'000'000'000}))
-      ->capture_default_str();
-  sub->add_option("--max-splits", limits.maxRootSplits,
-                  "refuse at once when the whole product has more candidate splits than this (estimated)")
-      ->check([](const std::string& text) -> std::string {
-        try {
-          const double v = std::stod(text);
-          return std::isfinite(v) && v >= 1 ? "" : "the limit is a number of at least 1, got " + text;
-        } catch (const std::exception&) {
-          return "the limit is a number of at least 1, got " + text;
-        }
-      })
-      ->capture_default_str();
+  checkNumber(sub->add_option("--max-arity", maxArity, "largest number of children of a hyperarc (2: binary)")
+                  ->capture_default_str(),
+              2, 8, true, "K");
+  // The limits, shared by every command that builds the graph: one group,
+  // after the command's own options in its help.
+  const std::string limitGroup = "Limits of the graph build";
+  checkNumber(sub->add_option("--max-nodes", limits.maxNodes, "stop when the graph has more nodes than this")
+                  ->capture_default_str()
+                  ->group(limitGroup),
+              1, 4e9, true, "N");
+  checkNumber(sub->add_option("--max-hyperarcs", limits.maxHyperarcs, "stop when the graph has more hyperarcs than this")
+                  ->capture_default_str()
+                  ->group(limitGroup),
+              1, 4e9, true, "N");
+  checkNumber(sub->add_option("--max-splits", limits.maxRootSplits,
+                              "refuse at once when the whole product has more candidate splits than this (estimated)")
+                  ->capture_default_str()
+                  ->group(limitGroup),
+              1, HUGE_VAL, false, "N");
   limits.maxBytes = defaultMemoryBudget();
-  sub->add_option("--max-memory", memoryBytes,
-                  "the memory the AND/OR graph may take, as 8G, 512M... (default: 3/4 of this machine's, " +
-                      byteSizeText(limits.maxBytes) + ")")
-      ->transform(CLI::AsSizeValue(false))
-      ->check(CLI::Range(std::uint64_t{1} << 20, std::uint64_t{1} << 50));
-  sub->add_option("--time-limit", timeLimit,
-                  "stop building the AND/OR graph after this many seconds and report how far it got")
-      ->check(CLI::Range(0.001, 1e7));
+  sub->add_option("--max-memory", memoryBytes, "the memory the AND/OR graph may take")
+      ->transform(CLI::Validator(
+          [](std::string& text) -> std::string {
+            const double bytes = parseByteSize(text);
+            if (bytes < 0) return "not a size: " + text + " (write 8G, 512M, or a number of bytes)";
+            if (bytes < 1048576.0 || bytes > 1125899906842624.0) return "must be from 1M to 1P, got " + text;
+            text = std::to_string(static_cast<std::uint64_t>(bytes));
+            return "";
+          },
+          ""))
+      ->option_text("BYTES (as 8G or 512M, 1M to 1P; default 3/4 of this machine's, " + byteSizeText(limits.maxBytes) +
+                    ")")
+      ->group(limitGroup);
+  checkNumber(sub->add_option("--time-limit", timeLimit,
+                              "stop building the AND/OR graph after this many seconds and report how far it got")
+                  ->group(limitGroup),
+              0.001, 1e7, false, "SECONDS");
 }
 
 int GraphSession::build() {

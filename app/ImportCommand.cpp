@@ -10,6 +10,7 @@
 
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
+#include "app/NumberCheck.hpp"
 #include "app/ProductArgument.hpp"
 #include "core/AtomicFile.hpp"
 #include "core/CadAssembly.hpp"
@@ -128,11 +129,12 @@ Command addImportCommand(CLI::App& app) {
   sub->add_option("MESHES", opts->source,
                   "a folder of meshes (one part per file), a manifest.json, one multi-mesh file or a STEP or IGES file")
       ->required();
-  sub->add_option("--out", opts->out, "the product folder to create (it must not exist)")->required();
+  sub->add_option("-o,--out", opts->out, "the product folder to create (it must not exist)")->required();
   sub->add_option("--name", opts->name, "the product's name (default: the folder's)");
-  sub->add_option("--tolerance", opts->tolerance,
-                  "surfaces closer than this touch, in the meshes' unit (default: 0.1 mm, or 1e-4 of the product's size)")
-      ->check(CLI::PositiveNumber);
+  checkPositive(sub->add_option("--tolerance", opts->tolerance,
+                                "surfaces closer than this touch, in the meshes' unit (default: 0.1 mm, or 1e-4 of "
+                                "the product's size)"),
+                "DISTANCE");
   sub->add_option("--units", opts->units, "the meshes' unit: mm, cm, m or in (default: the manifest's, else mm)")
       ->check(CLI::IsMember({"mm", "cm", "m", "in"}));
   sub->add_flag("--replace", opts->replace, "replace --out if it is a product folder (it holds a product.json)");

@@ -40,7 +40,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The paper's example, as reference §7 and the paper set it.
+// The paper's example, as concepts §7 and the paper set it.
 constexpr const char* kReleased = "stick";
 constexpr const char* kBrokenState = "cap+stick,receptacle,handle";
 constexpr const char* kBrokenBlock = "cap+stick+receptacle";  // what fell apart into cap+stick and receptacle
@@ -139,7 +139,7 @@ class Report {
         << "run from the root of the repository (the simple product is `" << simple() << "`"
         << (o_.data.empty() ? "" : "; the real assemblies of Table V are read from `" + o_.data + "`")
         << "). Each item gives the command that produces it alone. The definitions (cost model, searches, "
-           "scheduling rules) are those of the asmplan reference; where the paper's numbering of nodes, "
+           "scheduling rules) are those of the repository's `docs/concepts.md`; where the paper's numbering of nodes, "
            "hyperarcs and trees differs, the figures here use asmplan's (nodes by size, hyperarcs by parent; "
            "trees by cost).\n\n"
         << "Contents: [Table I](#table-i-sizes-of-the-two-graphs) · [the simple product](#the-simple-product) · "
@@ -480,7 +480,14 @@ class Report {
     StorageRow row;
     row.name = folder.filename().string();
     say("Table V: " + row.name);
-    const ImportedProduct imported = importProduct(folder.string(), {});
+    ImportedProduct imported;
+    try {
+      imported = importProduct(folder.string(), {});
+    } catch (const InputError& e) {  // one unreadable assembly leaves the rest of the table
+      row.how = "not imported";
+      row.noPlan = e.what();
+      return row;
+    }
     row.parts = imported.product.partCount();
     if (imported.components.size() > 1) {
       row.how = "imported";
@@ -520,6 +527,7 @@ class Report {
     simpleRow.size = storageComparison(g_);
     rows.push_back(simpleRow);
     std::vector<fs::path> folders;
+    if (o_.data.empty()) say("Table V: the simple product only; the real assemblies are left out: " + o_.dataLeftOut);
     if (!o_.data.empty()) {
       if (!fs::is_directory(o_.data))
         throw InputError(o_.data, "--data", "is not a folder of assemblies (give a folder, or none)");
@@ -554,7 +562,12 @@ class Report {
           << shellBlock({"asmplan count " + simple(), "asmplan import " + o_.data + "/NAME --out NAME",
                          "asmplan cluster NAME --write    # for the large ones", "asmplan count NAME"});
     else
-      md_ << shellBlock({"asmplan count " + simple()});
+      md_ << "Only the simple product: the real CAD assemblies that the paper's Table V sets beside it are left "
+             "out, because "
+          << o_.dataLeftOut
+          << ". Give a folder with one assembly per subfolder (as `asmplan import` reads it) with `--data DIR` "
+             "to add them.\n\n"
+          << shellBlock({"asmplan count " + simple()});
     md_ << "| product | parts | how | AND/OR nodes | AND/OR hyperarcs | AND/OR arcs | precedence graphs | "
            "their nodes | their arcs | fixed sequences | their nodes | their arcs |\n"
         << "| --- | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
@@ -562,7 +575,9 @@ class Report {
       md_ << "| " << r.name << " | " << r.parts << " | " << r.how << " | " << storageCells(r) << " |\n";
     md_ << "\n";
     if (!failed.empty()) {
-      md_ << "Not in the table: asmplan finds no assembly plan for these as imported (the liaisons guessed from "
+      say("Table V leaves out " + std::to_string(failed.size()) + " of the " + std::to_string(folders.size()) +
+          " assemblies of " + o_.data + ": they have no plan as imported (the report says why)");
+      md_ << "Not in the table: asmplan could not import these, or finds no assembly plan for them as imported (the liaisons guessed from "
              "the contacts, and the proposed clusters, are where a user would look next, in the imported "
              "product.json). What it says:\n\n";
       for (const auto& r : failed) {  // a reason of several lines ("\n  - ...") as nested items

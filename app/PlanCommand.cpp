@@ -1,4 +1,5 @@
 // asmplan plan PRODUCT [--release P | --from CONFIG] [--all] [--k N] [--json]
+#include <cmath>
 #include <iostream>
 #include <map>
 
@@ -7,10 +8,13 @@
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
 #include "app/GraphSession.hpp"
+#include "app/NumberCheck.hpp"
 #include "app/PlanSelection.hpp"
 #include "core/InputError.hpp"
 #include "core/PartSetSyntax.hpp"
 #include "core/PlanSearch.hpp"
+#include "core/PoseJson.hpp"
+#include "core/StepMotions.hpp"
 
 namespace asmplan::app {
 
@@ -50,6 +54,25 @@ std::string stepText(const AndOrGraph& g, std::uint32_t h, PlanDirection dir) {
   return dir == PlanDirection::Assembly ? "join " + kids + " -> " + parent : "split " + parent + " -> " + kids;
 }
 
+// A step's motion for the next tool (docs/plan-json.md): what moves, the
+// way it travels, and its parts' poses before and after.
+void motionJson(nlohmann::ordered_json& sj, const Product& p, const StepMotion& m) {
+  nlohmann::ordered_json moving = nlohmann::ordered_json::array();
+  m.moving.forEach([&](int i) { moving.push_back(p.parts[static_cast<std::size_t>(i)].name); });
+  sj["moving"] = moving;
+  sj["travel"] = roundedVector(m.travel);
+  sj["distance"] = std::round(m.distance * 1e6) / 1e6;
+  if (m.asideDistance > 0)
+    sj["aside"] = {{"travel", roundedVector(m.aside)}, {"distance", std::round(m.asideDistance * 1e6) / 1e6}};
+  if (m.screw) sj["screw"] = {{"axis_point", roundedVector(m.axisPoint)}, {"turns", m.turns}};
+  nlohmann::ordered_json poses = nlohmann::ordered_json::array();
+  for (const PartMotion& pm : m.parts)
+    poses.push_back({{"part", p.parts[static_cast<std::size_t>(pm.part)].name},
+                     {"before", poseJson(pm.before)},
+                     {"after", poseJson(pm.after)}});
+  sj["poses"] = poses;
+}
+
 }  // namespace
 
 Command addPlanCommand(CLI::App& app) {
@@ -61,11 +84,11 @@ Command addPlanCommand(CLI::App& app) {
                                "finish the product from this configuration (blocks a+b,c,d) after an error");
   rel->excludes(from);
   sub->add_flag("--all", opts->all, "list every optimal plan (ties)");
-  sub->add_option("--k", opts->k, "list the k cheapest plans in cost order")->check(CLI::Range(1, 100000));
+  checkNumber(sub->add_option("--k", opts->k, "list the k cheapest plans in cost order"), 1, 100000, true, "K");
   sub->add_flag("--sequences", opts->sequences, "list every executable order of each plan's steps");
-  sub->add_option("--max-sequences", opts->maxSequences, "at most this many orders per plan")
-      ->check(CLI::Range(1, 1000000))
-      ->capture_default_str();
+  checkNumber(sub->add_option("--max-sequences", opts->maxSequences, "at most this many orders per plan")
+                  ->capture_default_str(),
+              1, 1e6, true, "N");
   sub->add_flag("--json", opts->json, "print the result as JSON");
   return {sub, [opts, rel, from]() -> int {
             GraphSession& s = opts->session;
@@ -102,6 +125,10 @@ Command addPlanCommand(CLI::App& app) {
                   pj["cost"] = plan.cost;
                   pj["hyperarcs"] = plan.hyperarcs;
                   nlohmann::ordered_json steps = nlohmann::ordered_json::array();
+                  std::map<std::uint32_t, StepMotion> motions;
+                  for (auto& m : stepMotions(g, p, plan,
+                                             rel->count() > 0 ? MotionKind::Disassembly : MotionKind::Assembly))
+                    motions.emplace(m.hyperarc, std::move(m));
                   for (const auto& st : plan.steps) {
                     nlohmann::ordered_json sj;
                     sj["hyperarc"] = st.hyperarc;
@@ -112,6 +139,7 @@ Command addPlanCommand(CLI::App& app) {
                     sj["operation"] = g.operationNames[g.arcOperation(st.hyperarc)];
                     sj["weight"] = st.weight;
                     sj["level"] = st.level;
+                    if (const auto m = motions.find(st.hyperarc); m != motions.end()) motionJson(sj, p, m->second);
                     steps.push_back(sj);
                   }
                   pj["steps"] = steps;

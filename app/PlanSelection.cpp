@@ -95,9 +95,11 @@ PlanSelection selectPlans(const AndOrGraph& g, const Product& p, const std::stri
     const bool partial = spec[0] == 'p';
     const std::string ids = spec.substr(partial ? 8 : 5);
     std::vector<std::uint32_t> arcs;
-    for (const auto& item : splitTrimmed(ids, ',')) {
+    for (const std::string& written : splitTrimmed(ids, ',')) {
+      const std::string item = !written.empty() && written[0] == 'h' ? written.substr(1) : written;  // as printed: h7
       if (item.empty() || item.size() > 9 || item.find_first_not_of("0123456789") != std::string::npos)
-        throw InputError(option, "\"" + spec + "\"", "hyperarc ids are whole numbers separated by ',', got \"" + item + "\"");
+        throw InputError(option, "\"" + spec + "\"",
+                         "hyperarc ids are h7 or 7, separated by ',', got \"" + written + "\"");
       arcs.push_back(static_cast<std::uint32_t>(std::stoul(item)));
     }
     checkTree(g, arcs, option, "\"" + spec + "\"", partial);

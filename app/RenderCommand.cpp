@@ -6,9 +6,10 @@
 
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
+#include "app/OutputTarget.hpp"
+#include "app/NumberCheck.hpp"
 #include "app/GraphSession.hpp"
 #include "app/DiagramRequest.hpp"
-#include "core/AtomicFile.hpp"
 #include "core/InputError.hpp"
 #include "core/NoPlanReason.hpp"
 #include "core/StateGraph.hpp"
@@ -60,8 +61,7 @@ int renderStates(const AndOrGraph& g, const RenderOptions& opts) {
     std::cerr << "asmplan: render: " << e.what() << "\n";
     return kBadInput;
   }
-  writeFileAtomically(opts.out, [&](std::ostream& os) { os.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); });
-  std::cout << "wrote " << opts.out << "\n";
+  writeOutput(opts.out, bytes);
   return kOk;
 }
 
@@ -71,15 +71,16 @@ Command addRenderCommand(CLI::App& app) {
   auto opts = std::make_shared<RenderOptions>();
   CLI::App* sub = app.add_subcommand("render", "draw the AND/OR graph (or one plan) as a diagram: PNG, SVG or DOT");
   opts->session.addTo(sub);
-  sub->add_option("--out", opts->out, "the file to write (its extension gives the format)")->required();
+  sub->add_option("-o,--out", opts->out, "the file to write (its extension gives the format), or - for standard output")
+      ->required();
   sub->add_option("--highlight", opts->highlights,
                   "highlight trees: best, release:PART[+PART], recover:CONFIG, tree:IDS (repeatable)");
   sub->add_option("--tree", opts->tree, "draw one plan alone: best, release:PART, recover:CONFIG or tree:IDS");
-  sub->add_option("--width", opts->width, "image width in pixels (default: from the layout)")->check(CLI::Range(64, 8192));
-  sub->add_option("--height", opts->height, "image height in pixels")->check(CLI::Range(64, 8192));
-  sub->add_option("--antialias", opts->antialias, "supersampling factor: 1 (off) to 4")
-      ->check(CLI::Range(1, 4))
-      ->capture_default_str();
+  checkNumber(sub->add_option("--width", opts->width, "image width in pixels (default: from the layout)"), 64, 8192,
+              true, "PIXELS");
+  checkNumber(sub->add_option("--height", opts->height, "image height in pixels"), 64, 8192, true, "PIXELS");
+  checkNumber(sub->add_option("--antialias", opts->antialias, "supersampling factor: 1 (off) to 4")->capture_default_str(),
+              1, 4, true, "N");
   sub->add_option("--format", opts->format, "png, svg or dot (default: from --out)");
   sub->add_flag("--no-thumbnails", opts->noThumbnails, "cards without the pictures of the subassemblies");
   sub->add_option("--title", opts->title, "the diagram's title");
@@ -92,7 +93,7 @@ Command addRenderCommand(CLI::App& app) {
               throw InputError(opts->format.empty() ? "--out" : "--format",
                                opts->format.empty() ? opts->out : opts->format,
                                "the graph of assembly states is drawn as PNG only");
-            checkOutputFile(opts->out);  // before building and drawing, which can take long
+            checkOutputTarget(opts->out);  // before building and drawing, which can take long
             GraphSession& s = opts->session;
             // A product that does not plan is drawn all the same, as far as
             // its graph goes (the whole product alone when it cannot be
@@ -132,11 +133,7 @@ Command addRenderCommand(CLI::App& app) {
               std::cerr << "asmplan: render: " << e.what() << "\n";
               return kBadInput;
             }
-            writeFileAtomically(opts->out, [&](std::ostream& os) {
-              os.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-            });
-            std::cout << "wrote " << opts->out << (noPlan.empty() ? "" : " (no plan: the cards marked stuck cannot be taken apart)")
-                      << "\n";
+            writeOutput(opts->out, bytes, noPlan.empty() ? "" : " (no plan: the cards marked stuck cannot be taken apart)");
             return kOk;
           }};
 }

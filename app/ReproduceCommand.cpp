@@ -8,6 +8,7 @@
 
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
+#include "app/NumberCheck.hpp"
 #include "app/PaperReport.hpp"
 #include "core/InputError.hpp"
 #include "core/TemporaryOutput.hpp"
@@ -18,6 +19,8 @@ namespace asmplan::app {
 namespace {
 
 namespace fs = std::filesystem;
+
+constexpr const char* kDefaultData = "../shared/data/aplan";
 
 struct ReproduceOptions {
   std::string out, simple = "assets/products/simple", data;
@@ -74,21 +77,24 @@ Command addReproduceCommand(CLI::App& app) {
   auto opts = std::make_shared<ReproduceOptions>();
   CLI::App* sub = app.add_subcommand(
       "reproduce", "regenerate the 1990 paper's tables and figures as a report: DIR/index.md and its images");
-  sub->add_option("--out", opts->out, "the report's folder (new, empty, or an earlier report, which is replaced)")
+  sub->add_option("-o,--out", opts->out, "the report's folder (new, empty, or an earlier report, which is replaced)")
       ->required();
   sub->add_option("--simple", opts->simple, "the paper's simple product")->capture_default_str();
   sub->add_option("--data", opts->data,
                   "a folder of assemblies (one per subfolder) for Table V, or none (default: ../shared/data/aplan "
                   "when it exists)");
-  sub->add_option("--max-parts", opts->maxParts, "Table I for N = 1 to this many parts")
-      ->check(CLI::Range(1, 16))
-      ->capture_default_str();
+  checkNumber(sub->add_option("--max-parts", opts->maxParts, "Table I for N = 1 to this many parts")->capture_default_str(),
+              1, 16, true, "N");
   return {sub, [opts]() -> int {
             PaperReportOptions o;
             o.simpleProduct = opts->simple;
             o.familyParts = opts->maxParts;
             if (opts->data.empty()) {
-              if (fs::is_directory("../shared/data/aplan")) o.data = "../shared/data/aplan";
+              if (fs::is_directory(kDefaultData))
+                o.data = kDefaultData;
+              else
+                o.dataLeftOut = std::string("no --data folder was given and the default one, ") + kDefaultData +
+                                " (the project's benchmark data, beside the repository), does not exist";
             } else if (opts->data != "none") {
               if (!fs::is_directory(opts->data))
                 throw InputError(opts->data, "--data", "is not a folder of assemblies (give a folder, or none)");

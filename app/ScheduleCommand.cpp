@@ -12,6 +12,7 @@
 
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
+#include "app/NumberCheck.hpp"
 #include "app/GraphSession.hpp"
 #include "app/ScheduleChart.hpp"
 #include "core/AtomicFile.hpp"
@@ -80,7 +81,7 @@ Command addScheduleCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "schedule", "least workstation actions per arrival order: fixed sequence, precedence diagram, AND/OR graph");
   opts->session.addTo(sub);
-  sub->add_option("--arms", opts->arms, "manipulators of the workstation")->check(CLI::Range(2, 8))->capture_default_str();
+  checkNumber(sub->add_option("--arms", opts->arms, "manipulators of the workstation")->capture_default_str(), 2, 8, true, "M");
   sub->add_option("--fixed", opts->fixed,
                   "the fixed sequence, its mates in order: \"a|b; a+b|c\" (default: one sequence of the best plan)");
   sub->add_option("--precedence", opts->precedence,
@@ -90,9 +91,9 @@ Command addScheduleCommand(CLI::App& app) {
                   "else sample:1000:1)");
   sub->add_flag("--online", opts->online, "also report the online policy (no look-ahead; see docs/scheduling.md)");
   sub->add_flag("--actions", opts->actions, "list the actions of each schedule");
-  sub->add_option("--max-states", opts->maxStates, "at most this many search states for one order")
-      ->check(CLI::Range(std::size_t{1000}, std::size_t{200000000}))
-      ->capture_default_str();
+  checkNumber(sub->add_option("--max-states", opts->maxStates, "at most this many search states for one order")
+                  ->capture_default_str(),
+              1000, 2e8, true, "N");
   sub->add_flag("--json", opts->json, "print the result as JSON");
   sub->add_option("--chart", opts->chart, "also draw the averages as a bar chart into this PNG file");
   return {sub, [opts]() -> int {

@@ -12,6 +12,7 @@
 
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
+#include "app/NumberCheck.hpp"
 #include "app/GraphSession.hpp"
 #include "app/StopSignal.hpp"
 #include "app/ViewerScript.hpp"
@@ -279,12 +280,14 @@ Command addViewCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("view", "the interactive viewer: a window, or headless from a script of actions");
   opts->session.addTo(sub);
   sub->add_option("--script", opts->script, "replay these actions (docs/viewer.md); headless unless --window");
-  sub->add_option("--out", opts->out, "the folder for the script's screenshots");
+  sub->add_option("-o,--out", opts->out, "the folder for the script's screenshots");
   sub->add_flag("--window", opts->window, "with --script: replay it in a window on the X display");
-  sub->add_option("--antialias", opts->antialias, "supersampling factor, 1 to 4 (default 2 headless, 1 in a window)")
-      ->check(CLI::Range(1, 4));
-  sub->add_option("--width", opts->width, "the window's width in pixels (default 1280)")->check(CLI::Range(64, 4096));
-  sub->add_option("--height", opts->height, "the window's height in pixels (default 720)")->check(CLI::Range(64, 4096));
+  checkNumber(sub->add_option("--antialias", opts->antialias, "supersampling factor (default 2 headless, 1 in a window)"),
+              1, 4, true, "N");
+  checkNumber(sub->add_option("--width", opts->width, "the window's width in pixels (default 1280)"), 64, 4096, true,
+              "PIXELS");
+  checkNumber(sub->add_option("--height", opts->height, "the window's height in pixels (default 720)"), 64, 4096, true,
+              "PIXELS");
   return {sub, [opts]() -> int {
             const bool scripted = !opts->script.empty(), windowed = !scripted || opts->window;
             if (scripted && opts->out.empty()) throw InputError("--out", "", "a script needs --out DIR for its screenshots");

@@ -6,6 +6,8 @@
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
 #include "app/StopSignal.hpp"
+#include "app/UnknownOption.hpp"
+#include "core/ClosestName.hpp"
 #include "core/InputError.hpp"
 #include "core/WorkerThreads.hpp"
 
@@ -15,14 +17,20 @@ int main(int argc, char** argv) {
   CLI::App cli{"asmplan: the AND/OR graph of a product's assembly plans and its exact counts and searches"};
   cli.name("asmplan");
   cli.require_subcommand(1);
+  cli.set_version_flag("-V,--version", std::string("asmplan ") + ASMPLAN_VERSION, "print the version and exit");
   std::vector<app::Command> commands{
-      app::addGraphCommand(cli),    app::addCountCommand(cli),   app::addExplainCommand(cli),
+      app::addGraphCommand(cli),    app::addPartsCommand(cli),   app::addCountCommand(cli),   app::addExplainCommand(cli),
       app::addBlockingCommand(cli), app::addClusterCommand(cli), app::addImportCommand(cli),
       app::addPlanCommand(cli),     app::addScheduleCommand(cli), app::addRenderCommand(cli),
-      app::addAnimateCommand(cli),  app::addViewCommand(cli),     app::addReproduceCommand(cli)};
+      app::addAnimateCommand(cli),  app::addViewCommand(cli),     app::addReproduceCommand(cli), app::addCompletionCommand(cli),
+      app::addManualCommand(cli)};
   // The first word names a command: say so when it does not, and list them.
   std::string known;
-  for (const auto& c : commands) known += (known.empty() ? "" : ", ") + c.parser->get_name();
+  std::vector<std::string> names;
+  for (const auto& c : commands) {
+    known += (known.empty() ? "" : ", ") + c.parser->get_name();
+    names.push_back(c.parser->get_name());
+  }
   if (argc == 1) {
     std::cerr << "asmplan: give a command: " << known << " (see asmplan --help)\n";
     return app::kBadInput;
@@ -31,7 +39,9 @@ int main(int argc, char** argv) {
     bool found = false;
     for (const auto& c : commands) found = found || c.parser->get_name() == argv[1];
     if (!found) {
-      std::cerr << "asmplan: unknown command \"" << argv[1] << "\" (the commands: " << known
+      const std::string near = closestName(argv[1], names);
+      std::cerr << "asmplan: unknown command \"" << argv[1] << "\""
+                << (near.empty() ? "" : ": did you mean \"" + near + "\"?") << " (the commands: " << known
                 << "; see asmplan --help)\n";
       return app::kBadInput;
     }
@@ -42,8 +52,20 @@ int main(int argc, char** argv) {
     return cli.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return cli.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return cli.exit(e);
+  } catch (const CLI::ExtrasError& e) {
+    std::cerr << "asmplan: " << app::unexpectedArguments(cli, e) << "\n";
+    return app::kBadInput;
   } catch (const CLI::ParseError& e) {
-    std::cerr << "asmplan: " << e.what() << " (see asmplan --help)\n";
+    std::string help = "asmplan --help";
+    for (const CLI::App* sub : cli.get_subcommands()) help = "asmplan " + sub->get_name() + " --help";
+    std::string what = e.what();
+    // CLI11 says "--fps: 1 required FPS (1 to 120, default 30) missing".
+    if (const std::size_t colon = what.find(": "); what.size() > 8 && what.ends_with(" missing") &&
+                                                   colon != std::string::npos && what.find(" required ") != std::string::npos)
+      what = what.substr(0, colon) + ": its value is missing (write it after the option)";
+    std::cerr << "asmplan: " << what << " (see " << help << ")\n";
     return app::kBadInput;
   }
   if (const std::string why = workerThreadsProblem(); !why.empty()) {

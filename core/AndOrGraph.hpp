@@ -1,4 +1,4 @@
-// The AND/OR graph of a product's assembly plans (reference §2): nodes are
+// The AND/OR graph of a product's assembly plans (concepts §2): nodes are
 // subassemblies, hyperarcs split a node into k children by one feasible
 // operation. Stored as flat arrays with offsets; built once, then read-only.
 //

@@ -1,5 +1,5 @@
 // Generates the AND/OR graph top-down from the whole product, with
-// memoisation over subassemblies held as bitsets (reference §2).
+// memoisation over subassemblies held as bitsets (concepts §2).
 #pragma once
 
 #include <cstdint>

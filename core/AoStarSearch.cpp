@@ -132,4 +132,15 @@ std::vector<std::uint32_t> AoStarSearch::optimalArcs(std::size_t v) {
   return out;
 }
 
+std::int64_t AoStarSearch::firstOptimalArc(std::size_t v) {
+  const Cost best = solve(v);
+  if (best >= kNoCost || goal_[v]) return -1;
+  for (std::uint32_t h = g_.firstArc(v); h < g_.lastArc(v); ++h) {
+    if (arcTotal(g_, arcCost_, f_, h) > best) continue;
+    for (std::uint32_t c : g_.arcChildren(h)) solve(c);
+    if (arcTotal(g_, arcCost_, f_, h) == best) return h;
+  }
+  return marked_[v];  // not reached: the marked hyperarc is optimal
+}
+
 }  // namespace asmplan

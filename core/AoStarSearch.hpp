@@ -32,6 +32,10 @@ class AoStarSearch {
   // (-1 for goals and dead ends). Following it from a solved node gives one
   // optimal tree without further search.
   std::int64_t chosenArc(std::size_t v) const { return marked_[v]; }
+  // The lowest-numbered optimal hyperarc of v (-1 for goals and dead ends):
+  // the tie-break that makes "the best plan" one tree everywhere. Solves
+  // only the hyperarcs numbered below it that might tie.
+  std::int64_t firstOptimalArc(std::size_t v);
 
   std::size_t expanded() const { return expanded_; }
 

@@ -89,7 +89,7 @@ std::vector<ArrivalOrder> arrivalOrders(const Product& p, const std::string& tex
     for (const auto& name : splitTrimmed(orders[k], ',')) {
       const int i = p.partIndex(name);
       if (name.empty()) throw InputError(source, where, "empty part name (write all, sample:K:SEED, or part names separated by ',')");
-      if (i < 0) throw InputError(source, where, "unknown part \"" + name + "\"");
+      if (i < 0) throw InputError(source, where, "unknown part \"" + name + "\"" + p.partNameHint(name));
       if (seen.test(i)) throw InputError(source, where, "part \"" + name + "\" arrives twice");
       seen.set(i);
       o.push_back(i);

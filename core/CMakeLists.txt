@@ -3,12 +3,14 @@ add_library(asmplan_core STATIC
   AndOrGraphBuilder.cpp
   ArmAssignment.cpp
   ArrivalOrders.cpp
+  ClosestName.cpp
   AoStarSearch.cpp
   AtomicFile.cpp
   ClusterProposal.cpp
   ComponentGaps.cpp
   ContactDetection.cpp
   FastenerDetection.cpp
+  FileKinds.cpp
   CostModel.cpp
   Counts.cpp
   DirectionalBlocking.cpp
@@ -52,6 +54,7 @@ add_library(asmplan_core STATIC
   Stability.cpp
   StateGraph.cpp
   StorageComparison.cpp
+  StepMotions.cpp
   Storyboard.cpp
   Synthetic.cpp
   TemporaryOutput.cpp

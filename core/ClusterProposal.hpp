@@ -1,4 +1,4 @@
-// Proposes a hierarchy for a product too large to plan flat (reference §2 at
+// Proposes a hierarchy for a product too large to plan flat (concepts §2 at
 // real scale): groups of interchangeable parts and nested subassemblies, from
 // the contact graph and the blocking relation. The result is a suggestion
 // for product.json ("subassemblies", "interchangeable"), each entry with the

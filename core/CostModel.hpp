@@ -1,4 +1,4 @@
-// The default cost of a hyperarc (reference §4): the complexity of the
+// The default cost of a hyperarc (concepts §4): the complexity of the
 // operation that the join establishes (the largest among the liaisons between
 // different children) plus the internal DOF of every child.
 #pragma once

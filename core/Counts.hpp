@@ -1,4 +1,4 @@
-// Exact counts of an AND/OR graph (reference §2), as big integers, computed
+// Exact counts of an AND/OR graph (concepts §2), as big integers, computed
 // by dynamic programmes over the graph, never by listing plans one by one.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Directional blocking (reference §3): for every ordered pair of parts (i, j)
+// Directional blocking (concepts §3): for every ordered pair of parts (i, j)
 // and every candidate direction d, whether j blocks i when i translates along
 // d to infinity. Computed once from the meshes with FCL, stored as bitsets.
 #pragma once

@@ -1,4 +1,4 @@
-// The candidate directions D of reference §3: the six axis directions, the
+// The candidate directions D of concepts §3: the six axis directions, the
 // axes and normals of the liaisons' joints and fits, the model's extra directions and
 // the directions of split overrides, each with its opposite, without repeats.
 #pragma once

@@ -3,7 +3,7 @@
 // graph, for strongly connected assemblies (every pair of parts in contact,
 // complete:N) and weakly connected ones (a chain of parts, chain:N). Each
 // figure is computed by building the family's AND/OR graph and counting it,
-// and is given beside its closed form (reference §2).
+// and is given beside its closed form (concepts §2).
 #pragma once
 
 #include <vector>

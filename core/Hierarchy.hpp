@@ -1,4 +1,4 @@
-// Hierarchical clustering of a product (reference §2, planned at real scale):
+// Hierarchical clustering of a product (concepts §2, planned at real scale):
 // the subassemblies a model declares are planned as one part among the rest
 // (the upper level) and on their own below; interchangeable parts are held
 // together as one unit and put in place by one operation. The levels form a

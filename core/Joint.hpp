@@ -1,4 +1,4 @@
-// How two joined parts may still move relative to each other (reference §1).
+// How two joined parts may still move relative to each other (concepts §1).
 #pragma once
 
 #include <optional>

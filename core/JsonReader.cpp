@@ -1,5 +1,6 @@
 #include "core/JsonReader.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -36,6 +37,32 @@ std::pair<std::size_t, std::size_t> lineColumn(const std::string& text, std::siz
   return {line, col};
 }
 
+// What most likely went wrong where nlohmann stopped (`at`, the offending
+// byte), in the words of the person who typed it, and where to point:
+// a comma before a closing bracket, a key or a text value without its
+// double quotes, a string not closed on its line. Empty when none fits.
+std::string likelyCause(const std::string& text, const std::string& what, std::size_t& at) {
+  if (at >= text.size()) return "";
+  const char c = text[at];
+  if (c == '}' || c == ']') {
+    std::size_t k = at;
+    while (k > 0 && std::isspace(static_cast<unsigned char>(text[k - 1]))) --k;
+    if (k > 0 && text[k - 1] == ',') {
+      at = k - 1;
+      return std::string("a comma before '") + c + "': JSON allows no comma after the last item";
+    }
+  }
+  if (what.find("control character") != std::string::npos && what.find("invalid string") != std::string::npos)
+    return "a string is not closed on its line: a double quote is missing";
+  if (std::isalpha(static_cast<unsigned char>(c)) || c == '_' || c == '\'') {
+    while (at > 0 && std::isalnum(static_cast<unsigned char>(text[at - 1]))) --at;  // the word's start
+    if (what.find("object key") != std::string::npos) return "keys are written in double quotes, as \"name\"";
+    if (what.find("invalid literal") != std::string::npos)
+      return "text is written in double quotes, as \"cap\" (only true, false and null go without)";
+  }
+  return "";
+}
+
 }  // namespace
 
 nlohmann::json parseJsonText(const std::string& text, const std::string& file) {
@@ -50,7 +77,9 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& file) {
     std::string what = e.what();
     const auto colon = what.find(": ");
     if (what.find("parse error") != std::string::npos && colon != std::string::npos) what = what.substr(colon + 2);
-    throw InputError(file, place(e.byte > 0 ? e.byte - 1 : 0), "malformed JSON: " + what);
+    std::size_t at = e.byte > 0 ? e.byte - 1 : 0;
+    const std::string cause = likelyCause(text, what, at);
+    throw InputError(file, place(at), "malformed JSON: " + (cause.empty() ? what : cause + " (" + what + ")"));
   } catch (const nlohmann::json::out_of_range& e) {
     // A number too large for a double, e.g. 1e999: not finite. Find it.
     std::string what = e.what();

@@ -1,5 +1,5 @@
 // Whether a plan representation can still finish the product from a
-// configuration, with mates of at most M subassemblies (reference §6). The
+// configuration, with mates of at most M subassemblies (concepts §6). The
 // buffer is unbounded, so this does not depend on the arrival order: it is
 // asked once to say why no order can be completed, and by the online policy
 // to avoid mates that lead to a dead end.

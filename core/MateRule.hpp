@@ -1,4 +1,4 @@
-// Which mates a plan representation lets a workstation make (reference §6):
+// Which mates a plan representation lets a workstation make (concepts §6):
 // a fixed sequence, a precedence diagram over liaisons, or the AND/OR graph.
 // A mate is always a hyperarc of the AND/OR graph (a feasible operation);
 // the representation decides which of those it allows at a given moment.

@@ -1,5 +1,5 @@
 // Internal degrees of freedom of a subassembly from its liaisons' joints
-// (reference §4): stack each liaison's constraints on the relative twist of
+// (concepts §4): stack each liaison's constraints on the relative twist of
 // its two parts into one matrix over all parts' twists; dof = nullity - 6.
 #pragma once
 

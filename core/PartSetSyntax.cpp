@@ -34,7 +34,7 @@ PartSet parsePartSet(const Product& p, const std::string& text, const std::strin
     const std::string name = p.partIndex(written) >= 0 ? written : trimmed(written);
     if (name.empty()) throw InputError(source, place, "empty part name in \"" + text + "\"");
     const int i = p.partIndex(name);
-    if (i < 0) throw InputError(source, place, "unknown part \"" + name + "\" in \"" + text + "\"");
+    if (i < 0) throw InputError(source, place, "unknown part \"" + name + "\" in \"" + text + "\"" + p.partNameHint(name));
     if (s.test(i)) throw InputError(source, place, "part \"" + name + "\" is named twice in \"" + text + "\"");
     s.set(i);
     if (end == std::string::npos) break;

@@ -1,5 +1,5 @@
 // What a search pays per hyperarc and how it bounds the rest: hyperarc costs
-// for assembly or disassembly (reference §4, §5), goal nodes, and an
+// for assembly or disassembly (concepts §4, §5), goal nodes, and an
 // admissible heuristic for AO*.
 #pragma once
 

@@ -1,5 +1,6 @@
 #include "core/PlanSearch.hpp"
 
+#include <algorithm>
 #include <functional>
 
 #include "core/AoStarSearch.hpp"
@@ -98,7 +99,7 @@ PlanResult search(const AndOrGraph& g, const ArcCosts& arcCost, const std::vecto
     aostar = std::make_unique<AoStarSearch>(g, arcCost, goal, *heuristic);
     best = aostar->solve(0);
     tight = [&](std::size_t v) { return aostar->optimalArcs(v); };
-    choose = [&](std::size_t v) { return goal[v] ? std::int64_t{-1} : aostar->chosenArc(v); };
+    choose = [&](std::size_t v) { return goal[v] ? std::int64_t{-1} : aostar->firstOptimalArc(v); };
     r.method = "ao*";
   } else {
     exact = exhaustiveCosts(g, arcCost, goal);
@@ -126,6 +127,22 @@ PlanResult search(const AndOrGraph& g, const ArcCosts& arcCost, const std::vecto
   std::vector<std::vector<std::uint32_t>> trees;
   if (o.k > 0) {
     for (auto& t : kBestTrees(g, arcCost, goal, exact.cost, 0, o.k)) trees.push_back(std::move(t.hyperarcs));
+    // The best plan first, as without --k: among the optimal trees listed
+    // (all of them optimal when the ties outnumber k, then the last gives way).
+    std::vector<std::uint32_t> first = oneOptimalTree(g, 0, choose);
+    std::sort(first.begin(), first.end());
+    std::size_t optimal = 0, at = trees.size();
+    for (std::size_t i = 0; i < trees.size(); ++i) {
+      auto sorted = trees[i];
+      std::sort(sorted.begin(), sorted.end());
+      Cost cost = 0;
+      for (std::uint32_t h : trees[i]) cost += arcCost[h];
+      if (cost == best) optimal = i + 1;
+      if (sorted == first) at = i;
+    }
+    if (at == trees.size()) at = optimal - 1;
+    trees.erase(trees.begin() + static_cast<std::ptrdiff_t>(at));
+    trees.insert(trees.begin(), oneOptimalTree(g, 0, choose));
   } else if (o.all) {
     bool cut = false;
     std::vector<std::unique_ptr<Trees>> memo(g.nodeCount());

@@ -1,4 +1,4 @@
-// The questions asked of an AND/OR graph (reference §5): the best assembly
+// The questions asked of an AND/OR graph (concepts §5): the best assembly
 // plan, the cheapest disassembly that releases parts, and the cheapest way
 // to finish from a configuration after an execution error.
 #pragma once

@@ -46,4 +46,26 @@ Eigen::Isometry3d parsePose(const JsonReader& r) {
   return pose;
 }
 
+namespace {
+
+double rounded(double v) {
+  const double r = std::round(v * 1e9) / 1e9;
+  return r == 0 ? 0.0 : r;
+}
+
+}  // namespace
+
+nlohmann::ordered_json roundedVector(const Eigen::Vector3d& v) {
+  return nlohmann::ordered_json::array({rounded(v.x()), rounded(v.y()), rounded(v.z())});
+}
+
+nlohmann::ordered_json poseJson(const Eigen::Isometry3d& pose) {
+  nlohmann::ordered_json j;
+  j["translation"] = roundedVector(pose.translation());
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  for (int i = 0; i < 3; ++i) rows.push_back(roundedVector(pose.linear().row(i).transpose()));
+  j["rotation"] = rows;
+  return j;
+}
+
 }  // namespace asmplan

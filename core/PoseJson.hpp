@@ -6,10 +6,18 @@
 
 #include <Eigen/Geometry>
 
+#include <nlohmann/json.hpp>
+
 #include "core/JsonReader.hpp"
 
 namespace asmplan {
 
 Eigen::Isometry3d parsePose(const JsonReader& r);
+
+// The pose as parsePose reads it: {"translation": [...], "rotation": [3 rows]},
+// each number rounded to 1e-9 (no -0, no 1e-17 for zero).
+nlohmann::ordered_json poseJson(const Eigen::Isometry3d& pose);
+// A vector as [x, y, z], rounded the same way (GraphJson.hpp has vectorJson, its text for streamed output).
+nlohmann::ordered_json roundedVector(const Eigen::Vector3d& v);
 
 }  // namespace asmplan

@@ -1,5 +1,5 @@
 // A precedence diagram: a partial order over some of the product's liaisons
-// (reference §6). Text form: "cap-receptacle < receptacle-handle;
+// (concepts §6). Text form: "cap-receptacle < receptacle-handle;
 // stick-receptacle < receptacle-handle", where each statement is a chain
 // "l1 < l2 < ..." (or one liaison alone) and a liaison is "partA-partB".
 #pragma once

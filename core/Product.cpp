@@ -1,5 +1,6 @@
 #include "core/Product.hpp"
 
+#include "core/ClosestName.hpp"
 #include "core/Connectivity.hpp"
 
 namespace asmplan {
@@ -8,6 +9,19 @@ int Product::partIndex(const std::string& name) const {
   for (int i = 0; i < partCount(); ++i)
     if (parts[i].name == name) return i;
   return -1;
+}
+
+std::string Product::partNameHint(const std::string& name) const {
+  std::vector<std::string> names;
+  for (const auto& part : parts) names.push_back(part.name);
+  if (std::string hint = didYouMean(name, names); !hint.empty()) return hint;
+  constexpr std::size_t kListed = 10;
+  std::string list;
+  for (std::size_t k = 0; k < names.size() && k < kListed; ++k) list += (k ? ", " : "") + names[k];
+  if (names.size() > kListed)
+    return " (the parts: " + list + " and " + std::to_string(names.size() - kListed) +
+           " more; asmplan parts PRODUCT lists them)";
+  return " (the parts: " + list + ")";
 }
 
 std::vector<PartSet> Product::adjacency() const {

@@ -26,7 +26,7 @@ struct Part {
   std::shared_ptr<const TriangleMesh> mesh;  // in the part frame; null without geometry
 };
 
-// An operation type and what it costs (reference §4).
+// An operation type and what it costs (concepts §4).
 struct Operation {
   std::string name;
   int complexity = 1;
@@ -123,6 +123,9 @@ struct Product {
   int partCount() const { return static_cast<int>(parts.size()); }
   // -1 when no part has that name.
   int partIndex(const std::string& name) const;
+  // What to add to "unknown part NAME": " (did you mean \"stick\"?)", or the
+  // parts' names when none is close (the first 10, then how to list them all).
+  std::string partNameHint(const std::string& name) const;
   PartSet allParts() const { return PartSet::firstN(partCount()); }
   // Liaison graph adjacency: adjacency()[i] holds the parts that share a liaison with i.
   std::vector<PartSet> adjacency() const;

@@ -16,6 +16,7 @@
 #include "core/FastenerDetection.hpp"
 #include "core/FixedText.hpp"
 #include "core/Hierarchy.hpp"
+#include "core/FileKinds.hpp"
 #include "core/InputError.hpp"
 #include "core/GreedyDisassembly.hpp"
 #include "core/Interference.hpp"
@@ -36,7 +37,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::set<std::string> kMeshExtensions{".stl", ".obj", ".ply", ".gltf", ".glb", ".off", ".3mf", ".dae", ".fbx"};
+// Folders named for what they hold: the product is the folder above.
+const std::set<std::string> kGenericFolderNames{"meshes", "mesh", "stl", "obj", "models", "parts"};
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -63,11 +65,6 @@ struct Source {
   std::vector<CadSubassembly> tree;
   std::vector<std::string> warnings;
 };
-
-bool isCadPath(const fs::path& path) {
-  const std::string ext = lower(path.extension().string());
-  return ext == ".step" || ext == ".stp" || ext == ".iges" || ext == ".igs";
-}
 
 Source readSource(const std::string& source, const ImportOptions& o) {
   const fs::path path(source);
@@ -106,14 +103,19 @@ Source readSource(const std::string& source, const ImportOptions& o) {
     }
   } else if (fs::is_directory(path)) {
     s.file = path.string();
-    s.name = fs::absolute(path).lexically_normal().filename().string();
-    if (s.name.empty()) s.name = fs::absolute(path).parent_path().filename().string();
+    // Named after the folder; a folder named for what it holds (meshes/,
+    // stl/) is named after the one above it, the product's.
+    fs::path folder = fs::absolute(path).lexically_normal();
+    if (folder.filename().empty()) folder = folder.parent_path();
+    s.name = folder.filename().string();
+    if (kGenericFolderNames.count(lower(s.name)) && !folder.parent_path().filename().empty())
+      s.name = folder.parent_path().filename().string();
     std::vector<fs::path> files;
     for (const auto& e : fs::directory_iterator(path))
-      if (e.is_regular_file() && kMeshExtensions.count(lower(e.path().extension().string()))) files.push_back(e.path());
+      if (e.is_regular_file() && isMeshFileName(e.path())) files.push_back(e.path());
     std::sort(files.begin(), files.end());
     for (const auto& f : files) s.parts.emplace_back(f.stem().string(), f.string());
-  } else if (isCadPath(path)) {
+  } else if (isCadFileName(path)) {
     // A STEP or IGES assembly: its leaf instances, placed, in mm.
     if (!o.readCad) throw InputError(source, "", "this asmplan reads no STEP or IGES files (built without Open CASCADE)");
     CadAssembly cad = o.readCad(source);
@@ -128,7 +130,7 @@ Source readSource(const std::string& source, const ImportOptions& o) {
     }
     s.tree = std::move(cad.subassemblies);
     for (const auto& w : cad.warnings) s.warnings.push_back(s.file + ": " + w);
-  } else if (kMeshExtensions.count(lower(path.extension().string()))) {
+  } else if (isMeshFileName(path)) {
     // One file holding every part (glTF nodes, OBJ groups, ...).
     s.file = path.string();
     s.name = path.stem().string();
@@ -139,7 +141,7 @@ Source readSource(const std::string& source, const ImportOptions& o) {
   } else {
     throw InputError(source, "", "give a folder of meshes (one part per file), a manifest.json, one multi-mesh file or a STEP or IGES file");
   }
-  if (s.parts.empty()) throw InputError(s.file, "", "no meshes found (" + std::to_string(kMeshExtensions.size()) + " formats: .stl, .obj, .ply, .gltf, ...)");
+  if (s.parts.empty()) throw InputError(s.file, "", "no meshes found (" + std::to_string(meshFormatCount()) + " formats: .stl, .obj, .ply, .gltf, ...)");
   if (s.parts.size() > 512) throw InputError(s.file, "", std::to_string(s.parts.size()) + " parts: a product has at most 512");
   s.places.resize(s.parts.size());
   std::map<std::string, std::string> seen;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 
+#include "core/FileKinds.hpp"
 #include "core/Hierarchy.hpp"
 #include "core/InputError.hpp"
 #include "core/JsonReader.hpp"
@@ -138,13 +139,30 @@ void parseNamedSets(const JsonReader& root, std::string_view key, const Product&
     for (std::size_t j = 0; j < pf.arraySize(); ++j) {
       const auto nm = pf.at(j);
       const int i = p.partIndex(nm.string());
-      if (i < 0) nm.fail("unknown part \"" + nm.string() + "\"");
+      if (i < 0) nm.fail("unknown part \"" + nm.string() + "\"" + p.partNameHint(nm.string()));
       if (s.parts.test(i)) nm.fail("part \"" + nm.string() + "\" is listed twice");
       s.parts.set(i);
     }
     out.push_back(std::move(s));
     if (const std::string why = problem(p, out.size() - 1); !why.empty()) e.fail(why);
   }
+}
+
+// "a mesh file" or "a CAD file" when the extension says the file is one.
+std::string notAProduct(const fs::path& file) {
+  if (isMeshFileName(file)) return "a mesh file";
+  if (isCadFileName(file)) return "a CAD file";
+  return "";
+}
+
+// For a folder without product.json that holds meshes or a manifest: how to
+// make a product of it.
+std::string meshFolderHint(const std::string& folder) {
+  std::error_code ec;
+  bool meshes = fs::exists(fs::path(folder) / "manifest.json", ec);
+  for (auto it = fs::directory_iterator(folder, ec); !ec && !meshes && it != fs::directory_iterator(); it.increment(ec))
+    meshes = notAProduct(it->path()) == "a mesh file";
+  return meshes ? ": it holds meshes, of which asmplan import " + folder + " --out DIR makes a product" : "";
 }
 
 }  // namespace
@@ -157,9 +175,12 @@ Product loadProduct(const std::string& path, const LoadOptions& options) {
   const std::string fname = file.string();
   if (folder && fs::is_directory(file, ec)) throw InputError(fname, "", "is a folder, not a product file");
   if (!fs::exists(file, ec)) {
-    if (folder) throw InputError(path, "", "the folder has no product.json");
+    if (folder) throw InputError(path, "", "the folder has no product.json" + meshFolderHint(path));
     throw InputError(fname, "", "no such file or folder");
   }
+  if (const std::string kind = notAProduct(file); !kind.empty())
+    throw InputError(fname, "",
+                     "is " + kind + ", not a product: asmplan import " + fname + " --out DIR makes a product of it");
   const nlohmann::json doc = parseJsonFile(fname);
   const JsonReader root(doc, fname);
   root.onlyKeys({"name", "units", "contact_tolerance", "parts", "liaisons", "operations", "disassembly",
@@ -247,7 +268,7 @@ Product loadProduct(const std::string& path, const LoadOptions& options) {
         const auto nm = pf.at(e);
         const std::string s = nm.string();
         auto it = index.find(s);
-        if (it == index.end()) nm.fail("unknown part \"" + s + "\"");
+        if (it == index.end()) nm.fail("unknown part \"" + s + "\"" + p.partNameHint(s));
         ends[e] = it->second;
       }
       if (ends[0] == ends[1]) pf.fail("a liaison of part \"" + p.parts[ends[0]].name + "\" with itself");
@@ -325,7 +346,7 @@ Product loadProduct(const std::string& path, const LoadOptions& options) {
         const auto f = w.field(key);
         const std::string name = f.string();
         const auto it = index.find(name);
-        if (it == index.end()) f.fail("unknown part \"" + name + "\"");
+        if (it == index.end()) f.fail("unknown part \"" + name + "\"" + p.partNameHint(name));
         (std::string(key) == "part" ? way.part : way.from) = it->second;
       }
       if (way.part == way.from) w.fail("a part cannot leave itself: \"part\" and \"from\" name the same part");
@@ -354,7 +375,7 @@ Product loadProduct(const std::string& path, const LoadOptions& options) {
     if (auto b = st->optionalField("base")) {
       const std::string s = b->string();
       auto it = index.find(s);
-      if (it == index.end()) b->fail("unknown part \"" + s + "\"");
+      if (it == index.end()) b->fail("unknown part \"" + s + "\"" + p.partNameHint(s));
       p.base = it->second;
     }
   }

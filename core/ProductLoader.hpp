@@ -15,7 +15,7 @@ struct LoadOptions {
 // InputError("FILE", "JSON-PATH", "what is wrong").
 Product loadProduct(const std::string& path, const LoadOptions& options = {});
 
-// The default operation table of reference §4: screw 4, insert 2, place 1.
+// The default operation table of concepts §4: screw 4, insert 2, place 1.
 std::vector<Operation> defaultOperations();
 
 }  // namespace asmplan

@@ -1,4 +1,4 @@
-// Why a split is feasible or not (reference §3): for each candidate
+// Why a split is feasible or not (concepts §3): for each candidate
 // direction, which part of the moving side is blocked by which part of the
 // other; plus the csp test of both sides and any override of the model.
 #pragma once

@@ -1,4 +1,4 @@
-// The graph of assembly states (reference §2): nodes are configurations
+// The graph of assembly states (concepts §2): nodes are configurations
 // (partitions of all parts into AND/OR nodes), edges join k blocks into one
 // by a hyperarc. Built explicitly for small products; countStates() counts it
 // for all.

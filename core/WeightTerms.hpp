@@ -1,4 +1,4 @@
-// A hyperarc's default weight taken apart into its two terms (reference §4,
+// A hyperarc's default weight taken apart into its two terms (concepts §4,
 // the paper's Table II): the complexity of the operation the join
 // establishes, and the internal degrees of freedom of each child.
 #pragma once

@@ -1,5 +1,5 @@
 // The least number of actions a workstation needs to assemble the product
-// when its parts arrive in a known order (reference §6). M manipulators and
+// when its parts arrive in a known order (concepts §6). M manipulators and
 // an unbounded buffer; actions acquire, buffer, retrieve and mate, one each;
 // the mates are those the plan representation (a MateRule) allows.
 //

@@ -11,6 +11,7 @@
 #include <optional>
 #include <thread>
 
+#include "core/AtomicFile.hpp"
 #include "core/TemporaryOutput.hpp"
 #include "render/RenderError.hpp"
 #include "render/VideoWriter.hpp"
@@ -99,7 +100,6 @@ ExportResult exportAnimation(AnimationRenderer& a, const std::string& out, Anima
   fs::path target = out;
   if (kind == AnimationOutput::Frames && !target.has_filename()) target = target.parent_path();
   const fs::path parent = target.parent_path().empty() ? fs::path(".") : target.parent_path();
-  if (!fs::is_directory(parent)) throw RenderError("no folder " + parent.string() + " to write " + out + " into");
   if (kind == AnimationOutput::Frames && fs::exists(target) && !(fs::is_directory(target) && fs::is_empty(target)))
     throw RenderError(target.string() + " exists and is not an empty folder: frames are never written over files");
   if (kind != AnimationOutput::Frames && fs::is_directory(target))
@@ -107,6 +107,8 @@ ExportResult exportAnimation(AnimationRenderer& a, const std::string& out, Anima
   const int n = a.frameCount();
   ExportResult r;
   r.frames = n;
+  std::optional<TemporaryOutput> createdFolder;  // as the file: removed unless the export succeeds
+  if (fs::path created = createOutputFolders(out, parent); !created.empty()) createdFolder.emplace(created);
   TemporaryOutput tmp(temporaryBeside(target));  // removed unless the export succeeds
   if (kind == AnimationOutput::Frames) {
     if (std::error_code ec; !fs::create_directory(tmp.path(), ec) || ec)
@@ -155,6 +157,7 @@ ExportResult exportAnimation(AnimationRenderer& a, const std::string& out, Anima
     fs::rename(tmp.path(), target, ec);
     if (ec) throw RenderError("cannot move the finished animation into place as " + target.string() + ": " + ec.message());
   });
+  if (createdFolder) createdFolder->commit([] {});
   return r;
 }
 

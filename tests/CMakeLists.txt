@@ -25,6 +25,7 @@ add_executable(asmplan_core_tests
   core/PlanSearchTest.cpp
   core/ScheduleTest.cpp
   core/ProductLoaderTest.cpp
+  core/StepMotionsTest.cpp
   core/StoryboardTest.cpp
   core/RealPlansTest.cpp
   core/StabilityTest.cpp
@@ -34,7 +35,7 @@ target_link_libraries(asmplan_core_tests PRIVATE asmplan_test_support asmplan::c
 gtest_discover_tests(asmplan_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
 
 # Tests of the executables and the committed assets.
-add_executable(asmplan_app_tests app/CliTest.cpp app/PaperReportTest.cpp app/ClusterCliTest.cpp app/ErrorCatalogueTest.cpp app/ReproducibleOutputTest.cpp app/InterruptTest.cpp app/DocsTest.cpp app/RenderCliTest.cpp assets/SimpleProductMeshesTest.cpp assets/StepProductsTest.cpp assets/BoltedPlatesTest.cpp)
+add_executable(asmplan_app_tests app/CliTest.cpp app/CliConventionsTest.cpp app/PaperReportTest.cpp app/ClusterCliTest.cpp app/ErrorCatalogueTest.cpp app/ReproducibleOutputTest.cpp app/InterruptTest.cpp app/DocsTest.cpp app/RenderCliTest.cpp assets/SimpleProductMeshesTest.cpp assets/StepProductsTest.cpp assets/BoltedPlatesTest.cpp)
 target_link_libraries(asmplan_app_tests PRIVATE asmplan_test_support asmplan::render asmplan::cad GTest::gtest_main)
 target_compile_definitions(asmplan_app_tests PRIVATE
   ASMPLAN_BINARY="$<TARGET_FILE:asmplan>" ASMPLAN_MAKE_SIMPLE="$<TARGET_FILE:asmplan-make-simple>"

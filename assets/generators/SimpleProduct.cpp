@@ -1,4 +1,4 @@
-// Writes the meshes of the simple product of reference §7 as OBJ files:
+// Writes the meshes of the simple product of concepts §7 as OBJ files:
 // four solids of revolution about z, each from a closed (r, z) profile.
 //   asmplan-make-simple OUTDIR   -> OUTDIR/{cap,stick,receptacle,handle}.obj
 // The committed meshes in assets/products/simple/meshes are this program's
@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
   }
   const std::filesystem::path dir = argv[1];
   std::filesystem::create_directories(dir);
-  // All sizes in mm; the axis is z. See reference §7.
+  // All sizes in mm; the axis is z. See concepts §7.
   using namespace asmplan::generators;
   const Profile &cap = kCapProfile, &stick = kStickProfile, &receptacle = kReceptacleProfile, &handle = kHandleProfile;
   bool ok = writeObj(dir / "cap.obj", "cap", cap) && writeObj(dir / "stick.obj", "stick", stick) &&

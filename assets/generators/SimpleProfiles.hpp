@@ -1,4 +1,4 @@
-// The (r, z) profiles of the simple product of reference §7, in mm, each
+// The (r, z) profiles of the simple product of concepts §7, in mm, each
 // part revolved about z in its own frame: one definition for the meshes
 // (asmplan-make-simple) and the CAD solids (asmplan-make-step), so that the
 // two cannot drift apart.

@@ -1,7 +1,7 @@
 // Writes example CAD assemblies, built as solids with Open CASCADE and
 // written through its XCAF document translators:
 //   asmplan-make-step OUTDIR   -> OUTDIR/{simple.step, bracket.step, nested.step, simple.igs}
-// simple.step  the simple product of reference §7 (the same profiles as its
+// simple.step  the simple product of concepts §7 (the same profiles as its
 //              meshes), four named, coloured parts, AP214, mm;
 // bracket.step a bracket bolted to a base plate by eight instances of ONE
 //              bolt shape, AP203, mm;
@@ -218,7 +218,7 @@ class Assembly {
 
 // ---- the products -------------------------------------------------------
 
-// The simple product (reference §7): the parts as the meshes of
+// The simple product (concepts §7): the parts as the meshes of
 // assets/products/simple, the cap placed at z = 90 by its instance.
 void simpleProduct(Assembly& a) {
   using namespace asmplan::generators;

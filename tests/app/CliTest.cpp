@@ -112,9 +112,11 @@ TEST(Cli, BadInputExitsTwoWithOneMessage) {
   const Outcome none = run("graph");
   EXPECT_EQ(none.code, 2);
   EXPECT_NE(none.err.find("PRODUCT"), std::string::npos) << none.err;
-  const Outcome dir = run("graph " + simple() + " --json --out /nonexistent/dir/g.json");
+  // A folder that cannot be made (/proc takes no new folders).
+  const Outcome dir = run("graph " + simple() + " --json --out /proc/nonexistent/g.json");
   EXPECT_EQ(dir.code, 2);
   EXPECT_TRUE(dir.out.empty());
+  EXPECT_NE(dir.err.find("cannot create the folder /proc/nonexistent"), std::string::npos) << dir.err;
 }
 
 TEST(Cli, DisconnectedProductHasNoPlan) {

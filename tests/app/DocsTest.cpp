@@ -52,6 +52,16 @@ TEST(Docs, ReadmeCommandsRun) {
     }
     if (inShell) blocks.back().push_back(line);
   }
+  // They run in a temporary folder that sees the repository's files through
+  // links, so that what they write (out/..., made by the commands as they
+  // write) stays out of the checkout. No command writes through a link: the
+  // README's --write and --replace go to out/.
+  const auto work = test::tempDir();
+  for (const auto& e : std::filesystem::directory_iterator(test::sourceRoot())) {
+    const std::string name = e.path().filename().string();
+    if (name == "out" || name.rfind("build", 0) == 0 || name == ".git") continue;
+    std::filesystem::create_symlink(e.path(), work / name);
+  }
   int ran = 0;
   for (const auto& block : blocks) {
     const bool needsData = std::any_of(block.begin(), block.end(),
@@ -67,14 +77,14 @@ TEST(Docs, ReadmeCommandsRun) {
       // it writes with docs/paper: the longest command is not run twice.
       if (command.find("build/bin/asmplan reproduce ") != std::string::npos) continue;
       command.replace(at, std::string("build/bin/asmplan").size(), ASMPLAN_BINARY);
-      // The README's commands write into out/, which scripts/demo creates.
-      const std::string full = "cd '" + test::sourceRoot().string() + "' && mkdir -p out && " + command + " > /dev/null 2>&1";
+      const std::string full = "cd '" + work.string() + "' && " + command + " > /dev/null 2>&1";
       const int status = std::system(full.c_str());
       EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << line;
       ++ran;
     }
   }
   EXPECT_GE(ran, 5);
+  EXPECT_TRUE(std::filesystem::is_directory(work / "out")) << "the commands create out/ as they write into it";
 }
 
 }  // namespace

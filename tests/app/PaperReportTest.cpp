@@ -2,7 +2,7 @@
 // regenerated and compared with the committed copy; every command the report
 // names gives its item; and every table of the report is checked against an
 // independent computation here (plain enumeration, breadth-first schedules)
-// and against the figures that the reference states.
+// and against the figures of docs/concepts.md.
 #include <algorithm>
 #include <filesystem>
 #include <map>
@@ -128,6 +128,11 @@ TEST(PaperReport, CommittedCopyIsCurrent) {
     EXPECT_EQ(now.count(heading) ? now.at(heading) : std::vector<std::string>{}, lines) << heading << ": " << stale;
   }
   EXPECT_EQ(tableRows(section(now, "## Table V")).at(0), tableRows(section(then, "## Table V")).at(0)) << stale;
+  // ... and says plainly that the real assemblies are left out, and why.
+  EXPECT_NE(index.find("the real CAD assemblies that the paper's Table V sets beside it are left out, because no "
+                       "folder of assemblies was given (--data none)"),
+            std::string::npos);
+  EXPECT_NE(test::readFile(out.string() + ".log").find("Table V: the simple product only"), std::string::npos);
 }
 
 // The report says, for each item, the command that gives it: each one with
@@ -219,7 +224,7 @@ TEST(PaperReport, TablesOneToThreeMatchIndependentCounts) {
   EXPECT_EQ(one[8][1], "21147");
   EXPECT_EQ(one[14][1], "1382958545");
 
-  // The simple product's counts: those of the reference (§7), and a brute force.
+  // The simple product's counts: those of the concepts §7, and a brute force.
   Simple simple;
   const AndOrGraph& g = simple.g;
   const test::BruteGraph brute = plainGraph(g);
@@ -243,7 +248,7 @@ TEST(PaperReport, TablesOneToThreeMatchIndependentCounts) {
     EXPECT_EQ(complexity + dof, std::stoi(two[h][5])) << two[h][1];
     EXPECT_EQ(std::stoi(two[h][5]), g.arcWeight(h));
   }
-  // The reference's weights by split: 2 (the stick into a tube), 1 (into the
+  // The weights of concepts §7 by split: 2 (the stick into a tube), 1 (into the
   // cap or handle), 4, 6, 7, 5 and 7 (the root into halves).
   std::map<std::string, int> weight;
   for (const auto& r : two) weight[r[1]] = std::stoi(r[5]);

@@ -109,9 +109,11 @@ TEST(CliRender, BadInputExitsTwoAndKeepsTheOldFile) {
     EXPECT_NE(r.err.find(message), std::string::npos) << args << ": " << r.err;
     EXPECT_EQ(test::readFile(out), "old") << args;
   }
+  // A missing folder is made, as mkdir -p would.
   const Outcome nodir = render(simple() + " --out " + (dir / "no" / "such" / "x.png").string());
-  EXPECT_EQ(nodir.code, 2) << nodir.err;
-  EXPECT_FALSE(std::filesystem::exists(dir / "no"));
+  EXPECT_EQ(nodir.code, 0) << nodir.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "no" / "such" / "x.png"));
+  std::filesystem::remove_all(dir / "no");
   for (const auto& e : std::filesystem::directory_iterator(dir))
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "a temporary file was left";
 }

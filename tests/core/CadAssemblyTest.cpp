@@ -105,7 +105,7 @@ TEST(CadAssembly, SimpleProductComesBackAsItsFourNamedParts) {
 }
 
 TEST(CadAssembly, SimpleProductPartsHaveTheReferenceDimensions) {
-  // The reference's sizes (assets/generators/SimpleProfiles.hpp), in the
+  // The sizes of concepts §7 (assets/generators/SimpleProfiles.hpp), in the
   // assembled pose: meshes lie on or inside their solids, by at most the
   // deflection where a round surface passes between two vertices.
   const CadAssembly& a = committed("simple.step");

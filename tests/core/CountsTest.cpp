@@ -91,7 +91,7 @@ TEST(Counts, LargeChainCountsAreExactBigIntegers) {
   EXPECT_EQ(c.states, pow2(119));
 }
 
-// The two 8-part examples of reference §2 whose AND/OR graph is one tree.
+// The two 8-part examples of concepts §2 whose AND/OR graph is one tree.
 GraphCounts singleTree(const std::function<bool(const PartSet&, const PartSet&)>& allowed) {
   Product p = syntheticProduct("chain:8");
   SplitFeasibility f([&](const PartSet& moving, const PartSet& fixed) {
@@ -110,9 +110,9 @@ TEST(Counts, SingleTreeSplittingOffOnePartAtATime) {
   EXPECT_EQ(c.nodes, 15u);
   EXPECT_EQ(c.trees, 1);
   EXPECT_EQ(c.sequences, 1);
-  // Reference §2 says 9 state-graph nodes here; its own definition (every
-  // block a node) gives 8: the singletons, then {p1..pk} with the rest
-  // single for k = 2..8, one per step of the only sequence.
+  // 8 states, not the 9 often quoted (concepts §2): the singletons, then
+  // {p1..pk} with the rest single for k = 2..8, one per step of the only
+  // sequence.
   EXPECT_EQ(c.states, 8);
 }
 

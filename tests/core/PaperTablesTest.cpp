@@ -1,7 +1,7 @@
 // The computations behind the paper's tables (app/PaperReport): Table I's
 // family sizes, Table II's weight terms and Table V's storage, each against
 // an independent computation written plainly here and against the closed
-// forms and figures of the reference.
+// forms and figures of docs/concepts.md.
 #include <algorithm>
 #include <functional>
 #include <set>
@@ -113,7 +113,7 @@ TEST(PaperTables, TableOneMatchesPlainCountsAndClosedForms) {
       EXPECT_EQ(r.weakStates, listedPartitions(r.parts, chainGraph(r.parts)));
     }
   }
-  // The reference's figures.
+  // The figures of concepts §2.
   EXPECT_EQ(rows[8].strongStates, 21147);
   EXPECT_EQ(rows[14].strongStates, 1382958545);
   EXPECT_EQ(rows[14].strongNodes, 32767);
@@ -235,7 +235,7 @@ TEST(PaperTables, WeightTermsOfTheSimpleProductAreThoseOfTheReference) {
     EXPECT_EQ(w.complexity, largest);
     EXPECT_EQ(w.operation, name);
     EXPECT_EQ(w.sum(), g.arcWeight(h));
-    // The reference's weights (§7), by what the join does.
+    // The weights of concepts §7, by what the join does.
     std::set<std::string> children;
     for (std::uint32_t c : kids) children.insert(g.nodeName(c));
     const std::string parent = g.nodeName(g.arcParent(h));

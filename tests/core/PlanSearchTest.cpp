@@ -254,6 +254,71 @@ void crossCheck(const AndOrGraph& g, const Product& p, const std::string& what) 
   }
 }
 
+// The best plan by its definition (concepts §5): from the root down, the
+// lowest-numbered hyperarc whose cost, with its children's optimal costs
+// from the exhaustive programme, is the node's optimum.
+std::vector<std::uint32_t> canonicalBest(const AndOrGraph& g, const ArcCosts& costs, const std::vector<char>& goal) {
+  const NodeCosts exact = exhaustiveCosts(g, costs, goal);
+  std::vector<std::uint32_t> tree;
+  std::vector<std::size_t> stack{0};
+  while (!stack.empty()) {
+    const std::size_t v = stack.back();
+    stack.pop_back();
+    if (goal[v]) continue;
+    for (std::uint32_t h = g.firstArc(v); h < g.lastArc(v); ++h)
+      if (arcTotal(g, costs, exact.cost, h) == exact.cost[v]) {
+        tree.push_back(h);
+        for (std::uint32_t c : g.arcChildren(h)) stack.push_back(c);
+        break;
+      }
+  }
+  std::sort(tree.begin(), tree.end());
+  return tree;
+}
+
+std::vector<std::uint32_t> sortedArcs(std::vector<std::uint32_t> arcs) {
+  std::sort(arcs.begin(), arcs.end());
+  return arcs;
+}
+
+// "The best plan" is one tree whatever is asked: alone, with its ties, or
+// first of the k cheapest.
+void expectOneBestPlan(const AndOrGraph& g, const Product& p, const std::string& what) {
+  SCOPED_TRACE(what);
+  const auto costs = hyperarcCosts(g, p, CostKind::Assembly);
+  std::vector<char> goal(g.nodeCount());
+  for (std::size_t v = 0; v < goal.size(); ++v) goal[v] = g.nodeSize(v) == 1;
+  const PlanResult single = bestAssemblyPlans(g, p, {});
+  if (single.status != PlanStatus::Solved) return;
+  const auto want = canonicalBest(g, costs, goal);
+  EXPECT_EQ(sortedArcs(single.plans.front().hyperarcs), want);
+  PlanOptions all;
+  all.all = true;
+  all.maxListed = 20;
+  EXPECT_EQ(sortedArcs(bestAssemblyPlans(g, p, all).plans.front().hyperarcs), want);
+  for (std::size_t k : {1, 2, 5}) {
+    PlanOptions ko;
+    ko.k = k;
+    const PlanResult kb = bestAssemblyPlans(g, p, ko);
+    EXPECT_EQ(sortedArcs(kb.plans.front().hyperarcs), want) << "k " << k;
+    for (std::size_t i = 1; i < kb.plans.size(); ++i) EXPECT_LE(kb.plans[i - 1].cost, kb.plans[i].cost);
+    std::set<std::vector<std::uint32_t>> distinct;
+    for (const auto& plan : kb.plans) distinct.insert(sortedArcs(plan.hyperarcs));
+    EXPECT_EQ(distinct.size(), kb.plans.size()) << "k " << k;
+  }
+}
+
+TEST(PlanSearch, TheBestPlanIsOneTreeWhateverIsAsked) {
+  // Unit weights: every tree of a family ties.
+  for (const char* spec : {"complete:6", "chain:9", "star:6", "random:7:2.5:1", "random:8:3:2"}) {
+    ProductAnalysis a(syntheticProduct(spec));
+    expectOneBestPlan(a.buildGraph().graph, a.product(), spec);
+  }
+  const Product simple = loadProduct(test::simpleProductDir().string());
+  ProductAnalysis a(simple);
+  expectOneBestPlan(a.buildGraph().graph, a.product(), "simple");
+}
+
 TEST(PlanSearch, AoStarMatchesExhaustiveOnRandomProductsAndFamilies) {
   for (const char* spec : {"complete:6", "chain:9", "star:6", "random:7:2.5:1", "random:8:3:2"}) {
     ProductAnalysis a(syntheticProduct(spec));
@@ -273,6 +338,7 @@ TEST(PlanSearch, AoStarMatchesExhaustiveOnRandomProductsAndFamilies) {
     const auto r = buildAndOrGraph(p, f, DirectionSet{});
     if (r.status != BuildStatus::Complete) continue;
     crossCheck(r.graph, p, "seed " + std::to_string(seed));
+    expectOneBestPlan(r.graph, p, "seed " + std::to_string(seed));
     // And against every tree, brute force: the optimum and its ties.
     const auto costs = hyperarcCosts(r.graph, p, CostKind::Assembly);
     std::vector<char> goal(r.graph.nodeCount());

@@ -6,6 +6,7 @@
 // already overlap in the assembled pose aside: modelled threads and fits),
 // and each step's moving subassembly is free to leave the rest of its
 // parent along the direction the step moves it.
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -58,7 +59,7 @@ std::set<std::pair<int, int>> collisions(const Product& p, const Storyboard& sb,
 TEST(RealPlans, BestPlansAnimateWithoutCollisionsAlongFreeDirections) {
   const auto root = test::sourceRoot() / "../shared/data";
   if (!std::filesystem::exists(root / "aplan")) GTEST_SKIP() << "no " << root << " (the shared data lives beside the repository)";
-  std::set<std::string> planned, unplanned;
+  std::set<std::string> planned, unplanned, withTies;
   for (const char* set : {"aplan", "more"})
     for (const auto& e : std::filesystem::directory_iterator(root / set)) {
       const auto source = std::filesystem::exists(e.path() / "manifest.json") ? e.path() : e.path() / "meshes";
@@ -78,6 +79,23 @@ TEST(RealPlans, BestPlansAnimateWithoutCollisionsAlongFreeDirections) {
       }
       planned.insert(name);
       const AndOrGraph& g = built.graph;
+      // One best plan, however asked: alone, with its ties, first of the k cheapest.
+      {
+        PlanOptions all;
+        all.all = true;
+        all.maxListed = 20;
+        PlanOptions k3;
+        k3.k = 3;
+        auto sorted = [](std::vector<std::uint32_t> v) {
+          std::sort(v.begin(), v.end());
+          return v;
+        };
+        const auto first = sorted(best.plans.front().hyperarcs);
+        const PlanResult ties = bestAssemblyPlans(g, p, all);
+        EXPECT_EQ(sorted(ties.plans.front().hyperarcs), first) << ties.optimalTrees << " optimal trees";
+        EXPECT_EQ(sorted(bestAssemblyPlans(g, p, k3).plans.front().hyperarcs), first);
+        if (ties.optimalTrees > 1) withTies.insert(name);
+      }
       const Storyboard sb = assemblyStoryboard(g, p, best.plans.front());
       // Each join: the moving child can leave the rest of its parent along
       // the step's direction (reversed: it arrives against it).
@@ -126,6 +144,7 @@ TEST(RealPlans, BestPlansAnimateWithoutCollisionsAlongFreeDirections) {
     EXPECT_GE(planned.size(), 6u);
     return;
   }
+  EXPECT_GE(withTies.size(), 3u) << "the bookcase, the table and the cube frame have tied best plans";
   EXPECT_EQ(unplanned, (std::set<std::string>{"003_multiplate_clutch", "005_centrifugal_pump"}));
   EXPECT_GE(planned.size(), 10u);
 }

@@ -1,4 +1,4 @@
-// Opportunistic scheduling (reference §6): the exact workstation search
+// Opportunistic scheduling (concepts §6): the exact workstation search
 // against a plain breadth-first search over every action, hand-checked
 // figures, the online policy, and the parsers' errors.
 #include <tuple>
@@ -36,7 +36,7 @@ using test::bruteLeast;
 using test::brutePrecedence;
 using test::maskOf;
 
-// Replays a schedule with the reference's semantics; returns its length or
+// Replays a schedule with the semantics of concepts §6; returns its length or
 // -1 when an action is not allowed.
 int replay(const AndOrGraph& g, const BruteRule& r, int arms, const std::vector<int>& order,
            const std::vector<WorkstationAction>& trace) {

@@ -169,7 +169,7 @@ TEST(Storyboard, RecoveryFallsApartThenFinishes) {
   EXPECT_EQ(firstCollision(sb), -1);
 }
 
-// The error of reference §7: cap+stick+receptacle falls apart into cap+stick
+// The error of concepts §7: cap+stick+receptacle falls apart into cap+stick
 // and receptacle while the handle waits beside it.
 TEST(Storyboard, RecoveryStartsFromTheBlockThatFellApart) {
   const PlanResult r = recoveryFrom("cap+stick,receptacle,handle");

@@ -157,7 +157,7 @@ TEST(AnimationCli, ErrorsExitTwoAndWriteNothing) {
       {"--plan release:bolt --out " + (dir / "a.mp4").string(), "unknown part"},
       {"--width 641 --out " + (dir / "a.mp4").string(), "even width and height"},
       {"--out " + (dir / "a.avi").string(), "FILE.mp4, FILE.gif"},
-      {"--out " + (dir / "no" / "a.mp4").string(), "no folder"},
+      {"--width 641 --out " + (dir / "no" / "a.mp4").string(), "even width and height"},  // no folder made
       {"--broken cap+stick --out " + (dir / "a.mp4").string(), "only a recovery (--plan recover:CONFIG)"},
       {"--plan recover:cap+stick,receptacle,handle --broken cap+receptacle --out " + (dir / "a.mp4").string(),
        "cuts through the block cap+stick of the configuration"},

@@ -1,5 +1,5 @@
-// The workstation of reference §6 searched plainly, for the tests: the rule
-// of each plan representation written again from the reference, on part
+// The workstation of concepts §6 searched plainly, for the tests: the rule
+// of each plan representation written again from concepts §6, on part
 // masks, and a breadth-first search over every acquire, buffer, retrieve
 // and mate (small products only).
 #pragma once
