@@ -1,19 +1,23 @@
-// asmplan animate PRODUCT --plan best|release:PART|recover:CONFIG|tree:IDS --out FILE.mp4|FILE.gif|DIR/
+// asmplan animate PRODUCT --plan best|N|release:PART|recover:CONFIG|tree:IDS --out FILE.mp4|FILE.gif|DIR/
 //                 [--fps N] [--width W] [--height H] [--duration-scale X] [--orbit] [--no-overlay] [--antialias N]
-//                 [--layout 3d|split]
+//                 [--layout 3d|split] [--camera iso|front|top|side|AZIMUTH,ELEVATION]
 #include <cctype>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include "app/AnimationRequest.hpp"
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
-#include "app/NumberCheck.hpp"
-#include "app/StopSignal.hpp"
 #include "app/GraphSession.hpp"
-#include "app/AnimationRequest.hpp"
+#include "app/NumberCheck.hpp"
 #include "app/ProgressLine.hpp"
+#include "app/StopSignal.hpp"
 #include "app/WrapText.hpp"
 #include "core/InputError.hpp"
 #include "core/NoPlanReason.hpp"
@@ -30,8 +34,37 @@ struct AnimateOptions {
   double fps = 30, durationScale = 1;
   int width = 1280, height = 720, antialias = 2;
   bool orbit = false, noOverlay = false;
-  std::string layout = "3d";
+  std::string layout = "3d", camera = "iso";
 };
+
+// --camera iso|front|top|side|"AZIMUTH,ELEVATION": the way the camera looks
+// (from the eye into the scene). The eye is at AZIMUTH degrees about the
+// vertical from +x towards +y and ELEVATION degrees above the horizontal.
+Eigen::Vector3d cameraDirection(const std::string& text) {
+  if (text == "iso") return Eigen::Vector3d::Zero();  // the three-quarter view
+  auto fromAngles = [](double azimuth, double elevation) {
+    const double a = azimuth * M_PI / 180, e = elevation * M_PI / 180;
+    return Eigen::Vector3d(-std::cos(e) * std::cos(a), -std::cos(e) * std::sin(a), -std::sin(e));
+  };
+  if (text == "front") return fromAngles(-90, 0);  // from -y
+  if (text == "side") return fromAngles(0, 0);     // from +x
+  if (text == "top") return fromAngles(0, 90);     // from +z, down
+  const std::size_t comma = text.find(',');
+  char* end = nullptr;
+  if (comma != std::string::npos) {
+    const std::string az = text.substr(0, comma), el = text.substr(comma + 1);
+    const double a = std::strtod(az.c_str(), &end);
+    const bool azOk = !az.empty() && end == az.c_str() + az.size();
+    const double e = std::strtod(el.c_str(), &end);
+    const bool elOk = !el.empty() && end == el.c_str() + el.size();
+    if (azOk && elOk && std::isfinite(a) && std::isfinite(e)) {
+      if (e < -90 || e > 90) throw InputError("--camera", "\"" + text + "\"", "the elevation is from -90 to 90 degrees");
+      return fromAngles(a, e);
+    }
+  }
+  throw InputError("--camera", "\"" + text + "\"",
+                   "expected iso, front, top, side, or \"AZIMUTH,ELEVATION\" in degrees (\"30,20\")");
+}
 
 // Ctrl-C or a termination request stops the export between two frames; the
 // temporary output is then removed, so nothing half-written remains.
@@ -53,7 +86,7 @@ Command addAnimateCommand(CLI::App& app) {
   auto opts = std::make_shared<AnimateOptions>();
   CLI::App* sub = app.add_subcommand("animate", "play a plan on the 3D product: MP4, GIF or PNG frames, headless");
   opts->session.addTo(sub);
-  sub->add_option("--plan", opts->plan, "best, release:PART[+PART], recover:CONFIG, tree:IDS, or none (the product as it is; with no plan, the parts at fault marked)")->capture_default_str();
+  sub->add_option("--plan", opts->plan, "best, N (the N-th cheapest), release:PART[+PART], recover:CONFIG, tree:IDS, or none (the product as it is; with no plan, the parts at fault marked)")->capture_default_str();
   sub->add_option("--broken", opts->broken,
                   "recover: the block that fell apart into the configuration's blocks (default: the whole product)");
   sub->add_option("-o,--out", opts->out, "FILE.mp4, FILE.gif or DIR/ (PNG frames)")->required();
@@ -70,9 +103,13 @@ Command addAnimateCommand(CLI::App& app) {
       ->check(CLI::IsMember({"3d", "split"}))
       ->capture_default_str();
   sub->add_flag("--no-overlay", opts->noOverlay, "no caption, title or timeline");
+  sub->add_option("--camera", opts->camera,
+                  "iso (the three-quarter view), front, top, side, or \"AZIMUTH,ELEVATION\" in degrees")
+      ->capture_default_str();
   return {sub, [opts]() -> int {
             catchStopSignals();
             const render::AnimationOutput kind = outputOf(opts->out);
+            const Eigen::Vector3d view = cameraDirection(opts->camera);
             if (kind == render::AnimationOutput::Mp4 && (opts->width % 2 || opts->height % 2))
               throw InputError("--width/--height", std::to_string(opts->width) + "x" + std::to_string(opts->height),
                                "an MP4 (H.264, yuv420p) needs an even width and height");
@@ -117,17 +154,27 @@ Command addAnimateCommand(CLI::App& app) {
             ao.overlay = !opts->noOverlay;
             ao.split = opts->layout == "split";
             ao.title = scene.title;
+            ao.viewDirection = view;
             try {
               if (stopRequested()) throw Interrupted{};
               render::AnimationRenderer animation(p, g, sb, ao);
+              const auto started = std::chrono::steady_clock::now();
+              auto elapsed = [&] {
+                return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+              };
               ProgressLine line("animating");
               const auto r = render::exportAnimation(animation, opts->out, kind, [&](int done, int total) {
                 if (stopRequested()) throw Interrupted{};
-                line.update("frame " + std::to_string(done) + " of " + std::to_string(total),
+                char rate[48];
+                std::snprintf(rate, sizeof rate, ", %.0f frames/s", done / std::max(elapsed(), 1e-6));
+                line.update("frame " + std::to_string(done) + " of " + std::to_string(total) + rate,
                             total > 0 ? static_cast<double>(done) / total : -1);
               });
+              const double took = elapsed();
+              char timing[96];
+              std::snprintf(timing, sizeof timing, " in %.1f s, %.0f frames/s", took, r.frames / std::max(took, 1e-6));
               std::cout << "wrote " << opts->out << ": " << r.frames << " frames, " << sb.duration << " s (" << r.codec
-                        << ")\n";
+                        << ")" << timing << "\n";
             } catch (const render::RenderError& e) {
               std::cerr << "asmplan: animate: " << e.what() << "\n";
               return kBadInput;

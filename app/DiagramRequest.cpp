@@ -1,5 +1,7 @@
 #include "app/DiagramRequest.hpp"
 
+#include <algorithm>
+
 #include "app/PlanSelection.hpp"
 #include "core/InputError.hpp"
 
@@ -22,13 +24,32 @@ render::DiagramOptions diagramOptions(const AndOrGraph& g, const Product& p, con
     o.treeName = sel.name + (sel.trees.size() > 1 ? ", the first of them" : "");
     o.highlights.push_back({sel.name, {o.tree}, sel.marked});
   }
+  std::vector<PlanSelection> selections;
   for (const auto& spec : r.highlights) {
-    const PlanSelection sel = selectPlans(g, p, spec, "--highlight");
+    PlanSelection sel = selectPlans(g, p, spec, "--highlight");
     if (!sel.found) {
       reason = sel.reason;
       return o;
     }
-    o.highlights.push_back({sel.name, sel.trees, sel.marked});
+    selections.push_back(std::move(sel));
+  }
+  // Tied plans each in a colour of their own while colours last (the first
+  // is plan 1, as plan prints it); the rest of a selection shares the last.
+  const std::size_t used = o.highlights.size() + selections.size();
+  std::size_t spare = used < render::kMaxHighlights ? render::kMaxHighlights - used : 0;
+  for (const PlanSelection& sel : selections) {
+    const std::size_t n = sel.trees.size();
+    const std::size_t own = n <= 1 ? 1 : std::min(n, 1 + spare);
+    spare -= own - 1;
+    for (std::size_t k = 0; k < own; ++k) {
+      const bool rest = k + 1 == own && own < n;
+      std::vector<std::vector<std::uint32_t>> trees(sel.trees.begin() + static_cast<std::ptrdiff_t>(k),
+                                                    rest ? sel.trees.end() : sel.trees.begin() + static_cast<std::ptrdiff_t>(k + 1));
+      const std::string which = n <= 1 ? ""
+                                : rest ? ", trees " + std::to_string(k + 1) + "-" + std::to_string(n)
+                                       : ", tree " + std::to_string(k + 1) + (k == 0 ? " (plan 1)" : "");
+      o.highlights.push_back({sel.name + which, trees, k == 0 ? sel.marked : std::vector<std::uint32_t>{}});
+    }
   }
   return o;
 }

@@ -83,6 +83,25 @@ PlanSelection selectPlans(const AndOrGraph& g, const Product& p, const std::stri
   };
   if (spec == "best") {
     take(bestAssemblyPlans(g, p, all), "best plan");
+  } else if (!spec.empty() && spec.size() <= 6 && spec.find_first_not_of("0123456789") == std::string::npos) {
+    // The N-th cheapest plan, as plan --k N lists them and the viewer's plan N.
+    const std::size_t n = std::stoul(spec);
+    if (n == 0) throw InputError(option, "\"" + spec + "\"", "plans are numbered from 1 (the best)");
+    PlanOptions k;
+    k.k = n;
+    const PlanResult r = bestAssemblyPlans(g, p, k);
+    if (r.status != PlanStatus::Solved) {
+      s.found = false;
+      s.reason = "no plan " + spec + ": " + r.reason;
+      s.name = "plan " + spec;
+      return s;
+    }
+    if (r.plans.size() < n)
+      throw InputError(option, "\"" + spec + "\"",
+                       "the product has " + std::to_string(r.plans.size()) + " assembly plans: give 1 to " +
+                           std::to_string(r.plans.size()));
+    s.trees.push_back(r.plans[n - 1].hyperarcs);
+    s.name = "plan " + spec + " of the cheapest: cost " + costText(r.plans[n - 1].cost);
   } else if (spec.rfind("release:", 0) == 0) {
     const std::string parts = spec.substr(8);
     const PartSet set = parsePartSet(p, parts, option, "\"" + spec + "\"");
@@ -110,7 +129,8 @@ PlanSelection selectPlans(const AndOrGraph& g, const Product& p, const std::stri
     s.name = (partial ? "partial tree " : "tree ") + ids + ": cost " + costText(cost);
   } else {
     throw InputError(option, "\"" + spec + "\"",
-                     "expected best, release:PART[+PART...], recover:CONFIGURATION, tree:HYPERARC-IDS or "
+                     "expected best, N (the N-th cheapest plan), release:PART[+PART...], recover:CONFIGURATION, "
+                     "tree:HYPERARC-IDS or "
                      "partial:HYPERARC-IDS");
   }
   return s;

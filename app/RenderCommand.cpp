@@ -10,6 +10,7 @@
 #include "app/NumberCheck.hpp"
 #include "app/GraphSession.hpp"
 #include "app/DiagramRequest.hpp"
+#include "core/ByteSize.hpp"
 #include "core/InputError.hpp"
 #include "core/NoPlanReason.hpp"
 #include "core/StateGraph.hpp"
@@ -27,7 +28,7 @@ struct RenderOptions {
   std::string out, format, tree, title;
   std::vector<std::string> highlights;
   int width = 0, height = 0, antialias = 2;
-  bool noThumbnails = false, states = false;
+  bool noThumbnails = false, fitThumbnails = false, full = false, states = false;
 };
 
 render::DiagramFormat formatOf(const std::string& format, const std::string& out) {
@@ -83,6 +84,10 @@ Command addRenderCommand(CLI::App& app) {
               1, 4, true, "N");
   sub->add_option("--format", opts->format, "png, svg or dot (default: from --out)");
   sub->add_flag("--no-thumbnails", opts->noThumbnails, "cards without the pictures of the subassemblies");
+  sub->add_flag("--full", opts->full,
+                "draw every node and hyperarc of a large graph (up to 2000 nodes and 8000 hyperarcs), not the summary");
+  sub->add_flag("--fit-thumbnails", opts->fitThumbnails,
+                "each picture fills its card (default: one scale for all, the whole product's)");
   sub->add_option("--title", opts->title, "the diagram's title");
   sub->add_flag("--states", opts->states, "draw the graph of assembly states instead (PNG; small products)")
       ->excludes("--highlight")
@@ -123,6 +128,24 @@ Command addRenderCommand(CLI::App& app) {
             }
             if (!opts->title.empty()) o.title = opts->title;
             o.thumbnails = !opts->noThumbnails;
+            o.fitThumbnails = opts->fitThumbnails;
+            o.full = opts->full;
+            if (opts->full && (g.nodeCount() > render::kMaxFullNodes || g.hyperarcCount() > render::kMaxFullHyperarcs))
+              throw InputError("--full", "",
+                               "the graph has " + std::to_string(g.nodeCount()) + " nodes and " +
+                                   std::to_string(g.hyperarcCount()) + " hyperarcs, more than the " +
+                                   std::to_string(render::kMaxFullNodes) + " and " +
+                                   std::to_string(render::kMaxFullHyperarcs) +
+                                   " a full drawing can show legibly (Graphviz would take minutes): draw the summary, "
+                                   "or one plan with --tree");
+            if (opts->full && g.nodeCount() > render::kMaxDrawnNodes) {
+              // Up front: the memory of the cards' pictures and of the image (at most 8192 pixels a side).
+              const double thumbs = static_cast<double>(g.nodeCount()) * 126 * 126 * 4;
+              const double image = 8192.0 * 8192 * 4 * opts->antialias * opts->antialias;
+              std::cerr << "asmplan: " << p.name << ": drawing all " << g.nodeCount() << " nodes and "
+                        << g.hyperarcCount() << " hyperarcs: up to about " << byteSizeText(thumbs + image)
+                        << " of memory and a minute or more of Graphviz layout\n";
+            }
             o.width = opts->width;
             o.height = opts->height;
             o.antialias = opts->antialias;

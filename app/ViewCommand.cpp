@@ -115,6 +115,10 @@ class ViewerDriver {
   void frame(const render::ViewerInput& in, double dt) {
     viewer_->update(in, dt);
     for (const std::string& line : viewer_->takeRequests()) {
+      if (line == "quit") {  // q or Escape
+        quit_ = true;
+        continue;
+      }
       try {
         const auto actions = parseViewerScript(line, "the panels");
         for (const auto& a : actions) show(a, session_.apply(a));
@@ -143,7 +147,7 @@ class ViewerDriver {
     using Clock = std::chrono::steady_clock;
     auto last = Clock::now();
     int still = 0;  // frames since the last event
-    while (!stopRequested() && window_->poll(input_)) {
+    while (!quit_ && !stopRequested() && window_->poll(input_)) {
       if (window_->width() != viewer_->width() || window_->height() != viewer_->height())
         makeViewer(std::max(window_->width(), 64), std::max(window_->height(), 64));
       const auto now = Clock::now();
@@ -271,6 +275,7 @@ class ViewerDriver {
   render::ScreenWindow* window_;
   std::unique_ptr<render::Viewer> viewer_;
   render::ViewerInput input_;
+  bool quit_ = false;  // q or Escape was pressed
 };
 
 }  // namespace

@@ -23,6 +23,8 @@ struct AnimationRenderer::Impl {
     v.orbit = a.orbit;
     v.fps = a.fps;
     v.panelTitle = a.panelTitle;
+    v.followSteps = a.followSteps;
+    v.viewDirection = a.viewDirection;
     return v;
   }
 

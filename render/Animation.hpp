@@ -13,6 +13,8 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "core/AndOrGraph.hpp"
 #include "core/Product.hpp"
 #include "core/Storyboard.hpp"
@@ -28,6 +30,10 @@ struct AnimationOptions {
   bool overlay = true; // the ImGui caption and timeline
   bool split = false;  // the AND/OR diagram beside the 3D view, the running hyperarc highlighted
   std::string title;   // the plan, for the caption: "best plan, cost 11"
+  // The camera follows the running step (render/Viewer.hpp: followSteps);
+  // false: it frames every part over the whole plan.
+  bool followSteps = true;
+  Eigen::Vector3d viewDirection = Eigen::Vector3d::Zero();  // zero: the three-quarter view
   // For the interactive viewer: a text panel at the top right, parts shown
   // (none: all), parts drawn in a colour (RGB 0..1), diagram nodes marked.
   std::string panelTitle;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <optional>
 #include <set>
@@ -27,6 +28,9 @@ const std::vector<HighlightColour>& highlightColours() {
 namespace {
 
 constexpr double kMargin = 20, kThumb = 84, kCardW = 112, kLabel = 8.5, kLine = 10.5, kArcLabel = 8;
+// A card's part names wrap over up to this many lines (the card grows),
+// the last cut with an ellipsis only beyond them.
+constexpr int kNameLines = 5;
 const Colour kInk{40, 40, 40}, kGrey{150, 150, 150}, kCardFill{252, 252, 252}, kBorder{140, 140, 140};
 
 Colour colourOf(std::size_t highlight, std::uint8_t alpha = 255) {
@@ -90,7 +94,7 @@ double pixelScale(const Picture& pic, const DiagramOptions& o) {
 
 struct DiagramPainter::Caches {
   std::map<std::string, DiagramLayout> layouts;  // by the DOT source
-  std::map<std::tuple<std::uint32_t, int, std::uint8_t, std::uint8_t, std::uint8_t>, Image> thumbnails;
+  std::map<std::tuple<std::uint32_t, int, std::uint8_t, std::uint8_t, std::uint8_t, bool>, Image> thumbnails;
   std::optional<ThumbnailRenderer> thumbs;
   int thumbPx = 0;
 };
@@ -109,7 +113,8 @@ DiagramPicture DiagramPainter::paint(const DiagramOptions& options) {
   bool summary = false;
   if (treeMode) {
     arcs.insert(o.tree.begin(), o.tree.end());
-  } else if (g.nodeCount() <= kMaxDrawnNodes && g.hyperarcCount() <= kMaxDrawnHyperarcs) {
+  } else if ((g.nodeCount() <= kMaxDrawnNodes && g.hyperarcCount() <= kMaxDrawnHyperarcs) ||
+             (o.full && g.nodeCount() <= kMaxFullNodes && g.hyperarcCount() <= kMaxFullHyperarcs)) {
     for (std::uint32_t h = 0; h < g.hyperarcCount(); ++h) arcs.insert(h);
   } else {
     summary = true;
@@ -145,7 +150,7 @@ DiagramPicture DiagramPainter::paint(const DiagramOptions& options) {
     c.node = n;
     c.layer = layerOf[g.nodeSize(n)];
     c.heading = "n" + std::to_string(n) + (g.nodeDof(n) > 0 ? "  dof " + std::to_string(g.nodeDof(n)) : "");
-    c.lines = wrapNames(nodeNames(g, n), kCardW - 8, 2);
+    c.lines = wrapNames(nodeNames(g, n), kCardW - 8, kNameLines);
     cardOf[n] = static_cast<int>(cards.size());
     cards.push_back(c);
   }
@@ -166,7 +171,10 @@ DiagramPicture DiagramPainter::paint(const DiagramOptions& options) {
   DiagramPicture b;
   LayoutInput& in = b.input;
   for (const auto& c : cards)
-    in.cards.push_back({kCardW, c.summaryLayer >= 0 ? 6 + 3 * kLine + 6 : cardH, treeMode ? -1 : c.layer});
+    in.cards.push_back({kCardW,
+                        c.summaryLayer >= 0 ? 6 + 3 * kLine + 6
+                                            : cardH + kLine * static_cast<double>(std::max<int>(0, static_cast<int>(c.lines.size()) - 2)),
+                        treeMode ? -1 : c.layer});
   std::vector<std::uint32_t> arcList(arcs.begin(), arcs.end());
   const auto costText = [&](std::uint32_t h) { return "h" + std::to_string(h) + ": " + std::to_string(g.arcWeight(h)); };
   for (std::uint32_t h : arcList) {
@@ -211,7 +219,8 @@ DiagramPicture DiagramPainter::paint(const DiagramOptions& options) {
                                   : "layers by subassembly size; each hyperarc labelled id: weight";
   if (summary)
     subtitle = "summarised (more than " + std::to_string(kMaxDrawnNodes) + " nodes or " +
-               std::to_string(kMaxDrawnHyperarcs) + " hyperarcs): a card per layer, the first tree of each highlight in full";
+               std::to_string(kMaxDrawnHyperarcs) + " hyperarcs; --full draws it all): a card per layer, the first tree of "
+               "each highlight in full";
   const double minW = std::max(textWidth(title, 15, true), textWidth(subtitle, 9)) + 2 * kMargin;
   double legendW = 0;
   for (const auto& l : legend) legendW = std::max(legendW, textWidth(l, 9) + 30);
@@ -239,6 +248,42 @@ DiagramPicture DiagramPainter::paint(const DiagramOptions& options) {
   }
   for (auto* m : {&arcHl, &nodeHl, &markHl})
     for (auto& [n, v] : *m) v.erase(std::unique(v.begin(), v.end()), v.end());  // k ascending: duplicates adjacent
+
+  // The same labels and colours for the exported DOT, so that Graphviz draws
+  // the diagram too (its first highlight's colour where several share).
+  auto hex = [](const Colour& c) {
+    char buf[8];
+    std::snprintf(buf, sizeof buf, "#%02x%02x%02x", c.r, c.g, c.b);
+    return std::string(buf);
+  };
+  auto styled = [&](const std::vector<std::size_t>* hl, std::string label, std::string fill) {
+    LayoutInput::Style st;
+    st.label = std::move(label);
+    st.fill = std::move(fill);
+    if (hl && !hl->empty()) st.colour = hex(colourOf(hl->front())), st.penwidth = 2.5;
+    return st;
+  };
+  auto find = [](const auto& m, std::uint32_t k) -> const std::vector<std::size_t>* {
+    const auto it = m.find(k);
+    return it == m.end() ? nullptr : &it->second;
+  };
+  in.cardStyle.clear();
+  for (const Card& cd : cards) {
+    std::string label = cd.heading;
+    for (const auto& l : cd.lines) label += "\n" + l;
+    const auto* mk = cd.summaryLayer >= 0 ? nullptr : find(markHl, cd.node);
+    in.cardStyle.push_back(styled(cd.summaryLayer >= 0 ? nullptr : find(nodeHl, cd.node), label,
+                                  mk && !mk->empty() ? hex(colourOf(mk->front(), 255)) + "3c" : "#fcfcfc"));
+  }
+  in.junctionStyle.clear();
+  in.upStyle.clear();
+  in.downStyle.clear();
+  for (std::uint32_t h : arcList) {
+    const auto* hl = find(arcHl, h);
+    in.junctionStyle.push_back(styled(hl, costText(h), "#ffffff"));
+    in.upStyle.push_back(styled(hl, "", ""));
+    in.downStyle.emplace_back(g.arcChildren(h).size(), styled(hl, "", ""));
+  }
 
   // Edges first, highlighted ones as stripes (widest first), then junctions.
   for (std::size_t i = 0; i < arcList.size(); ++i) {
@@ -326,11 +371,13 @@ DiagramPicture DiagramPainter::paint(const DiagramOptions& options) {
         const std::uint8_t r = fill.a == 255 ? fill.r : static_cast<std::uint8_t>((fill.r * fill.a + 255 * (255 - fill.a)) / 255);
         const std::uint8_t gg = fill.a == 255 ? fill.g : static_cast<std::uint8_t>((fill.g * fill.a + 255 * (255 - fill.a)) / 255);
         const std::uint8_t bb = fill.a == 255 ? fill.b : static_cast<std::uint8_t>((fill.b * fill.a + 255 * (255 - fill.a)) / 255);
-        const auto tk = std::make_tuple(cd.node, thumbPx, r, gg, bb);
+        const auto tk = std::make_tuple(cd.node, thumbPx, r, gg, bb, o.fitThumbnails);
         auto t = caches_->thumbnails.find(tk);
         if (t == caches_->thumbnails.end()) {
           if (!caches_->thumbs) caches_->thumbs.emplace(p, thumbPx);
-          t = caches_->thumbnails.emplace(tk, caches_->thumbs->render(g.nodeParts(cd.node), {r, gg, bb})).first;
+          t = caches_->thumbnails
+                  .emplace(tk, caches_->thumbs->render(g.nodeParts(cd.node), {r, gg, bb}, o.fitThumbnails))
+                  .first;
         }
         pic.images.push_back(t->second);
         const double ty = y - 4 - kThumb;

@@ -27,6 +27,8 @@ struct DiagramOptions {
   std::vector<std::uint32_t> tree;             // non-empty: draw only this tree's hyperarcs
   std::string treeName;                        // what the tree is, for the title
   bool thumbnails = true;                      // ignored for products without geometry
+  bool fitThumbnails = false;                  // each thumbnail fills its card (default: one scale, the product's)
+  bool full = false;                           // every node and hyperarc even past kMaxDrawnNodes (up to kMaxFullNodes)
   int width = 0, height = 0;                   // pixels; 0: from the layout (both 0: 1.5 px a point)
   int antialias = 2;                           // supersampling factor, 1 (off) to 4
 };
@@ -35,6 +37,9 @@ inline constexpr std::size_t kMaxHighlights = 6;
 // Graphs larger than this are drawn summarised: a card per layer with its
 // counts, and the first tree of each highlight in full.
 inline constexpr std::size_t kMaxDrawnNodes = 80, kMaxDrawnHyperarcs = 250;
+// --full draws at most this many: beyond, Graphviz takes minutes and the
+// picture, at most 8192 pixels a side, has cards too small to read.
+inline constexpr std::size_t kMaxFullNodes = 2000, kMaxFullHyperarcs = 8000;
 
 enum class DiagramFormat { Png, Svg, Dot };
 

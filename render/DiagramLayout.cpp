@@ -59,6 +59,24 @@ std::vector<Point> spline(Agedge_t* e) {
 
 }  // namespace
 
+namespace {
+
+// Text inside a DOT string: quotes and backslashes escaped, lines as \n.
+std::string dotEscaped(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '\n') {
+      out += "\\n";
+      continue;
+    }
+    out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string dotSource(const LayoutInput& in) {
   std::ostringstream os;
   os << "digraph andor {\n"
@@ -91,19 +109,36 @@ std::string dotSource(const LayoutInput& in) {
     os << " }\n";
     if (l > 0) os << "  L" << l - 1 << " -> L" << l << " [style=invis, minlen=" << 1 + spread[static_cast<std::size_t>(l - 1)] << "];\n";
   }
+  auto style = [](const std::vector<LayoutInput::Style>& styles, std::size_t i) {
+    if (i >= styles.size()) return std::string();
+    const LayoutInput::Style& st = styles[i];
+    std::string out = ", label=\"" + dotEscaped(st.label) + "\", color=\"" + st.colour + "\", penwidth=" +
+                      std::to_string(st.penwidth) + ", fontsize=8, fontname=\"DejaVu Sans\"";
+    if (!st.fill.empty()) out += ", style=filled, fillcolor=\"" + st.fill + "\"";
+    return out;
+  };
   for (std::size_t i = 0; i < in.cards.size(); ++i)
-    os << "  n" << i << " [width=" << inches(in.cards[i].width) << ", height=" << inches(in.cards[i].height) << "];\n";
+    os << "  n" << i << " [width=" << inches(in.cards[i].width) << ", height=" << inches(in.cards[i].height)
+       << style(in.cardStyle, i) << "];\n";
   std::vector<std::size_t> perParent(in.cards.size(), 0);
   for (std::size_t h = 0; h < in.junctions.size(); ++h) {
     const auto& j = in.junctions[h];
-    os << "  j" << h << " [width=" << inches(j.width) << ", height=" << inches(j.height) << "];\n";
+    os << "  j" << h << " [width=" << inches(j.width) << ", height=" << inches(j.height) << style(in.junctionStyle, h)
+       << "];\n";
     const int l = in.cards[static_cast<std::size_t>(j.parent)].layer;
     const int rankOffset = l >= 0 ? 1 + static_cast<int>(perParent[static_cast<std::size_t>(j.parent)]++ %
                                                           static_cast<std::size_t>(spread[static_cast<std::size_t>(l)]))
                                   : 1;
-    os << "  n" << j.parent << " -> j" << h << " [weight=4, headport=n, minlen=" << rankOffset << "];\n";
+    auto edgeStyle = [](const LayoutInput::Style* st) {
+      return st ? ", color=\"" + st->colour + "\", penwidth=" + std::to_string(st->penwidth) : std::string();
+    };
+    os << "  n" << j.parent << " -> j" << h << " [weight=4, headport=n, minlen=" << rankOffset
+       << edgeStyle(h < in.upStyle.size() ? &in.upStyle[h] : nullptr) << "];\n";
     // Each edge enters its child at the middle of its top, not at a corner or a side.
-    for (int c : j.children) os << "  j" << h << " -> n" << c << " [tailport=s, headport=n];\n";
+    for (std::size_t k = 0; k < j.children.size(); ++k)
+      os << "  j" << h << " -> n" << j.children[k] << " [tailport=s, headport=n"
+         << edgeStyle(h < in.downStyle.size() && k < in.downStyle[h].size() ? &in.downStyle[h][k] : nullptr)
+         << "];\n";
   }
   os << "}\n";
   return os.str();

@@ -27,6 +27,18 @@ struct LayoutInput {
   std::vector<Card> cards;
   std::vector<Junction> junctions;
   double rankSeparation = 0.35, nodeSeparation = 0.25;  // inches, as dot has them
+  // How the exported DOT draws itself in Graphviz (`dot -Tpng`): labels and
+  // colours. The layout ignores them (the boxes keep their sizes); empty:
+  // boxes without labels.
+  struct Style {
+    std::string label;
+    std::string colour = "#8c8c8c";  // the outline, or the edge
+    std::string fill;                // empty: none
+    double penwidth = 1;
+  };
+  std::vector<Style> cardStyle, junctionStyle;
+  std::vector<Style> upStyle;                   // per junction: its edge from the parent
+  std::vector<std::vector<Style>> downStyle;    // per junction: its edge to each child
 };
 
 struct DiagramLayout {

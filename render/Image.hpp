@@ -30,5 +30,9 @@ Image readPng(const std::string& path);
 
 // Each output pixel the mean of a factor x factor block (for supersampling).
 Image downsample(const Image& image, int factor);
+// The same from a GL framebuffer read as it is (RGBA rows bottom up), in
+// one pass: rows turned top down, each factor x factor block averaged,
+// alpha set opaque. What every offscreen frame goes through.
+Image downsampleGlRows(const std::uint8_t* rgba, int width, int height, int factor);
 
 }  // namespace asmplan::render

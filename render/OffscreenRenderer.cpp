@@ -68,14 +68,7 @@ Image OffscreenRenderer::render(osg::Node* scene) {
   viewer_->frame(time_);
   time_ += 1.0 / 30.0;
   glFinish();
-  const int w = context_->width(), h = context_->height();
-  Image full(w, h);
-  const std::uint8_t* src = context_->pixels();
-  for (int y = 0; y < h; ++y)  // GL rows run bottom up
-    std::copy(src + static_cast<std::size_t>(h - 1 - y) * w * 4, src + static_cast<std::size_t>(h - y) * w * 4,
-              full.rgba.begin() + static_cast<std::ptrdiff_t>(y) * w * 4);
-  for (std::size_t i = 3; i < full.rgba.size(); i += 4) full.rgba[i] = 255;  // opaque
-  return downsample(full, supersample_);
+  return downsampleGlRows(context_->pixels(), context_->width(), context_->height(), supersample_);
 }
 
 }  // namespace asmplan::render

@@ -104,8 +104,23 @@ osg::ref_ptr<osg::Group> ProductScene::subassembly(const PartSet& s) const {
 
 Eigen::Vector3d ProductScene::viewDirection() { return Eigen::Vector3d(-0.55, 0.8, -0.45).normalized(); }
 
+double ProductScene::halfSize(const PartSet& s) const {
+  const Eigen::Vector3d d = viewDirection();
+  const Eigen::Vector3d right = d.cross(Eigen::Vector3d::UnitZ()).normalized();
+  const Eigen::Vector3d up = right.cross(d).normalized();
+  double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+  s.forEach([&](int i) {
+    if (i >= partCount()) return;
+    for (const auto& p : hull_[static_cast<std::size_t>(i)]) {
+      const double c[2] = {p.dot(right), p.dot(up)};
+      for (int k = 0; k < 2; ++k) lo[k] = std::min(lo[k], c[k]), hi[k] = std::max(hi[k], c[k]);
+    }
+  });
+  return lo[0] > hi[0] ? 1 : std::max({(hi[0] - lo[0]) / 2, (hi[1] - lo[1]) / 2, 1e-6});
+}
+
 void ProductScene::frame(const PartSet& s, double aspect, osg::Matrixd& view, osg::Matrixd& projection,
-                         double margin) const {
+                         double margin, double halfSize) const {
   const Eigen::Vector3d d = viewDirection();
   const Eigen::Vector3d up0(0, 0, 1);
   const Eigen::Vector3d right = d.cross(up0).normalized();
@@ -127,6 +142,7 @@ void ProductScene::frame(const PartSet& s, double aspect, osg::Matrixd& view, os
   }
   const Eigen::Vector3d centre = right * (lo[0] + hi[0]) / 2 + up * (lo[1] + hi[1]) / 2 + d * (lo[2] + hi[2]) / 2;
   double halfW = std::max((hi[0] - lo[0]) / 2, 1e-6), halfH = std::max((hi[1] - lo[1]) / 2, 1e-6);
+  if (halfSize > 0) halfW = halfH = halfSize;
   if (halfW / halfH < aspect) halfW = halfH * aspect;
   else halfH = halfW / aspect;
   halfW *= 1 + 2 * margin;

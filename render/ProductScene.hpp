@@ -30,8 +30,12 @@ class ProductScene {
 
   // View and orthographic projection that fit s, seen along viewDirection(),
   // into an image of the given aspect ratio (width / height), with a margin.
+  // With halfSize > 0 the view is that many units from its centre to its
+  // nearer edge whatever s is: one scale for every subassembly.
   void frame(const PartSet& s, double aspect, osg::Matrixd& view, osg::Matrixd& projection,
-             double margin = 0.08) const;
+             double margin = 0.08, double halfSize = 0) const;
+  // The half size that frame() would give s (the larger half extent).
+  double halfSize(const PartSet& s) const;
 
  private:
   std::vector<osg::ref_ptr<osg::Node>> parts_;

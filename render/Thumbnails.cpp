@@ -8,15 +8,16 @@ namespace asmplan::render {
 struct ThumbnailRenderer::Impl {
   ProductScene scene;
   OffscreenRenderer renderer;
-  Impl(const Product& p, int size) : scene(p), renderer(size, size, 2) {}
+  double wholeHalf;
+  Impl(const Product& p, int size) : scene(p), renderer(size, size, 2), wholeHalf(scene.halfSize(p.allParts())) {}
 };
 
 ThumbnailRenderer::ThumbnailRenderer(const Product& p, int size) : impl_(std::make_unique<Impl>(p, size)) {}
 ThumbnailRenderer::~ThumbnailRenderer() = default;
 
-Image ThumbnailRenderer::render(const PartSet& s, const std::array<std::uint8_t, 3>& background) {
+Image ThumbnailRenderer::render(const PartSet& s, const std::array<std::uint8_t, 3>& background, bool fit) {
   osg::Matrixd view, projection;
-  impl_->scene.frame(s, 1.0, view, projection);
+  impl_->scene.frame(s, 1.0, view, projection, 0.08, fit ? 0.0 : impl_->wholeHalf);
   osg::Camera* cam = impl_->renderer.camera();
   cam->setViewMatrix(view);
   cam->setProjectionMatrix(projection);

@@ -18,8 +18,9 @@ class ThumbnailRenderer {
   ThumbnailRenderer(const Product& p, int size);
   ~ThumbnailRenderer();
 
-  // The parts of s, framed to fill the image, on `background` (RGB).
-  Image render(const PartSet& s, const std::array<std::uint8_t, 3>& background = {255, 255, 255});
+  // The parts of s on `background` (RGB): at one scale for every set, that
+  // of the whole product filling the image, or with `fit` each set filling it.
+  Image render(const PartSet& s, const std::array<std::uint8_t, 3>& background = {255, 255, 255}, bool fit = false);
 
  private:
   struct Impl;

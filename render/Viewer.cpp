@@ -8,6 +8,8 @@
 
 #include <imgui.h>
 #include <backends/imgui_impl_opengl2.h>
+#include <osg/BlendFunc>
+#include <osg/Depth>
 #include <osg/Drawable>
 #include <osg/GLExtensions>
 #include <osg/Geode>
@@ -120,6 +122,12 @@ struct Viewer::Impl {
   bool playing = false;
   // The 3D view: the framing of what moves, turned and shifted by the user.
   std::vector<Eigen::Vector3d> reach;
+  // followSteps: per storyboard step, the corners of its parent's parts
+  // over the step; and those of the assembled whole, for the end.
+  std::vector<std::vector<Eigen::Vector3d>> stepReach;
+  std::vector<Eigen::Vector3d> finalReach;
+  std::vector<osg::ref_ptr<osg::StateSet>> baseState;  // each part's state, before any ghosting
+  std::vector<char> ghosted;
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   double radius = 1;
   double yaw = 0, pitch = 0, zoom = 1;
@@ -130,6 +138,7 @@ struct Viewer::Impl {
   Eigen::Vector2d dpan = Eigen::Vector2d::Zero();
   // Mouse state between frames.
   std::array<bool, 3> held{};
+  std::array<bool, static_cast<std::size_t>(ViewerKey::Count)> keysBefore{};
   Region dragRegion = Region::None;
   int dragButton = -1;
   double pressX = 0, pressY = 0, lastX = 0, lastY = 0;
@@ -337,6 +346,8 @@ struct Viewer::Impl {
         if (parts.test(i)) paint(colour, 0.2f);
       t->setNodeMask(c.shown.any() && !c.shown.test(i) ? 0u : ~0u);
     }
+    ghosted.assign(transforms.size(), 0);
+    baseState.assign(transforms.size(), nullptr);
     frameAll();
     now = 0;
     playing = false;
@@ -371,6 +382,54 @@ struct Viewer::Impl {
     if (box.isEmpty()) box.extend(Eigen::Vector3d::Zero()), box.extend(Eigen::Vector3d::Ones());
     centre = box.center();
     radius = std::max(box.diagonal().norm() / 2, 1e-6);
+    stepReach.clear();
+    finalReach.clear();
+    if (!o.followSteps) return;
+    auto corners = [&](int i, double t, std::vector<Eigen::Vector3d>& out) {
+      const Part& part = p.parts[static_cast<std::size_t>(i)];
+      if (!part.mesh || (c.shown.any() && !c.shown.test(i))) return;
+      const Eigen::AlignedBox3d b = part.mesh->bounds();
+      const Eigen::Isometry3d m = sb.pose(p, i, t);
+      for (int corner = 0; corner < 8; ++corner)
+        out.push_back(m * b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)));
+    };
+    // A join: the subassembly it makes, and the moving side over the second
+    // half of its approach (it comes into the frame and settles); a split
+    // mirrors it. The parts being worked on then fill the frame.
+    for (const StoryStep& st : sb.steps) {
+      std::vector<Eigen::Vector3d> pts;
+      const bool arc = st.kind == StoryStep::Join || st.kind == StoryStep::Split;
+      // A lift or a fall: every part, the product around what moves.
+      const PartSet parts = arc ? g.nodeParts(g.arcParent(st.hyperarc)) : p.allParts();
+      const double from = st.kind == StoryStep::Join ? 0.45 : 0, to = st.kind == StoryStep::Split ? 0.55 : 1;
+      for (int k = 0; k <= 8; ++k) {
+        const double share = from + (to - from) * k / 8;
+        parts.forEach([&](int i) { corners(i, st.start + (st.end - st.start) * share, pts); });
+      }
+      if (arc) parts.forEach([&](int i) { corners(i, st.kind == StoryStep::Join ? st.end : st.start, pts); });
+      stepReach.push_back(std::move(pts));
+    }
+    for (int i = 0; i < p.partCount(); ++i) corners(i, sb.duration, finalReach);
+  }
+
+  // followSteps: the points to frame at time t: the steps running then (or
+  // about to start), else the next step, else the whole at the end.
+  const std::vector<Eigen::Vector3d>* framedAt(double t, std::vector<Eigen::Vector3d>& scratch) const {
+    const auto& steps = c.storyboard.steps;
+    constexpr double lead = 0.35;
+    scratch.clear();
+    for (std::size_t k = 0; k < steps.size(); ++k)
+      if (steps[k].start - lead <= t && t <= steps[k].end)
+        scratch.insert(scratch.end(), stepReach[k].begin(), stepReach[k].end());
+    if (!scratch.empty()) return &scratch;
+    for (std::size_t k = 0; k < steps.size(); ++k)
+      if (steps[k].start > t) return &stepReach[k];
+    return &finalReach;
+  }
+
+  Eigen::Vector3d viewDirection() const {
+    return o.viewDirection.squaredNorm() > 0 ? Eigen::Vector3d(o.viewDirection.normalized())
+                                             : ProductScene::viewDirection();
   }
 
   // The blocks an execution error can break: the subassemblies of the
@@ -407,23 +466,40 @@ struct Viewer::Impl {
 
   void placeCamera() {
     const int V = viewWidth();
-    Eigen::Vector3d d = ProductScene::viewDirection();
+    Eigen::Vector3d d = viewDirection();
     double turn = yaw;
     if (o.orbit) turn += 2 * kPi * now / 24.0;
     d = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()) * d;
-    Eigen::Vector3d right = d.cross(Eigen::Vector3d::UnitZ()).normalized();
+    // Looking straight down (or up), the right is +x.
+    Eigen::Vector3d right = std::abs(d.z()) > 0.999 ? Eigen::Vector3d::UnitX() : d.cross(Eigen::Vector3d::UnitZ()).normalized();
     d = Eigen::AngleAxisd(pitch, right) * d;
     const Eigen::Vector3d up = right.cross(d).normalized();
     double lo[2] = {-radius, -radius}, hi[2] = {radius, radius};
     Eigen::Vector3d mid = centre;
     if (!o.orbit) {
-      lo[0] = lo[1] = 1e300;
-      hi[0] = hi[1] = -1e300;
-      for (const auto& q : reach) {
-        const double x = (q - centre).dot(right), y = (q - centre).dot(up);
-        lo[0] = std::min(lo[0], x), hi[0] = std::max(hi[0], x), lo[1] = std::min(lo[1], y), hi[1] = std::max(hi[1], y);
+      auto extent = [&](const std::vector<Eigen::Vector3d>& pts, double* l, double* h) {
+        l[0] = l[1] = 1e300;
+        h[0] = h[1] = -1e300;
+        for (const auto& q : pts) {
+          const double x = (q - centre).dot(right), y = (q - centre).dot(up);
+          l[0] = std::min(l[0], x), h[0] = std::max(h[0], x), l[1] = std::min(l[1], y), h[1] = std::max(h[1], y);
+        }
+        if (pts.empty()) l[0] = l[1] = -1, h[0] = h[1] = 1;
+      };
+      if (o.followSteps && !stepReach.empty()) {
+        // The framing of the last half second, averaged: the camera eases
+        // from one step's framing to the next instead of jumping.
+        constexpr int kSamples = 8;
+        lo[0] = lo[1] = hi[0] = hi[1] = 0;
+        std::vector<Eigen::Vector3d> scratch;
+        for (int j = 0; j < kSamples; ++j) {
+          double l[2], h[2];
+          extent(*framedAt(now - 0.07 * j, scratch), l, h);
+          for (int a = 0; a < 2; ++a) lo[a] += l[a] / kSamples, hi[a] += h[a] / kSamples;
+        }
+      } else {
+        extent(reach, lo, hi);
       }
-      if (reach.empty()) lo[0] = lo[1] = -1, hi[0] = hi[1] = 1;
       mid = centre + right * (lo[0] + hi[0]) / 2 + up * (lo[1] + hi[1]) / 2;
     }
     const double aspect = static_cast<double>(V) / o.height;
@@ -604,6 +680,39 @@ struct Viewer::Impl {
     }
   }
 
+  // The interactive viewer's keys, unless a text field has the keyboard:
+  // q or Escape quit (a "quit" request), space plays or pauses, the left and
+  // right arrows go to the start of the previous or next step, f frames the
+  // product again, r resets the view and the playhead.
+  void shortcuts(const ViewerInput& in, bool typing) {
+    if (typing) return;
+    auto pressed = [&](ViewerKey k) {
+      const auto i = static_cast<std::size_t>(k);
+      return in.keys[i] && !keysBefore[i];
+    };
+    const Storyboard& sb = c.storyboard;
+    if (pressed(ViewerKey::Escape)) requests.push_back("quit");
+    if (pressed(ViewerKey::Left) || pressed(ViewerKey::Right)) {
+      const bool next = pressed(ViewerKey::Right);
+      double target = next ? sb.duration : 0;
+      for (const StoryStep& st : sb.steps) {
+        if (next && st.start > now + 1e-6) target = std::min(target, st.start);
+        if (!next && st.start < now - 1e-6) target = std::max(target, st.start);
+      }
+      now = target;
+      playing = false;
+    }
+    for (char ch : in.text) {
+      if (ch == 'q') requests.push_back("quit");
+      if (ch == ' ') {
+        if (!playing && now >= sb.duration) now = 0;
+        playing = !playing;
+      }
+      if (ch == 'f') zoom = 1, pan.setZero(), yaw = pitch = 0;
+      if (ch == 'r') resetView(), now = 0, playing = false;
+    }
+  }
+
   void update(const ViewerInput& in, double dt) {
     ImGui::SetCurrentContext(imgui);
     ImGuiIO& io = ImGui::GetIO();
@@ -620,6 +729,8 @@ struct Viewer::Impl {
     for (int k = 0; k < static_cast<int>(ViewerKey::Count); ++k) io.KeysDown[k] = in.keys[static_cast<std::size_t>(k)];
     io.KeyShift = in.shift;
     io.KeyCtrl = in.ctrl;
+    if (o.sidebar) shortcuts(in, laidOut && io.WantTextInput);
+    keysBefore = in.keys;
     if (!in.text.empty()) io.AddInputCharactersUTF8(in.text.c_str());
     if (playing) {
       now += dt;
@@ -646,9 +757,10 @@ struct Viewer::Impl {
       if (sb.steps.empty()) return "at rest";
       if (now < sb.steps.front().start) return "ready";
       // Between two steps: say how far the plan got, "done" only at the end.
+      // Steps are the plan's (joins and splits), numbered as plan prints them.
       int finished = 0, total = 0;
       for (const auto& st : sb.steps) {
-        if (st.kind == StoryStep::FallApart) continue;
+        if (st.kind != StoryStep::Join && st.kind != StoryStep::Split) continue;
         ++total;
         if (st.end <= now) ++finished;
       }
@@ -659,13 +771,12 @@ struct Viewer::Impl {
     const StoryStep& st = sb.steps[static_cast<std::size_t>(k)];
     int index = 0, total = 0;
     for (std::size_t j = 0; j < sb.steps.size(); ++j) {
-      if (sb.steps[j].kind == StoryStep::FallApart) continue;
+      if (sb.steps[j].kind != StoryStep::Join && sb.steps[j].kind != StoryStep::Split) continue;
       ++total;
       if (static_cast<int>(j) <= k) ++index;
     }
     if (st.kind == StoryStep::FallApart) return "execution error: " + fallenName() + " falls apart";
-    if (st.kind == StoryStep::Lift)
-      return "step " + std::to_string(index) + " of " + std::to_string(total) + ": take out " + p.partSetName(st.moving);
+    if (st.kind == StoryStep::Lift) return "released: " + p.partSetName(st.moving) + " is taken out";
     const std::string op = g.operationNames[static_cast<std::size_t>(g.arcOperation(st.hyperarc))];
     const PartSet fixed = g.nodeParts(g.arcParent(st.hyperarc)).minus(st.moving);
     const std::string verb = st.kind == StoryStep::Join
@@ -675,10 +786,11 @@ struct Viewer::Impl {
            std::to_string(weight[static_cast<std::size_t>(k)]) + ")";
   }
 
+  // The weights of the steps finished by now: a step counts once it is done.
   long long costSoFar() const {
     long long cost = 0;
     for (std::size_t k = 0; k < c.storyboard.steps.size(); ++k)
-      if (c.storyboard.steps[k].start <= now) cost += weight[k];
+      if (c.storyboard.steps[k].end <= now) cost += weight[k];
     return cost;
   }
 
@@ -727,18 +839,25 @@ struct Viewer::Impl {
   void captionAndTimeline(float x0, float x1, float H, float lines2) {
     const float u = unit();
     const Storyboard& sb = c.storyboard;
-    ImGui::SetNextWindowPos(ImVec2(x0 + 16 * u, H - 38 * u - lines2));
-    ImGui::SetNextWindowSize(ImVec2(x1 - x0 - 32 * u, lines2));
-    ImGui::SetNextWindowBgAlpha(0.9f);
-    ImGui::Begin("caption", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoSavedSettings);
-    // The step's weight goes to the second line when the first is too long.
+    // The step's weight goes to the second line when the first is too long;
+    // a caption still too long wraps, the box growing upwards to hold it.
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float boxW = x1 - x0 - 32 * u, textW = boxW - 2 * style.WindowPadding.x;
     std::string first = caption(), weight;
     const std::size_t cut = first.rfind("  (weight ");
-    if (cut != std::string::npos && ImGui::CalcTextSize(first.c_str()).x > ImGui::GetContentRegionAvail().x) {
+    if (cut != std::string::npos && ImGui::CalcTextSize(first.c_str()).x > textW) {
       weight = first.substr(cut + 3, first.size() - cut - 4) + "   ";
       first.resize(cut);
     }
+    const float extra = std::max(0.0f, ImGui::CalcTextSize(first.c_str(), nullptr, false, textW).y -
+                                           ImGui::GetTextLineHeight());
+    ImGui::SetNextWindowPos(ImVec2(x0 + 16 * u, H - 38 * u - lines2 - extra));
+    ImGui::SetNextWindowSize(ImVec2(boxW, lines2 + extra));
+    ImGui::SetNextWindowBgAlpha(0.9f);
+    ImGui::Begin("caption", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoSavedSettings);
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + textW);
     ImGui::TextUnformatted(first.c_str());
+    ImGui::PopTextWrapPos();
     ImGui::TextDisabled("%scost so far %lld   t = %.1f s of %.1f s", weight.c_str(), costSoFar(), now, sb.duration);
     ImGui::End();
     // Timeline: one bar per step on its time span, the playhead over it. With
@@ -921,6 +1040,75 @@ struct Viewer::Impl {
     ImGui::End();
   }
 
+  // The parts between the camera and a part that the running step moves,
+  // drawn translucent while it moves: the stick inside the tube, a screw
+  // behind a plate. Judged on boxes in the view plane: a still part whose
+  // box covers part of a moving one's and reaches nearer the eye.
+  void ghostHiders() {
+    const Storyboard& sb = c.storyboard;
+    if (baseState.size() != transforms.size()) {
+      baseState.assign(transforms.size(), nullptr);
+      ghosted.assign(transforms.size(), 0);
+    }
+    PartSet moving, still;
+    for (const StoryStep& st : sb.steps)
+      if (st.start <= now && now <= st.end && (st.kind == StoryStep::Join || st.kind == StoryStep::Split)) {
+        moving |= st.moving;
+        still |= g.nodeParts(g.arcParent(st.hyperarc)).minus(st.moving);
+      }
+    const Eigen::Vector3d d = viewDirection();
+    const Eigen::Vector3d right = std::abs(d.z()) > 0.999 ? Eigen::Vector3d::UnitX() : d.cross(Eigen::Vector3d::UnitZ()).normalized();
+    const Eigen::Vector3d up = right.cross(d).normalized();
+    struct Extent {
+      double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    };
+    auto extentOf = [&](int i) {
+      Extent e;
+      const Part& part = p.parts[static_cast<std::size_t>(i)];
+      if (!part.mesh) return e;
+      const Eigen::AlignedBox3d b = part.mesh->bounds();
+      const Eigen::Isometry3d m = sb.pose(p, i, now);
+      for (int corner = 0; corner < 8; ++corner) {
+        const Eigen::Vector3d q = m * b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner));
+        const double v[3] = {q.dot(right), q.dot(up), q.dot(d)};
+        for (int a = 0; a < 3; ++a) e.lo[a] = std::min(e.lo[a], v[a]), e.hi[a] = std::max(e.hi[a], v[a]);
+      }
+      return e;
+    };
+    std::vector<Extent> movingExtents;
+    moving.forEach([&](int i) { movingExtents.push_back(extentOf(i)); });
+    for (int i = 0; i < p.partCount(); ++i) {
+      bool hides = false;
+      if (still.test(i)) {
+        const Extent e = extentOf(i);
+        for (const Extent& m : movingExtents)
+          hides = hides || (e.lo[0] < m.hi[0] && m.lo[0] < e.hi[0] && e.lo[1] < m.hi[1] && m.lo[1] < e.hi[1] &&
+                            e.lo[2] < m.lo[2] + 0.5 * (m.hi[2] - m.lo[2]));
+      }
+      osg::MatrixTransform* t = transforms[static_cast<std::size_t>(i)].get();
+      if (hides == static_cast<bool>(ghosted[static_cast<std::size_t>(i)])) continue;
+      ghosted[static_cast<std::size_t>(i)] = hides;
+      if (!hides) {
+        t->setStateSet(baseState[static_cast<std::size_t>(i)].get());
+        continue;
+      }
+      baseState[static_cast<std::size_t>(i)] = t->getStateSet();
+      auto ghost = osg::ref_ptr<osg::StateSet>(new osg::StateSet);
+      const auto& col = p.parts[static_cast<std::size_t>(i)].colour;
+      auto m = osg::ref_ptr<osg::Material>(new osg::Material);
+      m->setDiffuse(osg::Material::FRONT_AND_BACK, osg::Vec4(col[0], col[1], col[2], 0.28f));
+      m->setAmbient(osg::Material::FRONT_AND_BACK, osg::Vec4(col[0] * 0.4f, col[1] * 0.4f, col[2] * 0.4f, 0.28f));
+      ghost->setAttributeAndModes(m.get(), osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE);
+      ghost->setAttributeAndModes(new osg::BlendFunc(osg::BlendFunc::SRC_ALPHA, osg::BlendFunc::ONE_MINUS_SRC_ALPHA),
+                                  osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE);
+      auto depth = osg::ref_ptr<osg::Depth>(new osg::Depth);
+      depth->setWriteMask(false);
+      ghost->setAttributeAndModes(depth.get(), osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE);
+      ghost->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
+      t->setStateSet(ghost.get());
+    }
+  }
+
   void resetView() {
     yaw = pitch = 0;
     zoom = dzoom = 1;
@@ -935,6 +1123,7 @@ struct Viewer::Impl {
     for (int i = 0; i < p.partCount(); ++i)
       transforms[static_cast<std::size_t>(i)]->setMatrix(
           toOsg(sb.pose(p, i, now) * p.parts[static_cast<std::size_t>(i)].pose.inverse()));
+    if (o.followSteps) ghostHiders();
     placeCamera();
     placeDiagram();
     hud->setProjectionMatrixAsOrtho2D(0, o.width * s, 0, o.height * s);

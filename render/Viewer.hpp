@@ -18,6 +18,8 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "core/AndOrGraph.hpp"
 #include "core/Product.hpp"
 #include "core/Storyboard.hpp"
@@ -62,6 +64,14 @@ struct ViewerOptions {
   bool orbit = false;        // turn the 3D view slowly about the vertical with time
   double fps = 30;           // the clock step of a fixed-rate animation
   std::string panelTitle;    // without the sidebar: a text panel with content.info
+  // Animations: the camera frames what the running step moves and the
+  // subassembly it joins (or leaves), easing from step to step, and the
+  // parts that hide a moving part are drawn translucent while it moves.
+  // Otherwise the camera frames every part over the whole plan.
+  bool followSteps = false;
+  // The way the camera looks (unit, from the eye into the scene); zero: the
+  // default three-quarter view (ProductScene::viewDirection()).
+  Eigen::Vector3d viewDirection = Eigen::Vector3d::Zero();
 };
 
 enum class ViewerKey { Tab, Left, Right, Up, Down, Home, End, Delete, Backspace, Enter, Escape, Count };

@@ -45,6 +45,52 @@ TEST(CliRender, PngSvgAndDotOfTheSameDiagram) {
   EXPECT_NE(test::readFile(dir / "g.gv").find("pos="), std::string::npos) << "the DOT carries the layout";
 }
 
+TEST(CliRender, DotCarriesLabelsAndHighlightsThatGraphvizDraws) {
+  const auto dir = test::tempDir();
+  ASSERT_EQ(render(simple() + " --highlight best --format dot --out " + (dir / "g.dot").string()).code, 0);
+  const std::string dot = test::readFile(dir / "g.dot");
+  EXPECT_NE(dot.find("n0  dof 1\\ncap+stick+"), std::string::npos) << "card labels";
+  EXPECT_NE(dot.find("label=\"h0: 5\""), std::string::npos) << "hyperarc labels";
+  EXPECT_NE(dot.find("color=\"#e67800\""), std::string::npos) << "tree 1 of the best plans, orange";
+  EXPECT_NE(dot.find("color=\"#006edc\""), std::string::npos) << "tree 2, blue";
+  ASSERT_EQ(shell("dot -Tpng " + (dir / "g.dot").string() + " -o " + (dir / "g.png").string()), 0);
+  const auto img = render::readPng((dir / "g.png").string());
+  int orange = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) orange += img.at(x, y)[0] > 200 && img.at(x, y)[1] > 90 && img.at(x, y)[1] < 150 && img.at(x, y)[2] < 40;
+  EXPECT_GT(orange, 200) << "Graphviz draws the highlight";
+}
+
+TEST(CliRender, TiedPlansEachInTheirColourAndPlanNumbers) {
+  const auto dir = test::tempDir();
+  ASSERT_EQ(render(simple() + " --highlight best --out " + (dir / "g.svg").string()).code, 0);
+  const std::string svg = test::readFile(dir / "g.svg");
+  EXPECT_NE(svg.find("tree 1 (plan 1)"), std::string::npos);
+  EXPECT_NE(svg.find("tree 2"), std::string::npos);
+  // --tree N: the N-th cheapest plan; past the last, refused.
+  const Outcome third = render(simple() + " --tree 3 --out " + (dir / "t.svg").string());
+  EXPECT_EQ(third.code, 0) << third.err;
+  EXPECT_NE(test::readFile(dir / "t.svg").find("plan 3 of the cheapest: cost 12"), std::string::npos);
+  const Outcome past = render(simple() + " --tree 9 --out " + (dir / "t.svg").string());
+  EXPECT_EQ(past.code, 2);
+  EXPECT_NE(past.err.find("the product has 8 assembly plans: give 1 to 8"), std::string::npos) << past.err;
+}
+
+TEST(CliRender, FullDrawsALargeGraphWholeAndSaysWhatItTakes) {
+  const auto dir = test::tempDir();
+  // chain:14 has 105 nodes: summarised without --full.
+  ASSERT_EQ(render("--synthetic chain:14 --format svg --out " + (dir / "s.svg").string()).code, 0);
+  EXPECT_NE(test::readFile(dir / "s.svg").find("summarised"), std::string::npos);
+  const Outcome full = render("--synthetic chain:14 --full --format svg --out " + (dir / "f.svg").string());
+  ASSERT_EQ(full.code, 0) << full.err;
+  EXPECT_EQ(test::readFile(dir / "f.svg").find("summarised"), std::string::npos);
+  EXPECT_NE(test::readFile(dir / "f.svg").find(">n104<"), std::string::npos) << "the last node drawn";
+  EXPECT_NE(full.err.find("drawing all 105 nodes"), std::string::npos) << full.err;
+  const Outcome huge = render("--synthetic complete:12 --full --out " + (dir / "h.png").string());
+  EXPECT_EQ(huge.code, 2);
+  EXPECT_NE(huge.err.find("a full drawing can show legibly"), std::string::npos) << huge.err;
+}
+
 TEST(CliRender, SizeAndTreeAlone) {
   const auto dir = test::tempDir();
   ASSERT_EQ(render(simple() + " --highlight best --width 1920 --height 1080 --out " + (dir / "a.png").string()).code, 0);
@@ -93,7 +139,7 @@ TEST(CliRender, BadInputExitsTwoAndKeepsTheOldFile) {
   const auto out = dir / "keep.png";
   test::writeFile(out, "old");
   const std::vector<std::pair<std::string, std::string>> cases{
-      {"--highlight nonsense", "expected best, release:PART"},
+      {"--highlight nonsense", "expected best, N (the N-th cheapest plan), release:PART"},
       {"--highlight tree:0,99", "no hyperarc h99"},
       {"--highlight tree:0", "unsplit"},
       {"--highlight tree:0,7,14,3", "two hyperarcs split"},

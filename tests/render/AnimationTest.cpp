@@ -48,6 +48,44 @@ TEST(AnimationGolden, RecoveryAfterTheFall) {
   EXPECT_TRUE(test::matchesGolden(frameAt("recover:cap+stick,receptacle,handle", 0.3), "animate-recover"));
 }
 
+// The rows of a frame in which something other than the background is drawn.
+double drawnHeightShare(const render::Image& img) {
+  int first = -1, last = -1;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const std::uint8_t* q = img.at(x, y);
+      if (std::abs(q[0] - 237) + std::abs(q[1] - 240) + std::abs(q[2] - 245) > 30) {
+        if (first < 0) first = y;
+        last = y;
+        break;
+      }
+    }
+  return first < 0 ? 0 : static_cast<double>(last - first + 1) / img.height;
+}
+
+TEST(AnimationCamera, FollowsTheStepsSoThatThePartsFillHalfTheFrame) {
+  // Mid-step and at the end of every plan of the example, the parts drawn
+  // span at least half the frame's height, views of every kind.
+  for (const char* spec : {"best", "2", "release:stick", "recover:cap+stick,receptacle,handle"}) {
+    const auto scene = app::animationScene(g(), p(), spec);
+    ASSERT_EQ(scene.reason, "") << spec;
+    for (const Eigen::Vector3d& view : {Eigen::Vector3d::Zero().eval(), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, -1)}) {
+      auto o = small();
+      o.overlay = false;
+      o.viewDirection = view;
+      render::AnimationRenderer a(p(), g(), scene.storyboard, o);
+      std::vector<double> times{scene.storyboard.duration};
+      // From the top, a step along the axis moves in depth, not across the
+      // frame: only the end is checked there.
+      if (view.z() == 0)
+        for (const StoryStep& st : scene.storyboard.steps)
+          if (st.kind == StoryStep::Join || st.kind == StoryStep::Split) times.push_back((st.start + st.end) / 2);
+      for (double t : times)
+        EXPECT_GE(drawnHeightShare(a.frame(t)), 0.5) << spec << " at " << t << " s, view " << view.transpose();
+    }
+  }
+}
+
 TEST(AnimationGolden, SplitLayoutWithTheDiagram) {
   const auto scene = app::animationScene(g(), p(), "best");
   render::AnimationOptions o;
@@ -147,6 +185,28 @@ TEST(AnimationExport, Mp4GifAndFrames) {
   EXPECT_THROW(render::exportAnimation(a, frames.string() + "/", render::AnimationOutput::Frames), std::runtime_error);
   for (const auto& e : std::filesystem::directory_iterator(dir))
     EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
+TEST(AnimationCli, PlanNumberCameraAndTheFinalLine) {
+  const auto dir = test::tempDir();
+  const std::string bin = std::string(ASMPLAN_BINARY) + " animate " + test::simpleProductDir().string();
+  const std::string small = " --width 320 --height 180 --fps 5 --antialias 1";
+  ASSERT_EQ(shell(bin + " --plan 3 --camera front" + small + " --out " + (dir / "a.gif").string() + " > " +
+                  (dir / "out").string() + " 2>&1"),
+            0)
+      << test::readFile(dir / "out");
+  const std::string out = test::readFile(dir / "out");
+  EXPECT_NE(out.find("wrote " + (dir / "a.gif").string() + ": "), std::string::npos) << out;
+  EXPECT_NE(out.find(" frames/s\n"), std::string::npos) << "the rate, even off a terminal: " << out;
+  ASSERT_EQ(shell(bin + " --camera 30,20" + small + " --out " + (dir / "b.gif").string() + " > /dev/null 2>&1"), 0);
+  for (const auto& [camera, message] : std::vector<std::pair<std::string, std::string>>{
+           {"below", "expected iso, front, top, side"}, {"30,95", "the elevation is from -90 to 90 degrees"}}) {
+    EXPECT_EQ(shell(bin + " --camera " + camera + small + " --out " + (dir / "c.gif").string() + " > /dev/null 2> " +
+                    (dir / "err").string()),
+              2);
+    EXPECT_NE(test::readFile(dir / "err").find(message), std::string::npos) << test::readFile(dir / "err");
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "c.gif"));
 }
 
 TEST(AnimationCli, ErrorsExitTwoAndWriteNothing) {

@@ -9,8 +9,12 @@
 
 #include "app/ViewerScript.hpp"
 #include "core/InputError.hpp"
+#include "core/PlanSearch.hpp"
+#include "core/Storyboard.hpp"
 #include "render/Image.hpp"
+#include "render/Viewer.hpp"
 #include "tests/support/GoldenImage.hpp"
+#include "tests/support/SimpleProduct.hpp"
 #include "tests/support/TestProducts.hpp"
 
 namespace asmplan {
@@ -24,6 +28,54 @@ int shell(const std::string& cmd) {
 std::string view(const std::string& script, const std::filesystem::path& out, const std::filesystem::path& err) {
   return std::string(ASMPLAN_BINARY) + " view " + test::simpleProductDir().string() + " --script " + script +
          " --out " + out.string() + " > /dev/null 2> " + err.string();
+}
+
+// The interactive keys: q and Escape ask to quit, space plays and pauses,
+// the arrows go from step to step, r resets; none of them while a text
+// field has the keyboard.
+TEST(Viewer, KeysQuitPlayStepAndReset) {
+  const auto& g = test::simpleGraph();
+  const auto& p = test::simpleAnalysis().product();
+  render::ViewerOptions o;
+  o.width = 640;
+  o.height = 360;
+  o.antialias = 1;
+  o.sidebar = true;
+  render::Viewer v(p, g, o);
+  render::ViewerContent c;
+  c.storyboard = assemblyStoryboard(g, p, bestAssemblyPlans(g, p, {}).plans.front());
+  const auto& steps = c.storyboard.steps;
+  v.setContent(c);
+  auto press = [&](render::ViewerKey k) {
+    render::ViewerInput in;
+    in.keys[static_cast<std::size_t>(k)] = true;
+    v.update(in, 0);
+    v.update(render::ViewerInput{}, 0);
+  };
+  auto type = [&](const std::string& text) {
+    render::ViewerInput in;
+    in.text = text;
+    v.update(in, 0);
+    v.update(render::ViewerInput{}, 0);
+  };
+  v.update(render::ViewerInput{}, 0);
+  press(render::ViewerKey::Right);
+  EXPECT_DOUBLE_EQ(v.time(), steps[0].start);
+  press(render::ViewerKey::Right);
+  EXPECT_DOUBLE_EQ(v.time(), steps[1].start);
+  press(render::ViewerKey::Left);
+  EXPECT_DOUBLE_EQ(v.time(), steps[0].start);
+  type(" ");
+  EXPECT_TRUE(v.playing());
+  type(" ");
+  EXPECT_FALSE(v.playing());
+  type("r");
+  EXPECT_EQ(v.time(), 0);
+  EXPECT_TRUE(v.takeRequests().empty());
+  type("q");
+  EXPECT_EQ(v.takeRequests(), std::vector<std::string>{"quit"});
+  press(render::ViewerKey::Escape);
+  EXPECT_EQ(v.takeRequests(), std::vector<std::string>{"quit"});
 }
 
 TEST(Viewer, TourScreenshotsMatchTheirGoldens) {
