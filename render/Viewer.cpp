@@ -427,6 +427,12 @@ struct Viewer::Impl {
     return &finalReach;
   }
 
+  // The screen's right for a view along d, z up; looking straight down (or
+  // up), +x.
+  static Eigen::Vector3d rightOf(const Eigen::Vector3d& d) {
+    return std::abs(d.z()) > 0.999 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d(d.cross(Eigen::Vector3d::UnitZ()).normalized());
+  }
+
   Eigen::Vector3d viewDirection() const {
     return o.viewDirection.squaredNorm() > 0 ? Eigen::Vector3d(o.viewDirection.normalized())
                                              : ProductScene::viewDirection();
@@ -470,8 +476,7 @@ struct Viewer::Impl {
     double turn = yaw;
     if (o.orbit) turn += 2 * kPi * now / 24.0;
     d = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()) * d;
-    // Looking straight down (or up), the right is +x.
-    Eigen::Vector3d right = std::abs(d.z()) > 0.999 ? Eigen::Vector3d::UnitX() : d.cross(Eigen::Vector3d::UnitZ()).normalized();
+    Eigen::Vector3d right = rightOf(d);
     d = Eigen::AngleAxisd(pitch, right) * d;
     const Eigen::Vector3d up = right.cross(d).normalized();
     double lo[2] = {-radius, -radius}, hi[2] = {radius, radius};
@@ -1057,7 +1062,7 @@ struct Viewer::Impl {
         still |= g.nodeParts(g.arcParent(st.hyperarc)).minus(st.moving);
       }
     const Eigen::Vector3d d = viewDirection();
-    const Eigen::Vector3d right = std::abs(d.z()) > 0.999 ? Eigen::Vector3d::UnitX() : d.cross(Eigen::Vector3d::UnitZ()).normalized();
+    const Eigen::Vector3d right = rightOf(d);
     const Eigen::Vector3d up = right.cross(d).normalized();
     struct Extent {
       double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
