@@ -159,7 +159,7 @@ Command addPlanCommand(CLI::App& app) {
               j["search"] = {{"method", r.method}, {"expanded", r.expanded}, {"nodes", g.nodeCount()}};
               std::cout << j.dump(2) << "\n";
             } else if (r.status != PlanStatus::Solved) {
-              std::cout << p.name << ": no " << what << ": " << r.reason << "\n";
+              // Said once, on standard error, below.
             } else {
               std::cout << p.name << ": " << what << ": cost " << r.cost << "  (" << r.method << ", " << r.expanded
                         << " of " << g.nodeCount() << " nodes expanded)\n";

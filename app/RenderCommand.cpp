@@ -140,11 +140,12 @@ Command addRenderCommand(CLI::App& app) {
                                    "or one plan with --tree");
             if (opts->full && g.nodeCount() > render::kMaxDrawnNodes) {
               // Up front: the memory of the cards' pictures and of the image (at most 8192 pixels a side).
-              const double thumbs = static_cast<double>(g.nodeCount()) * 126 * 126 * 4;
-              const double image = 8192.0 * 8192 * 4 * opts->antialias * opts->antialias;
+              const double thumbs = format == render::DiagramFormat::Dot ? 0 : static_cast<double>(g.nodeCount()) * 126 * 126 * 4;
+              const double image =
+                  format == render::DiagramFormat::Png ? 8192.0 * 8192 * 4 * opts->antialias * opts->antialias : 0;
               std::cerr << "asmplan: " << p.name << ": drawing all " << g.nodeCount() << " nodes and "
                         << g.hyperarcCount() << " hyperarcs: up to about " << byteSizeText(thumbs + image)
-                        << " of memory and a minute or more of Graphviz layout\n";
+                        << " of memory; Graphviz takes longer the larger the graph (minutes near 2000 nodes)\n";
             }
             o.width = opts->width;
             o.height = opts->height;

@@ -1,6 +1,7 @@
 #include "app/ViewerSession.hpp"
 
 #include <algorithm>
+#include <set>
 
 #include "app/PlanSelection.hpp"
 #include "core/ArmAssignment.hpp"
@@ -60,12 +61,36 @@ void ViewerSession::showNoPlan(const std::string& why, const PartSet& fault) {
   c_.markedName = "no plan: the stuck cards cannot be taken apart";
 }
 
+// The plans by what they do, not by hyperarc ids: plan 1 as the parts it
+// adds, step by step (the smaller side of each join); each other plan by
+// its steps that plan 1 does not have, so that tied plans read apart.
 void ViewerSession::listPlans(int selected) {
+  // A step by the piece it adds (its smallest child, when only one is that
+  // small), else by the subassembly it makes.
+  auto added = [&](std::uint32_t h) {
+    PartSet smallest = p_.allParts();
+    int ties = 0;
+    for (std::uint32_t c : g_.arcChildren(h)) {
+      const int n = g_.nodeParts(c).count();
+      if (n < smallest.count()) smallest = g_.nodeParts(c), ties = 1;
+      else if (n == smallest.count()) ++ties;
+    }
+    if (ties > 1) smallest = g_.nodeParts(g_.arcParent(h));
+    const std::string name = p_.partSetName(smallest);
+    if (name.size() <= 24 || smallest.count() == 1) return name;
+    return p_.parts[static_cast<std::size_t>(smallest.lowest())].name + "+" + std::to_string(smallest.count() - 1) +
+           " more";
+  };
   c_.plans.clear();
+  const std::set<std::uint32_t> first =
+      kbest_.plans.empty() ? std::set<std::uint32_t>{}
+                           : std::set<std::uint32_t>(kbest_.plans[0].hyperarcs.begin(), kbest_.plans[0].hyperarcs.end());
   for (std::size_t k = 0; k < kbest_.plans.size(); ++k) {
-    std::string arcs;
-    for (std::uint32_t h : kbest_.plans[k].hyperarcs) arcs += (arcs.empty() ? "h" : " h") + std::to_string(h);
-    c_.plans.push_back(std::to_string(k + 1) + ". cost " + std::to_string(kbest_.plans[k].cost) + "  (" + arcs + ")");
+    std::string steps;
+    for (const PlanStep& st : kbest_.plans[k].steps)
+      if (k == 0 || !first.count(st.hyperarc)) steps += (steps.empty() ? "" : ", ") + added(st.hyperarc);
+    c_.plans.push_back(std::to_string(k + 1) + ". cost " + std::to_string(kbest_.plans[k].cost) +
+                       (k == 0 ? ": " : ", unlike 1: ") + steps);
   }
   c_.selectedPlan = selected - 1;
 }
@@ -154,15 +179,16 @@ bool ViewerSession::apply(const ScriptAction& a) {
       const auto n = static_cast<std::size_t>(std::stoul(a.args[0]));
       if (n >= g.nodeCount())
         throw InputError(file, place, "no node n" + a.args[0] + " (the graph has " + std::to_string(g.nodeCount()) + ")");
-      // The storyboard stays: the subassembly is shown alone in it.
+      // The subassembly alone, at rest: the title and the caption speak of
+      // it, not of the plan shown before.
+      fresh();
       c_.shown = g.nodeParts(n);
       c_.markedNodes = {static_cast<std::uint32_t>(n)};
-      c_.markedName.clear();
+      c_.title = "n" + a.args[0] + ": " + g.nodeName(n);
       const std::size_t ways = g.lastArc(n) - g.firstArc(n);
       c_.info = {"n" + a.args[0] + ": " + g.nodeName(n), "internal degrees of freedom: " + std::to_string(g.nodeDof(n)),
                  std::to_string(ways) + (ways == 1 ? " way" : " ways") + " to split it"};
-      c_.schedules.clear();
-      return false;
+      return true;
     }
     case ScriptAction::Explain: {
       const auto [first, second] = parseSplit(p, a.args[0], file, place);
@@ -174,8 +200,9 @@ bool ViewerSession::apply(const ScriptAction& a) {
       c_.title = "why " + a.args[0] + " is " + (e.feasible ? "feasible" : "infeasible");
       c_.shown = first | second;
       c_.tints = {{first, {0.2f, 0.45f, 0.9f}}, {blockers, {0.9f, 0.15f, 0.1f}}};
+      c_.translucent = second;  // the moving side shows through what holds and blocks it
       c_.info = {p.partSetName(first) + " leaving " + p.partSetName(second) + ": " + (e.feasible ? "feasible" : "infeasible"),
-                 "blue: moving side; red: parts that block it"};
+                 "blue: moving side; red, see-through: parts that block it"};
       if (blockers.any()) c_.info.push_back("blocked by " + p.partSetName(blockers));
       return true;
     }

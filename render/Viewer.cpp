@@ -342,8 +342,10 @@ struct Viewer::Impl {
         t->getOrCreateStateSet()->setAttributeAndModes(m.get(), osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE);
       };
       if (sb.highlighted.test(i)) paint({1.0f, 0.55f, 0.1f}, 0.35f);  // the released part glows
-      for (const auto& [parts, colour] : c.tints)
-        if (parts.test(i)) paint(colour, 0.2f);
+      std::array<float, 3> colour = p.parts[static_cast<std::size_t>(i)].colour;
+      for (const auto& [parts, tint] : c.tints)
+        if (parts.test(i)) paint(tint, 0.2f), colour = tint;
+      if (c.translucent.test(i)) t->setStateSet(seeThrough(colour, 0.35f).get());
       t->setNodeMask(c.shown.any() && !c.shown.test(i) ? 0u : ~0u);
     }
     ghosted.assign(transforms.size(), 0);
@@ -1098,20 +1100,25 @@ struct Viewer::Impl {
         continue;
       }
       baseState[static_cast<std::size_t>(i)] = t->getStateSet();
-      auto ghost = osg::ref_ptr<osg::StateSet>(new osg::StateSet);
-      const auto& col = p.parts[static_cast<std::size_t>(i)].colour;
-      auto m = osg::ref_ptr<osg::Material>(new osg::Material);
-      m->setDiffuse(osg::Material::FRONT_AND_BACK, osg::Vec4(col[0], col[1], col[2], 0.28f));
-      m->setAmbient(osg::Material::FRONT_AND_BACK, osg::Vec4(col[0] * 0.4f, col[1] * 0.4f, col[2] * 0.4f, 0.28f));
-      ghost->setAttributeAndModes(m.get(), osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE);
-      ghost->setAttributeAndModes(new osg::BlendFunc(osg::BlendFunc::SRC_ALPHA, osg::BlendFunc::ONE_MINUS_SRC_ALPHA),
-                                  osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE);
-      auto depth = osg::ref_ptr<osg::Depth>(new osg::Depth);
-      depth->setWriteMask(false);
-      ghost->setAttributeAndModes(depth.get(), osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE);
-      ghost->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
-      t->setStateSet(ghost.get());
+      t->setStateSet(seeThrough(p.parts[static_cast<std::size_t>(i)].colour, 0.28f).get());
     }
+  }
+
+  // A part's state drawn see-through in a colour: blended, in the
+  // transparent bin, not hiding what is behind it.
+  static osg::ref_ptr<osg::StateSet> seeThrough(const std::array<float, 3>& col, float alpha) {
+    auto state = osg::ref_ptr<osg::StateSet>(new osg::StateSet);
+    auto m = osg::ref_ptr<osg::Material>(new osg::Material);
+    m->setDiffuse(osg::Material::FRONT_AND_BACK, osg::Vec4(col[0], col[1], col[2], alpha));
+    m->setAmbient(osg::Material::FRONT_AND_BACK, osg::Vec4(col[0] * 0.4f, col[1] * 0.4f, col[2] * 0.4f, alpha));
+    state->setAttributeAndModes(m.get(), osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE);
+    state->setAttributeAndModes(new osg::BlendFunc(osg::BlendFunc::SRC_ALPHA, osg::BlendFunc::ONE_MINUS_SRC_ALPHA),
+                                osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE);
+    auto depth = osg::ref_ptr<osg::Depth>(new osg::Depth);
+    depth->setWriteMask(false);
+    state->setAttributeAndModes(depth.get(), osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE);
+    state->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
+    return state;
   }
 
   void resetView() {

@@ -48,6 +48,7 @@ struct ViewerContent {
   std::vector<std::string> info;  // what the last action found, a line each
   PartSet shown;                  // parts drawn (none: all)
   std::vector<std::pair<PartSet, std::array<float, 3>>> tints;  // parts drawn in a colour (RGB 0..1)
+  PartSet translucent;                                          // parts drawn see-through (in their tint)
   std::vector<std::uint32_t> markedNodes;                       // diagram nodes marked
   std::string markedName;  // set: the marked nodes alone are what is at fault, named so in the legend
   std::vector<std::string> plans;  // the plan list, cheapest first

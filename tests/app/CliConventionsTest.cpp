@@ -226,6 +226,16 @@ TEST(CliConventions, AMeshOrCadFileGivenAsAProductSaysToImportIt) {
       << folder.err;
 }
 
+TEST(CliConventions, AFolderNamedMeshesGivesTheProductTheNameAboveIt) {
+  const auto dir = test::tempDir();
+  std::filesystem::create_directories(dir / "lamp");
+  std::filesystem::copy(test::simpleProductDir() / "meshes", dir / "lamp" / "meshes");
+  const Outcome o = run("import '" + (dir / "lamp" / "meshes").string() + "' --out '" + (dir / "out").string() + "'");
+  // Imported, whether or not the guessed liaisons plan (exit 3 says they do not).
+  ASSERT_TRUE(o.code == 0 || o.code == 3) << o.err;
+  EXPECT_EQ(nlohmann::json::parse(test::readFile(dir / "out" / "product.json"))["name"], "lamp");
+}
+
 TEST(CliConventions, JsonSyntaxErrorsNameTheLikelyCause) {
   const auto dir = test::tempDir();
   const std::vector<std::pair<std::string, std::string>> cases{

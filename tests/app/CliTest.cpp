@@ -238,6 +238,12 @@ TEST(CliPlan, NoPlanExitsThreeWithAReason) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "no-plan");
   EXPECT_FALSE(j["reason"].get<std::string>().empty());
+  // Without --json, the reason once, on standard error.
+  const Outcome text = run("plan " + d);
+  EXPECT_EQ(text.code, 3);
+  EXPECT_EQ(text.out, "");
+  EXPECT_EQ(text.err.find("no best assembly plan"), text.err.rfind("no best assembly plan")) << text.err;
+  EXPECT_NE(text.err.find("no best assembly plan"), std::string::npos) << text.err;
 }
 
 

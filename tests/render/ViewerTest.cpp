@@ -158,7 +158,8 @@ TEST(Viewer, ProductWithoutAPlanIsShownWithWhatIsStuck) {
     return n;
   };
   EXPECT_GT(red("stuck"), 10000) << "the parts at fault, a and b, are drawn in red";
-  EXPECT_GT(red("explain"), 10000) << "b blocks a, drawn in red";
+  // Explain draws the blockers see-through, so fewer strongly red pixels.
+  EXPECT_GT(red("explain"), 3000) << "b blocks a, drawn in red";
   EXPECT_EQ(run("plan 1\n"), 2);
   EXPECT_NE(test::readFile(dir / "err").find("s.view: line 1: the product has no assembly plan: every split"),
             std::string::npos)
