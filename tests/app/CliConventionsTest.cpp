@@ -3,9 +3,9 @@
 // errors in the user's words, help with the command's own options first,
 // a mesh given as a product, JSON syntax hints, missing output folders,
 // the parts list, the bash completion and the man page.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -28,7 +28,13 @@ TEST(CliConventions, VersionFlags) {
   for (const char* flag : {"--version", "-V"}) {
     const Outcome v = run(flag);
     EXPECT_EQ(v.code, 0) << flag;
-    EXPECT_TRUE(std::regex_match(v.out, std::regex("asmplan [0-9]+\\.[0-9]+\\.[0-9]+\n"))) << v.out;
+    // "asmplan X.Y.Z" (no std::regex: GCC 12 warns inside it under the sanitizers).
+    const std::string number = v.out.rfind("asmplan ", 0) == 0 && v.out.size() > 9 && v.out.back() == '\n'
+                                   ? v.out.substr(8, v.out.size() - 9)
+                                   : "";
+    EXPECT_EQ(std::count(number.begin(), number.end(), '.'), 2) << v.out;
+    EXPECT_EQ(number.find_first_not_of("0123456789."), std::string::npos) << v.out;
+    EXPECT_FALSE(number.empty()) << v.out;
   }
 }
 
