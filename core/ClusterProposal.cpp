@@ -36,6 +36,30 @@ std::string largestPart(const Product& p, const PartSet& s) {
   return p.parts[static_cast<std::size_t>(best)].name;
 }
 
+// Where a subassembly's evidence names the level it is taken out of.
+constexpr const char* kLevelMark = "\x1f";
+
+// "subK_PART", numbered in order (largest first), after the largest part
+// that is the subassembly's own: not in a subassembly nested in it, so that
+// nested subassemblies (a chassis, the chassis with its wheels, ...) are
+// told apart. The evidence then names the level each is taken out of.
+void nameSubassemblies(const Product& p, std::vector<ProposedSet>& subs) {
+  for (std::size_t k = 0; k < subs.size(); ++k) {
+    PartSet own = subs[k].set.parts;
+    for (const auto& other : subs)
+      if (other.set.parts.subsetOf(subs[k].set.parts) && !(other.set.parts == subs[k].set.parts)) own = own.minus(other.set.parts);
+    subs[k].set.name = "sub" + std::to_string(k + 1) + "_" + largestPart(p, own.any() ? own : subs[k].set.parts);
+  }
+  for (auto& s : subs) {
+    std::string level = "the product";
+    int smallest = p.partCount() + 1;
+    for (const auto& other : subs)
+      if (s.set.parts.subsetOf(other.set.parts) && !(s.set.parts == other.set.parts) && other.set.parts.count() < smallest)
+        smallest = other.set.parts.count(), level = other.set.name;
+    for (std::size_t at; (at = s.evidence.find(kLevelMark)) != std::string::npos;) s.evidence.replace(at, 1, level);
+  }
+}
+
 std::vector<ProposedSet> proposeGroups(const Product& p, const DirectionSet& dirs, const DirectionalBlocking& b) {
   const int n = p.partCount();
   std::vector<MeshShape> keys;
@@ -166,9 +190,13 @@ class Clusterer {
         }
         ProposedSet s;
         s.set.parts = merged.parts;
-        s.set.name = "sub" + std::to_string(++count_) + "_" + largestPart(p_, merged.parts);
+        // Named by its parts until the proposal is final; the level it is
+        // taken out of is named in the evidence then (kLevelMark).
+        s.set.name = brief(merged.parts);
         s.evidence = std::to_string(merged.parts.count()) + " parts that " +
-                     (c.restLeaves ? "the rest of " + of + " leaves" : "leave the rest of " + of) + " in one piece along " +
+                     (c.restLeaves ? "the rest of " + std::string(kLevelMark) + " leaves"
+                                   : "leave the rest of " + std::string(kLevelMark)) +
+                     " in one piece along " +
                      dirs_.names[static_cast<std::size_t>(c.direction)];
         proposals_.push_back(s);
         const Verdict inner = solve(s.set.name, merged.parts, std::move(members), depth + 1);
@@ -200,7 +228,7 @@ class Clusterer {
       }
       if (!best) {
         Verdict v;
-        v.why = (name.empty() ? std::string("the whole product") : "\"" + name + "\"") + " keeps " +
+        v.why = (name.empty() ? std::string("the whole product") : "the subassembly " + name) + " keeps " +
                 std::to_string(units.size()) + " units: " +
                 (cands.empty() ? "no connected set of them leaves the rest in one piece"
                                : "none of the " + std::to_string(tried) + " sets of them tried builds on its own and with the rest");
@@ -372,7 +400,7 @@ class Clusterer {
   std::vector<ProposedSet> proposals_;
   std::unordered_map<PartSet, Verdict, PartSetHash> memo_;
   std::unordered_map<std::string, Verdict> planned_;
-  int count_ = 0, plansTried_ = 0;
+  int plansTried_ = 0;
 };
 
 }  // namespace
@@ -439,8 +467,7 @@ ClusterProposal proposeClusters(const ProductAnalysis& analysis, const ClusterOp
   std::stable_sort(out.subassemblies.begin(), out.subassemblies.end(), [](const ProposedSet& a, const ProposedSet& b) {
     return a.set.parts.count() > b.set.parts.count();
   });
-  for (std::size_t k = 0; k < out.subassemblies.size(); ++k)  // numbered in order, largest first
-    out.subassemblies[k].set.name = "sub" + std::to_string(k + 1) + "_" + largestPart(p, out.subassemblies[k].set.parts);
+  nameSubassemblies(p, out.subassemblies);
   return out;
 }
 

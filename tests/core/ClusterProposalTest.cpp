@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+#include <string>
+
 #include "core/AndOrGraphBuilder.hpp"
 #include "core/Counts.hpp"
 #include "core/Hierarchy.hpp"
@@ -77,6 +80,40 @@ TEST(ClusterProposal, EveryLevelKeepsAtMostMaxUnitsAndEachSubassemblyLeavesInOne
   const BuildResult r = clustered.buildGraph();
   ASSERT_EQ(r.status, BuildStatus::Complete) << r.message;
   EXPECT_GT(countTrees(r.graph), 0);
+}
+
+// Nested subassemblies (the tower needs several levels of 3 units) are told
+// apart: each is named after a part of its own, not in a subassembly nested
+// in it, and its evidence names the level it is taken out of by its final
+// name.
+TEST(ClusterProposal, NestedSubassembliesHaveDistinctNamesAndNameTheirLevel) {
+  const Product p = tower(false);
+  const ProductAnalysis a(p);
+  ClusterOptions o;
+  o.maxUnits = 3;
+  const ClusterProposal c = proposeClusters(a, o);
+  ASSERT_GE(c.subassemblies.size(), 2u);
+  std::set<std::string> names;
+  for (std::size_t k = 0; k < c.subassemblies.size(); ++k) {
+    const ProposedSet& s = c.subassemblies[k];
+    EXPECT_TRUE(names.insert(s.set.name).second) << s.set.name << " twice";
+    const std::string prefix = "sub" + std::to_string(k + 1) + "_";
+    ASSERT_EQ(s.set.name.rfind(prefix, 0), 0u) << s.set.name;
+    const int part = p.partIndex(s.set.name.substr(prefix.size()));
+    ASSERT_GE(part, 0) << s.set.name;
+    EXPECT_TRUE(s.set.parts.test(part)) << s.set.name;
+    std::string level = "the product";
+    int smallest = p.partCount() + 1;
+    for (const auto& other : c.subassemblies) {
+      const bool inside = s.set.parts.subsetOf(other.set.parts) && !(s.set.parts == other.set.parts);
+      if (inside && other.set.parts.count() < smallest) smallest = other.set.parts.count(), level = other.set.name;
+      if (other.set.parts.subsetOf(s.set.parts) && !(other.set.parts == s.set.parts)) {
+        EXPECT_FALSE(other.set.parts.test(part)) << s.set.name << " is named after a part of " << other.set.name;
+      }
+    }
+    EXPECT_NE(s.evidence.find("rest of " + level + " "), std::string::npos) << s.evidence;
+    EXPECT_EQ(s.evidence.find('\x1f'), std::string::npos) << s.evidence;
+  }
 }
 
 // Without groups, the clustered graph is part of the flat one: every node
