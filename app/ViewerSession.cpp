@@ -138,6 +138,7 @@ bool ViewerSession::apply(const ScriptAction& a) {
       c_.title = "release " + p.partSetName(parts) + ", cost " + std::to_string(r.cost);
       c_.info = {"release " + p.partSetName(parts) + ": cost " + std::to_string(r.cost),
                  std::to_string(r.plans[0].steps.size()) + " splits, then the part is taken out"};
+      c_.asked.release = p.partSetName(parts);
       return true;
     }
     case ScriptAction::Break: {
@@ -173,6 +174,8 @@ bool ViewerSession::apply(const ScriptAction& a) {
       c_.info = {"error: " + p.partSetName(block) + " fell into " + a.args[1],
                  "recovery: cost " + std::to_string(r.cost) + ", " + std::to_string(r.plans[0].steps.size()) + " joins"};
       c_.markedNodes = ids;
+      c_.asked.block = g.findNode(block);
+      c_.asked.pieces = pieces;
       return true;
     }
     case ScriptAction::Click: {
@@ -204,6 +207,7 @@ bool ViewerSession::apply(const ScriptAction& a) {
       c_.info = {p.partSetName(first) + " leaving " + p.partSetName(second) + ": " + (e.feasible ? "feasible" : "infeasible"),
                  "blue: moving side; red, see-through: parts that block it"};
       if (blockers.any()) c_.info.push_back("blocked by " + p.partSetName(blockers));
+      c_.asked.split = a.args[0];
       return true;
     }
     case ScriptAction::Schedule: {
@@ -222,6 +226,7 @@ bool ViewerSession::apply(const ScriptAction& a) {
       fresh();
       c_.title = "opportunistic scheduling, " + std::to_string(kArms) + " manipulators";
       c_.info = {"arrival order " + names, "sequence and diagram of plan " + std::to_string(planNo)};
+      c_.asked.order = names;
       for (const MateRule* rule : std::initializer_list<const MateRule*>{&fixed, &precedence, &andor}) {
         Workstation ws(joins, *rule, kArms, 5000000);
         std::vector<WorkstationAction> trace;

@@ -136,6 +136,9 @@ struct Viewer::Impl {
   // The diagram view: zoom about the picture's centre and a shift in points.
   double dzoom = 1;
   Eigen::Vector2d dpan = Eigen::Vector2d::Zero();
+  // The diagram's window follows what is shown (the running step, the
+  // marked nodes) until the user pans or zooms it.
+  bool diagramFollows = true;
   // Mouse state between frames.
   std::array<bool, 3> held{};
   std::array<bool, static_cast<std::size_t>(ViewerKey::Count)> keysBefore{};
@@ -145,7 +148,9 @@ struct Viewer::Impl {
   bool dragMoved = false;
   std::vector<std::string> requests;
   // Sidebar fields.
-  int releasePart = 0, breakBlock = 0, seed = 1;
+  std::string release;  // the part (or parts) to release
+  int breakBlock = 0, seed = 1;
+  long long askedBlock = -1;  // the block last broken, offered even when the plan shown lacks it
   std::array<char, 4096> order{}, pieces{}, split{};
   std::uint32_t piecesFor = ~0u;
 
@@ -355,8 +360,22 @@ struct Viewer::Impl {
     playing = false;
     if (diagramNode && rtt) rtt->removeChild(diagramNode.get());
     diagramNode = nullptr;  // repainted at the next frame
-    // The error panel offers the plan's subassemblies.
+    // The fields say what was asked for.
+    const ViewerContent::Asked& a = c.asked;
+    if (!a.release.empty()) release = a.release;
+    auto put = [](std::array<char, 4096>& field, const std::string& text) {
+      if (!text.empty()) std::snprintf(field.data(), field.size(), "%s", text.c_str());
+    };
+    put(order, a.order);
+    put(split, a.split);
+    // The error panel offers the plan's subassemblies (and the block broken).
+    if (a.block >= 0) askedBlock = a.block;
     const auto blocks = breakableBlocks();
+    if (a.block >= 0) {
+      breakBlock = static_cast<int>(std::find(blocks.begin(), blocks.end(), static_cast<std::uint32_t>(a.block)) - blocks.begin());
+      put(pieces, a.pieces);
+      piecesFor = static_cast<std::uint32_t>(a.block);
+    }
     breakBlock = std::clamp(breakBlock, 0, std::max(0, static_cast<int>(blocks.size()) - 1));
   }
 
@@ -444,6 +463,7 @@ struct Viewer::Impl {
   // storyboard's operations, the product first.
   std::vector<std::uint32_t> breakableBlocks() const {
     std::vector<std::uint32_t> v{0};
+    if (askedBlock > 0) v.push_back(static_cast<std::uint32_t>(askedBlock));
     for (const auto& st : c.storyboard.steps) {
       if (st.kind != StoryStep::Join && st.kind != StoryStep::Split) continue;
       for (std::uint32_t n : {g.arcParent(st.hyperarc)})
@@ -546,7 +566,7 @@ struct Viewer::Impl {
     diagram = painter.paint(d);
     diagramZoomBuilt = dzoom;
     if (diagramNode) rtt->removeChild(diagramNode.get());
-    diagramNode = pictureNode(diagram.picture, fitScale() * dzoom * s);
+    diagramNode = pictureNode(diagram.picture, viewScale() * s);
     rtt->addChild(diagramNode.get());
     diagramStep = -2;
   }
@@ -577,7 +597,7 @@ struct Viewer::Impl {
     for (const auto& card : diagram.cards)
       if (!card.summary && std::find(nodes.begin(), nodes.end(), card.node) != nodes.end())
         over.items.push_back(Picture::Rect{card.x + 1.5, card.y + 1.5, card.w - 3, card.h - 3, {}, now, 2.6, false});
-    overlayNode = pictureNode(over, fitScale() * dzoom * s, 1 << 20);  // painted after the diagram
+    overlayNode = pictureNode(over, viewScale() * s, 1 << 20);  // painted after the diagram
     rtt->addChild(overlayNode.get());
   }
 
@@ -588,9 +608,65 @@ struct Viewer::Impl {
     return std::min(diagramWidth() / pic.width, o.height / pic.height);
   }
 
+  // Output pixels per picture point at zoom 1: the whole diagram where its
+  // text is legible so, otherwise as large as legible text needs (labels of
+  // 8.5 points about 9 pixels high at 720 lines), the window following
+  // what is shown.
+  double baseScale() const {
+    return std::max(fitScale(), 1.1 * std::clamp(static_cast<double>(o.height) / 720.0, 0.6, 1.6));
+  }
+  double viewScale() const { return baseScale() * dzoom; }
+
+  // Where the diagram's window looks when it follows: the running step's
+  // hyperarc (its junction, its parent and its children) or, at rest, the
+  // marked nodes, or the whole product's card; kept inside the picture.
+  void followDiagram(int step) {
+    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+    auto add = [&](double x, double y, double w, double h) {
+      lo[0] = std::min(lo[0], x), lo[1] = std::min(lo[1], y);
+      hi[0] = std::max(hi[0], x + w), hi[1] = std::max(hi[1], y + h);
+    };
+    auto addNode = [&](std::uint32_t n) {
+      for (const auto& card : diagram.cards)
+        if (!card.summary && card.node == n) add(card.x, card.y, card.w, card.h);
+    };
+    const double f = viewScale(), hw = diagramWidth() / (2 * f), hh = o.height / (2 * f);
+    // Between two steps, the one just done stays in view.
+    const auto& steps = c.storyboard.steps;
+    auto moves = [&](int k) {
+      const StoryStep::Kind kind = steps[static_cast<std::size_t>(k)].kind;
+      return kind == StoryStep::Join || kind == StoryStep::Split;
+    };
+    if (step < 0 || !moves(step))
+      for (int k = 0; k < static_cast<int>(steps.size()) && steps[static_cast<std::size_t>(k)].start <= now; ++k)
+        if (moves(k)) step = k;
+    const StoryStep* st = step >= 0 && moves(step) ? &steps[static_cast<std::size_t>(step)] : nullptr;
+    const auto arc = st ? diagram.arcs.find(st->hyperarc) : diagram.arcs.end();
+    if (arc != diagram.arcs.end()) {
+      const DiagramArc& j = arc->second;
+      add(j.x, j.y, j.w, j.h);
+      addNode(g.arcParent(st->hyperarc));
+      for (std::uint32_t ch : g.arcChildren(st->hyperarc)) addNode(ch);
+      if (hi[0] - lo[0] > 2 * hw || hi[1] - lo[1] > 2 * hh) {  // more than the window holds: the junction
+        lo[0] = j.x, lo[1] = j.y;
+        hi[0] = j.x + j.w, hi[1] = j.y + j.h;
+      }
+    } else {
+      for (std::uint32_t n : c.markedNodes) addNode(n);
+      if (lo[0] > hi[0]) addNode(0);
+    }
+    if (lo[0] > hi[0]) return;
+    const double W = diagram.picture.width, H = diagram.picture.height;
+    auto centre = [](double want, double half, double size) {
+      return 2 * half >= size ? size / 2 : std::clamp(want, half, size - half);
+    };
+    dpan.x() = centre((lo[0] + hi[0]) / 2, hw, W) - W / 2;
+    dpan.y() = centre((lo[1] + hi[1]) / 2, hh, H) - H / 2;
+  }
+
   // The picture window the diagram camera shows: centre and half extents.
   void diagramWindow(double& cx, double& cy, double& hw, double& hh) const {
-    const double f = fitScale() * dzoom;
+    const double f = viewScale();
     cx = diagram.picture.width / 2 + dpan.x();
     cy = diagram.picture.height / 2 + dpan.y();
     hw = diagramWidth() / (2 * f);
@@ -606,6 +682,7 @@ struct Viewer::Impl {
       paintDiagram();  // new content, or the text sharp at the new zoom
     const int step = c.storyboard.stepAt(now);
     if (step != diagramStep) paintRunning(step);
+    if (diagramFollows) followDiagram(step);
     double cx, cy, hw, hh;
     diagramWindow(cx, cy, hw, hh);
     const std::array<double, 4> window{cx, cy, hw, hh};
@@ -664,9 +741,10 @@ struct Viewer::Impl {
           pan.y() += dy * 2 * halfH / o.height;
         }
       } else if (dragRegion == Region::Diagram) {
-        const double f = fitScale() * dzoom;
+        const double f = viewScale();
         dpan.x() -= dx / f;
         dpan.y() += dy / f;
+        diagramFollows = false;
       }
       lastX = x, lastY = y;
     }
@@ -679,7 +757,10 @@ struct Viewer::Impl {
         double cx, cy, hw, hh;
         diagramWindow(cx, cy, hw, hh);
         const double u = (x - sidebarWidth() - viewWidth()) / diagramWidth() - 0.5, v = y / o.height - 0.5;
-        const double next = std::clamp(dzoom * factor, 0.3, 30.0), ratio = dzoom / next;
+        // Out to a third of the whole diagram, in to 30 times the legible size.
+        const double next = std::clamp(dzoom * factor, std::min(0.3, fitScale() / baseScale() / 3), 30.0),
+                     ratio = dzoom / next;
+        diagramFollows = false;
         dpan.x() += 2 * hw * u * (1 - ratio);
         dpan.y() -= 2 * hh * v * (1 - ratio);
         dzoom = next;
@@ -814,7 +895,7 @@ struct Viewer::Impl {
                                   x1 - x0 - 32 * u);
     ImGui::SetNextWindowPos(ImVec2(x0 + 16 * u, 14 * u));
     ImGui::SetNextWindowSize(ImVec2(titleW, lines2));
-    ImGui::SetNextWindowBgAlpha(0.85f);
+    ImGui::SetNextWindowBgAlpha(1.0f);
     ImGui::Begin("title", nullptr, fixed);
     ImGui::TextUnformatted(p.name.c_str());
     if (!c.title.empty()) ImGui::TextDisabled("%s", c.title.c_str());
@@ -835,7 +916,7 @@ struct Viewer::Impl {
                     2 * style.WindowPadding.y + style.ItemSpacing.y;
     ImGui::SetNextWindowPos(ImVec2(x, y));
     ImGui::SetNextWindowSize(ImVec2(w, h));
-    ImGui::SetNextWindowBgAlpha(0.9f);
+    ImGui::SetNextWindowBgAlpha(1.0f);
     ImGui::Begin("panel", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoSavedSettings);
     ImGui::TextUnformatted(o.panelTitle.c_str());
     ImGui::Separator();
@@ -860,7 +941,7 @@ struct Viewer::Impl {
                                            ImGui::GetTextLineHeight());
     ImGui::SetNextWindowPos(ImVec2(x0 + 16 * u, H - 38 * u - lines2 - extra));
     ImGui::SetNextWindowSize(ImVec2(boxW, lines2 + extra));
-    ImGui::SetNextWindowBgAlpha(0.9f);
+    ImGui::SetNextWindowBgAlpha(1.0f);
     ImGui::Begin("caption", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoSavedSettings);
     ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + textW);
     ImGui::TextUnformatted(first.c_str());
@@ -907,16 +988,33 @@ struct Viewer::Impl {
     const float u = unit(), h = chartsHeight(), w = x1 - x0 - 32 * u;
     ImGui::SetNextWindowPos(ImVec2(x0 + 16 * u, H - 16 * u - h));
     ImGui::SetNextWindowSize(ImVec2(w, h));
-    ImGui::SetNextWindowBgAlpha(0.94f);
+    ImGui::SetNextWindowBgAlpha(1.0f);
     ImGui::Begin("arms", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoSavedSettings);
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const float lane = 15 * u, labelW = ImGui::CalcTextSize("arm 2 ").x;
-    std::size_t most = 1;
-    for (const auto& ch : c.schedules) most = std::max(most, ch.actions.size());
-    const float inner = ImGui::GetContentRegionAvail().x;
-    const float cell = std::max((inner - labelW) / static_cast<float>(most), 2 * u);
+    const float inner = ImGui::GetContentRegionAvail().x, room = inner - labelW;
     const ImU32 colours[4] = {IM_COL32(120, 150, 190, 255), IM_COL32(150, 90, 170, 255), IM_COL32(60, 150, 100, 255),
                               IM_COL32(230, 120, 0, 255)};
+    ImFont* font = ImGui::GetFont();
+    const float pad = 4 * u;
+    auto textWidth = [&](float size, const std::string& t) { return font->CalcTextSizeA(size, 1e9f, 0.0f, t.c_str()).x; };
+    // Each box as wide as its label in small type, the charts on one scale:
+    // a long chart takes smaller type (down to 0.55 of the text), and only
+    // then are the boxes narrowed and the labels cut.
+    auto longest = [&](float size) {
+      float most = 0;
+      for (const auto& ch : c.schedules) {
+        float total = 0;
+        for (const auto& act : ch.actions) total += textWidth(size, act.label) + pad;
+        most = std::max(most, total);
+      }
+      return most;
+    };
+    const float smallest = ImGui::GetFontSize() * 0.55f;
+    float size = ImGui::GetFontSize() * 0.8f;
+    for (int k = 0; k < 4 && size > smallest && longest(size) > room; ++k)
+      size = std::max(smallest, size * room / longest(size) * 0.98f);
+    const float fit = std::min(1.0f, room / longest(size));
     for (const auto& ch : c.schedules) {
       ImGui::Text("%s: %s", ch.name.c_str(), ch.summary.c_str());
       const ImVec2 at = ImGui::GetCursorScreenPos();
@@ -926,22 +1024,20 @@ struct Viewer::Impl {
                     ("arm " + std::to_string(a + 1)).c_str());
         dl->AddLine(ImVec2(at.x + labelW, y + lane - 1), ImVec2(at.x + inner, y + lane - 1), IM_COL32(215, 215, 220, 255));
       }
-      for (std::size_t k = 0; k < ch.actions.size(); ++k) {
-        const auto& act = ch.actions[k];
+      float x = at.x + labelW;
+      for (const auto& act : ch.actions) {
+        const float cell = (textWidth(size, act.label) + pad) * fit;
+        x += cell;
         if (act.arms.empty()) continue;
         const auto [lo, hi] = std::minmax_element(act.arms.begin(), act.arms.end());
-        const float bx = at.x + labelW + cell * static_cast<float>(k) + 1, bw = cell - 2;
+        const float bx = x - cell + 1, bw = cell - 2;
         const float by = at.y + static_cast<float>(*lo) * lane + 1, bh = static_cast<float>(*hi - *lo + 1) * lane - 3;
         dl->AddRectFilled(ImVec2(bx, by), ImVec2(bx + bw, by + bh), colours[act.kind], 3 * u);
-        // The label in small type, cut to the box ("stick" may become "sti").
-        ImFont* font = ImGui::GetFont();
-        const float size = ImGui::GetFontSize() * 0.8f;
-        std::string label = act.label;
-        auto width = [&] { return font->CalcTextSizeA(size, 1e9f, 0.0f, label.c_str()).x; };
-        while (!label.empty() && width() > bw - 2 * u) label.pop_back();
+        std::string label = act.label;  // cut only when the chart is too long for the smallest type
+        while (!label.empty() && textWidth(size, label) > bw - u) label.pop_back();
         if (!label.empty())
-          dl->AddText(font, size, ImVec2(bx + (bw - width()) / 2, by + (bh - size) / 2), IM_COL32(255, 255, 255, 255),
-                      label.c_str());
+          dl->AddText(font, size, ImVec2(bx + (bw - textWidth(size, label)) / 2, by + (bh - size) / 2),
+                      IM_COL32(255, 255, 255, 255), label.c_str());
       }
       ImGui::Dummy(ImVec2(inner, static_cast<float>(ch.arms) * lane + 6 * u - style().ItemSpacing.y));
     }
@@ -962,6 +1058,40 @@ struct Viewer::Impl {
 
   static const ImGuiStyle& style() { return ImGui::GetStyle(); }
 
+  // Text broken at spaces into lines of at most `width` pixels in the
+  // current font, the lines after the first indented; the last of `most`
+  // lines ends with an ellipsis when text is left out.
+  static std::string wrapEntry(const std::string& text, float width, int most) {
+    const std::string indent = "    ";
+    std::vector<std::string> lines{""};
+    std::size_t at = 0;
+    while (at < text.size()) {
+      std::size_t end = text.find(' ', at + 1);
+      if (end == std::string::npos) end = text.size();
+      const std::string word = text.substr(at, end - at);  // with its leading space
+      std::string& cur = lines.back();
+      if (!cur.empty() && ImGui::CalcTextSize((cur + word).c_str()).x > width) {
+        lines.push_back(indent + word.substr(word.front() == ' ' ? 1 : 0));
+      } else {
+        cur += word;
+      }
+      at = end;
+    }
+    if (static_cast<int>(lines.size()) > most) {
+      lines.resize(static_cast<std::size_t>(most));
+      std::string& last = lines.back();
+      while (!last.empty() && ImGui::CalcTextSize((last + " ...").c_str()).x > width) {
+        const std::size_t space = last.find_last_of(' ');
+        last.resize(space == std::string::npos ? 0 : space);
+      }
+      while (!last.empty() && (last.back() == ' ' || last.back() == ',')) last.pop_back();
+      last += " ...";
+    }
+    std::string out;
+    for (const auto& l : lines) out += (out.empty() ? "" : "\n") + l;
+    return out;
+  }
+
   void sidebar() {
     const float S = static_cast<float>(sidebarWidth() * s), H = static_cast<float>(o.height * s);
     ImGui::SetNextWindowPos(ImVec2(0, 0));
@@ -971,9 +1101,16 @@ struct Viewer::Impl {
                      ImGuiWindowFlags_NoSavedSettings);
     const float wide = ImGui::GetContentRegionAvail().x;
     if (ImGui::CollapsingHeader("Plans", ImGuiTreeNodeFlags_DefaultOpen)) {
-      for (std::size_t k = 0; k < c.plans.size(); ++k)
-        if (ImGui::Selectable(c.plans[k].c_str(), static_cast<int>(k) == c.selectedPlan))
+      for (std::size_t k = 0; k < c.plans.size(); ++k) {
+        // A line each (the panels below keep their places), cut at a word
+        // with an ellipsis; the whole text shows under the mouse.
+        const std::string text = wrapEntry(c.plans[k], wide, 1);
+        ImGui::PushID(static_cast<int>(k));
+        if (ImGui::Selectable(text.c_str(), static_cast<int>(k) == c.selectedPlan))
           requests.push_back("plan " + std::to_string(k + 1));
+        if (text != c.plans[k] && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", c.plans[k].c_str());
+        ImGui::PopID();
+      }
       if (ImGui::Button(playing ? "Pause" : "Play")) {
         if (!playing && now >= c.storyboard.duration) now = 0;
         playing = !playing;
@@ -987,15 +1124,15 @@ struct Viewer::Impl {
       }
     }
     if (ImGui::CollapsingHeader("Repair: release a part", ImGuiTreeNodeFlags_DefaultOpen) && p.partCount() > 0) {
-      releasePart = std::clamp(releasePart, 0, p.partCount() - 1);
+      if (release.empty()) release = p.parts[0].name;
       ImGui::SetNextItemWidth(wide * 0.6f);
-      if (ImGui::BeginCombo("##part", p.parts[static_cast<std::size_t>(releasePart)].name.c_str())) {
-        for (int i = 0; i < p.partCount(); ++i)
-          if (ImGui::Selectable(p.parts[static_cast<std::size_t>(i)].name.c_str(), i == releasePart)) releasePart = i;
+      if (ImGui::BeginCombo("##part", release.c_str())) {
+        for (const Part& part : p.parts)
+          if (ImGui::Selectable(part.name.c_str(), part.name == release)) release = part.name;
         ImGui::EndCombo();
       }
       ImGui::SameLine();
-      if (ImGui::Button("Release")) requests.push_back("release " + p.parts[static_cast<std::size_t>(releasePart)].name);
+      if (ImGui::Button("Release")) requests.push_back("release " + release);
     }
     if (ImGui::CollapsingHeader("Execution error: break a block", ImGuiTreeNodeFlags_DefaultOpen)) {
       const auto blocks = breakableBlocks();
@@ -1126,6 +1263,7 @@ struct Viewer::Impl {
     zoom = dzoom = 1;
     pan.setZero();
     dpan.setZero();
+    diagramFollows = true;
   }
 
   Image render() {

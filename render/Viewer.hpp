@@ -54,6 +54,16 @@ struct ViewerContent {
   std::vector<std::string> plans;  // the plan list, cheapest first
   int selectedPlan = -1;           // index into plans, -1: none
   std::vector<ScheduleChart> schedules;
+  // The sidebar's fields as the action shown asked for them, so that the
+  // panels say what is shown whether a click or a script asked (empty, or
+  // block -1: the field as it was).
+  struct Asked {
+    std::string release;  // "stick", "cap+stick"
+    long long block = -1;  // the broken block's node
+    std::string pieces;   // what it fell into: "cap,stick"
+    std::string order;    // the arrival order: "cap,stick,receptacle,handle"
+    std::string split;    // "cap|stick+receptacle+handle"
+  } asked;
 };
 
 struct ViewerOptions {

@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 
 #include "app/ViewerScript.hpp"
+#include "app/ViewerSession.hpp"
 #include "core/InputError.hpp"
 #include "core/PlanSearch.hpp"
 #include "core/Storyboard.hpp"
@@ -76,6 +77,46 @@ TEST(Viewer, KeysQuitPlayStepAndReset) {
   EXPECT_EQ(v.takeRequests(), std::vector<std::string>{"quit"});
   press(render::ViewerKey::Escape);
   EXPECT_EQ(v.takeRequests(), std::vector<std::string>{"quit"});
+}
+
+// The sidebar's fields say what is shown, whether a click or a script asked
+// for it: after a scripted release, explanation, schedule or break, the
+// panel's button asks for that same action again (not for the fields'
+// defaults, the cap and the plan's first split).
+TEST(Viewer, PanelsFollowScriptedActions) {
+  const auto& g = test::simpleGraph();
+  const auto& analysis = test::simpleAnalysis();
+  app::ViewerSession session(analysis, g, "tour.view");
+  render::ViewerOptions o;  // 1280x720, as the mouse script's coordinates
+  o.antialias = 1;
+  o.sidebar = true;
+  render::Viewer v(analysis.product(), g, o);
+  auto act = [&](const std::string& line) {
+    for (const auto& a : app::parseViewerScript(line + "\n", "tour.view")) session.apply(a);
+    v.setContent(session.content());
+    v.update(render::ViewerInput{}, 0);
+  };
+  auto click = [&](double x, double y) {
+    render::ViewerInput in;
+    in.mouseX = x, in.mouseY = y;
+    v.update(in, 0);
+    in.buttons[0] = true;
+    v.update(in, 0);
+    in.buttons[0] = false;
+    v.update(in, 0);
+    return v.takeRequests();
+  };
+  using Lines = std::vector<std::string>;
+  act("plan 1");
+  act("release stick");
+  EXPECT_EQ(click(230, 228), Lines{"release stick"});  // Release
+  act("explain stick|cap+receptacle+handle");
+  EXPECT_EQ(click(259, 444), Lines{"explain stick|cap+receptacle+handle"});  // Explain
+  act("schedule random 7");
+  const std::string drawn = session.content().info[0].substr(std::string("arrival order ").size());
+  EXPECT_EQ(click(45, 390), Lines{"schedule " + drawn});  // Schedule: the order drawn
+  act("break cap+stick+receptacle+handle into cap+stick,receptacle,handle");
+  EXPECT_EQ(click(253, 309), Lines{"break cap+stick+receptacle+handle into cap+stick,receptacle,handle"});  // Break
 }
 
 TEST(Viewer, TourScreenshotsMatchTheirGoldens) {
