@@ -19,6 +19,7 @@ add_library(asmplan_render STATIC
   BarChart.cpp
   Diagram.cpp
   DiagramLayout.cpp
+  LayoutCrossings.cpp
   GlContext.cpp
   Image.cpp
   OffscreenRenderer.cpp

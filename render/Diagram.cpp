@@ -177,7 +177,11 @@ DiagramPicture DiagramPainter::paint(const DiagramOptions& options) {
                         treeMode ? -1 : c.layer});
   std::vector<std::uint32_t> arcList(arcs.begin(), arcs.end());
   const auto costText = [&](std::uint32_t h) { return "h" + std::to_string(h) + ": " + std::to_string(g.arcWeight(h)); };
+  std::set<std::uint32_t> highlightedArcs;
+  for (const auto& hl : o.highlights)
+    for (const auto& tree : hl.trees) highlightedArcs.insert(tree.begin(), tree.end());
   for (std::uint32_t h : arcList) {
+    in.highlighted.push_back(highlightedArcs.count(h) > 0);
     LayoutInput::Junction j;
     j.parent = cardOf[g.arcParent(h)];
     for (std::uint32_t c : g.arcChildren(h)) j.children.push_back(cardOf[c]);
@@ -194,7 +198,8 @@ DiagramPicture DiagramPainter::paint(const DiagramOptions& options) {
     in.nodeSeparation = 0.05;
   else
     in.rankSeparation = 0.6;
-  const std::string key = dotSource(in);
+  std::string key = dotSource(in);
+  for (bool lit : in.highlighted) key += lit ? '1' : '0';
   auto found = caches_->layouts.find(key);
   if (found == caches_->layouts.end()) {
     if (caches_->layouts.size() > 64) caches_->layouts.clear();

@@ -5,8 +5,11 @@
 #include <algorithm>
 #include <memory>
 #include <mutex>
+#include <random>
+#include <utility>
 #include <sstream>
 
+#include "render/LayoutCrossings.hpp"
 #include "render/RenderError.hpp"
 
 namespace asmplan::render {
@@ -77,11 +80,33 @@ std::string dotEscaped(const std::string& text) {
 
 }  // namespace
 
-std::string dotSource(const LayoutInput& in) {
+std::string dotSource(const LayoutInput& in, int variant) {
+  // Odd variants keep dot's first order within the ranks (the breadth-first
+  // order of the input, from the top and from the bottom, whichever crosses
+  // less) instead of reducing crossings from it.
+  const bool asGiven = variant % 2 == 1;
+  variant /= 2;
+  // The order the cards (within their layers) and the junctions are given
+  // to dot in: as they come for variant 0; the highlighted junctions first
+  // for 1, last for 2; shuffled from the seed for the others.
+  std::vector<std::size_t> cardOrder(in.cards.size()), junctionOrder(in.junctions.size());
+  for (std::size_t i = 0; i < cardOrder.size(); ++i) cardOrder[i] = i;
+  for (std::size_t h = 0; h < junctionOrder.size(); ++h) junctionOrder[h] = h;
+  auto lit = [&](std::size_t h) { return h < in.highlighted.size() && in.highlighted[h]; };
+  if (variant == 1 || variant == 2)
+    std::stable_partition(junctionOrder.begin(), junctionOrder.end(), [&](std::size_t h) { return lit(h) == (variant == 1); });
+  if (variant >= 3) {
+    std::mt19937 random(static_cast<std::uint32_t>(variant));
+    auto shuffle = [&](std::vector<std::size_t>& v) {  // Fisher-Yates, the same on every library
+      for (std::size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[random() % i]);
+    };
+    shuffle(cardOrder);
+    shuffle(junctionOrder);
+  }
   std::ostringstream os;
   os << "digraph andor {\n"
      << "  graph [newrank=true, rankdir=TB, ranksep=" << in.rankSeparation << ", nodesep=" << in.nodeSeparation
-     << ", splines=spline, outputorder=edgesfirst];\n"
+     << ", splines=spline, outputorder=edgesfirst" << (asGiven ? ", mclimit=0.01" : "") << "];\n"
      << "  node [fixedsize=true, label=\"\", shape=box];\n"
      << "  edge [arrowhead=none];\n";
   int layers = 0;
@@ -104,7 +129,7 @@ std::string dotSource(const LayoutInput& in) {
   // An invisible chain keeps the layers in order even where no edge joins them.
   for (int l = 0; l < layers; ++l) {
     os << "  { rank=same; L" << l << " [style=invis, width=0.01, height=0.01];";
-    for (std::size_t i = 0; i < in.cards.size(); ++i)
+    for (std::size_t i : cardOrder)
       if (in.cards[i].layer == l) os << " n" << i << ";";
     os << " }\n";
     if (l > 0) os << "  L" << l - 1 << " -> L" << l << " [style=invis, minlen=" << 1 + spread[static_cast<std::size_t>(l - 1)] << "];\n";
@@ -117,22 +142,27 @@ std::string dotSource(const LayoutInput& in) {
     if (!st.fill.empty()) out += ", style=filled, fillcolor=\"" + st.fill + "\"";
     return out;
   };
-  for (std::size_t i = 0; i < in.cards.size(); ++i)
+  for (std::size_t i : cardOrder)
     os << "  n" << i << " [width=" << inches(in.cards[i].width) << ", height=" << inches(in.cards[i].height)
        << style(in.cardStyle, i) << "];\n";
-  std::vector<std::size_t> perParent(in.cards.size(), 0);
+  // Each junction's rank below its parent, round robin in the given order
+  // (the same ranks whatever the variant).
+  std::vector<std::size_t> perParent(in.cards.size(), 0), rankOf(in.junctions.size(), 1);
   for (std::size_t h = 0; h < in.junctions.size(); ++h) {
+    const int l = in.cards[static_cast<std::size_t>(in.junctions[h].parent)].layer;
+    if (l >= 0)
+      rankOf[h] = 1 + perParent[static_cast<std::size_t>(in.junctions[h].parent)]++ %
+                          static_cast<std::size_t>(spread[static_cast<std::size_t>(l)]);
+  }
+  for (std::size_t h : junctionOrder) {
     const auto& j = in.junctions[h];
     os << "  j" << h << " [width=" << inches(j.width) << ", height=" << inches(j.height) << style(in.junctionStyle, h)
        << "];\n";
-    const int l = in.cards[static_cast<std::size_t>(j.parent)].layer;
-    const int rankOffset = l >= 0 ? 1 + static_cast<int>(perParent[static_cast<std::size_t>(j.parent)]++ %
-                                                          static_cast<std::size_t>(spread[static_cast<std::size_t>(l)]))
-                                  : 1;
+    const std::size_t rankOffset = rankOf[h];
     auto edgeStyle = [](const LayoutInput::Style* st) {
       return st ? ", color=\"" + st->colour + "\", penwidth=" + std::to_string(st->penwidth) : std::string();
     };
-    os << "  n" << j.parent << " -> j" << h << " [weight=4, headport=n, minlen=" << rankOffset
+    os << "  n" << j.parent << " -> j" << h << " [weight=4, tailport=s, headport=n, minlen=" << rankOffset
        << edgeStyle(h < in.upStyle.size() ? &in.upStyle[h] : nullptr) << "];\n";
     // Each edge enters its child at the middle of its top, not at a corner or a side.
     for (std::size_t k = 0; k < j.children.size(); ++k)
@@ -144,10 +174,12 @@ std::string dotSource(const LayoutInput& in) {
   return os.str();
 }
 
-DiagramLayout layoutDiagram(const LayoutInput& in) {
-  std::lock_guard<std::mutex> lock(graphvizMutex);
-  const Laid laid(dotSource(in));
+namespace {
+
+DiagramLayout layoutVariant(const LayoutInput& in, int variant) {
+  const Laid laid(dotSource(in, variant));
   DiagramLayout out;
+  out.variant = variant;
   const boxf bb = GD_bb(laid.g);
   out.width = bb.UR.x - bb.LL.x;
   out.height = bb.UR.y - bb.LL.y;
@@ -178,9 +210,38 @@ DiagramLayout layoutDiagram(const LayoutInput& in) {
   return out;
 }
 
+// The variant whose layout crosses the highlighted edges least (then all
+// edges least), of up to 40 (fewer for larger diagrams: about 600 junction
+// layouts in all), for diagrams up to kOrderJunctions junctions with a
+// highlight; otherwise dot's layout of the input as given.
+constexpr std::size_t kOrderJunctions = 80;
+
+DiagramLayout bestLayout(const LayoutInput& in) {
+  const bool search = in.orderForHighlights && in.junctions.size() <= kOrderJunctions &&
+                      std::find(in.highlighted.begin(), in.highlighted.end(), true) != in.highlighted.end();
+  DiagramLayout best = layoutVariant(in, 0);
+  if (!search) return best;
+  const int variants = static_cast<int>(std::clamp<std::size_t>(600 / std::max<std::size_t>(in.junctions.size(), 1), 6, 40));
+  LayoutCrossings fewest = countCrossings(best, in.highlighted);
+  for (int v = 1; v < variants; ++v) {
+    DiagramLayout lay = layoutVariant(in, v);
+    const LayoutCrossings c = countCrossings(lay, in.highlighted);
+    if (std::make_pair(c.highlighted, c.all) < std::make_pair(fewest.highlighted, fewest.all))
+      fewest = c, best = std::move(lay);
+  }
+  return best;
+}
+
+}  // namespace
+
+DiagramLayout layoutDiagram(const LayoutInput& in) {
+  std::lock_guard<std::mutex> lock(graphvizMutex);
+  return bestLayout(in);
+}
+
 std::string positionedDot(const LayoutInput& in) {
   std::lock_guard<std::mutex> lock(graphvizMutex);
-  const Laid laid(dotSource(in));
+  const Laid laid(dotSource(in, bestLayout(in).variant));
   char* data = nullptr;
   unsigned int length = 0;
   if (gvRenderData(laid.gvc, laid.g, "dot", &data, &length) != 0 || !data)

@@ -27,6 +27,11 @@ struct LayoutInput {
   std::vector<Card> cards;
   std::vector<Junction> junctions;
   double rankSeparation = 0.35, nodeSeparation = 0.25;  // inches, as dot has them
+  // The junctions of the highlighted trees (missing: not highlighted). With
+  // orderForHighlights, the layout orders the nodes within their ranks so
+  // that these edges cross as little as they can, before the others.
+  std::vector<bool> highlighted;
+  bool orderForHighlights = true;
   // How the exported DOT draws itself in Graphviz (`dot -Tpng`): labels and
   // colours. The layout ignores them (the boxes keep their sizes); empty:
   // boxes without labels.
@@ -49,12 +54,18 @@ struct DiagramLayout {
   // the parent card to the junction and from the junction to each child.
   std::vector<std::vector<Point>> up;
   std::vector<std::vector<std::vector<Point>>> down;
+  int variant = 0;  // the input order dot laid out (dotSource)
 };
 
-// The DOT text of the input (what dot lays out).
-std::string dotSource(const LayoutInput& in);
+// The DOT text of the input (what dot lays out), its cards and junctions
+// in the order of the variant (0: as given; see layoutDiagram).
+std::string dotSource(const LayoutInput& in, int variant = 0);
 
-// Lays out with dot. Throws RenderError when Graphviz fails.
+// Lays out with dot. With orderForHighlights and a highlighted junction,
+// dot lays out a few orders of the input (dot's crossing reduction depends
+// on it) and the layout whose highlighted edges cross least is kept (then
+// the one with the fewest crossings; render/LayoutCrossings). Throws
+// RenderError when Graphviz fails.
 DiagramLayout layoutDiagram(const LayoutInput& in);
 
 // The DOT text with the positions dot computed (Graphviz's "dot" output).

@@ -359,7 +359,8 @@ struct Viewer::Impl {
     now = 0;
     playing = false;
     if (diagramNode && rtt) rtt->removeChild(diagramNode.get());
-    diagramNode = nullptr;  // repainted at the next frame
+    diagramNode = nullptr;  // repainted at the next frame, laid out for what is shown:
+    diagramFollows = true;  // the window follows it again (at the zoom chosen)
     // The fields say what was asked for.
     const ViewerContent::Asked& a = c.asked;
     if (!a.release.empty()) release = a.release;
