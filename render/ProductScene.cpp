@@ -4,9 +4,12 @@
 #include <cmath>
 #include <limits>
 
+#include <osg/CullFace>
 #include <osg/Geode>
 #include <osg/Geometry>
 #include <osg/Material>
+
+#include "core/MeshQuality.hpp"
 
 namespace asmplan::render {
 
@@ -73,6 +76,13 @@ osg::ref_ptr<osg::Node> partNode(const Part& part) {
   material->setSpecular(osg::Material::FRONT_AND_BACK, osg::Vec4(0.25f, 0.25f, 0.25f, 1.0f));
   material->setShininess(osg::Material::FRONT_AND_BACK, 32.0f);
   geom->getOrCreateStateSet()->setAttributeAndModes(material.get());
+  // A closed surface facing outward shows only its front faces: culling the
+  // back ones halves what llvmpipe rasterises (an open or inside-out mesh
+  // keeps both sides).
+  const MeshQuality q = meshQuality(m);
+  if (q.closed() && q.volume > 0) {
+    geom->getOrCreateStateSet()->setAttributeAndModes(new osg::CullFace(osg::CullFace::BACK), osg::StateAttribute::ON);
+  }
   geode->addDrawable(geom.get());
   return geode;
 }

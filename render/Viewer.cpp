@@ -350,7 +350,7 @@ struct Viewer::Impl {
       std::array<float, 3> colour = p.parts[static_cast<std::size_t>(i)].colour;
       for (const auto& [parts, tint] : c.tints)
         if (parts.test(i)) paint(tint, 0.2f), colour = tint;
-      if (c.translucent.test(i)) t->setStateSet(seeThrough(colour, 0.35f).get());
+      if (c.translucent.test(i)) t->setStateSet(seeThrough(colour, 0.55f).get());
       t->setNodeMask(c.shown.any() && !c.shown.test(i) ? 0u : ~0u);
     }
     ghosted.assign(transforms.size(), 0);
