@@ -24,6 +24,7 @@
 #include "core/PrecedenceDiagram.hpp"
 #include "core/ProductAnalysis.hpp"
 #include "core/ProductImport.hpp"
+#include "core/RepresentationComparison.hpp"
 #include "core/StateGraph.hpp"
 #include "core/StorageComparison.hpp"
 #include "core/WeightTerms.hpp"
@@ -414,17 +415,11 @@ class Report {
     const JoinIndex joins(g_);
     const FixedSequence seq = parseFixedSequence(p(), joins, kFixedSequence, "fixed sequence");
     const PrecedenceDiagram diagram = parsePrecedenceDiagram(p(), kPrecedence, "precedence diagram");
-    const FixedSequenceRule fixed(seq);
-    const PrecedenceRule precedence(g_, p(), diagram);
-    const AndOrRule andor;
-    const MateRule* rules[3] = {&fixed, &precedence, &andor};
-    const int arms = 2;
+    RepresentationComparison reps(g_, p(), joins, seq, diagram, 2, 5000000);
     const auto orders = allOrders(p().partCount());
     std::vector<std::array<std::optional<int>, 3>> actions(orders.size());
-    for (int r = 0; r < 3; ++r) {
-      Workstation w(joins, *rules[r], arms, 5000000);
-      for (std::size_t o = 0; o < orders.size(); ++o) actions[o][static_cast<std::size_t>(r)] = w.leastActions(orders[o]);
-    }
+    for (int r = 0; r < RepresentationComparison::kCount; ++r)
+      for (std::size_t o = 0; o < orders.size(); ++o) actions[o][static_cast<std::size_t>(r)] = reps.leastActions(r, orders[o]);
     md_ << "## Table IV: opportunistic scheduling\n\n"
         << "A workstation with two manipulators and a parts buffer receives the four parts one at a time; each "
            "action (acquire, buffer, retrieve, mate) counts one. For each of the " << orders.size()
@@ -457,7 +452,7 @@ class Report {
     md_ << "\n\nThe AND/OR graph lets the workstation take whichever mate the arrivals make possible, so it "
            "never needs more actions than the other two, and on average fewer.\n\n"
         << "![Average actions per representation](table4-average-actions.png)\n\n";
-    writePng(scheduleChart(p().name, orders.size(), arms, averages), (dir_ / "table4-average-actions.png").string());
+    writePng(scheduleChart(p().name, orders.size(), reps.arms(), averages), (dir_ / "table4-average-actions.png").string());
   }
 
   struct StorageRow {

@@ -19,10 +19,9 @@
 #include "core/ArrivalOrders.hpp"
 #include "core/FixedSequence.hpp"
 #include "core/InputError.hpp"
-#include "core/MateCompletion.hpp"
-#include "core/OnlinePolicy.hpp"
 #include "core/PlanSearch.hpp"
 #include "core/PrecedenceDiagram.hpp"
+#include "core/RepresentationComparison.hpp"
 #include "core/Workstation.hpp"
 #include "render/RenderError.hpp"
 
@@ -39,40 +38,10 @@ struct ScheduleOptions {
   std::size_t maxStates = 5000000;
 };
 
-// One plan representation with its exact search and its online policy.
-struct Representation {
-  std::unique_ptr<MateRule> rule;
-  std::string obstacle;  // why no order can be completed; empty when they all can
-  std::unique_ptr<Workstation> exact;
-  std::unique_ptr<MateCompletion> completion;
-};
-
 struct Figure {
   std::optional<int> actions;
   std::vector<WorkstationAction> trace;
 };
-
-std::string blocksText(const AndOrGraph& g, const std::vector<std::uint32_t>& blocks) {
-  std::string s;
-  for (std::uint32_t b : blocks) s += (s.empty() ? "" : ", ") + g.nodeName(b);
-  return s;
-}
-
-std::string obstacleOf(const AndOrGraph& g, const std::string& name, MateCompletion& c, int arms,
-                       const FixedSequence* seq) {
-  if (seq)
-    for (std::size_t k = 0; k < seq->hyperarcs.size(); ++k)
-      if (const auto kids = g.arcChildren(seq->hyperarcs[k]); static_cast<int>(kids.size()) > arms)
-        return "mate " + std::to_string(k + 1) + " of the sequence joins " + std::to_string(kids.size()) +
-               " subassemblies at once; the workstation has " + std::to_string(arms) + " manipulators";
-  std::vector<std::uint32_t> singles;
-  for (int i = 0; i < g.partCount(); ++i) singles.push_back(static_cast<std::uint32_t>(g.findNode(PartSet::single(i))));
-  if (c.completable(singles, 0)) return {};
-  if (name == "andor")
-    return "no assembly plan uses only mates of at most " + std::to_string(arms) +
-           " subassemblies (one per manipulator)";
-  return "the diagram allows no mate that finishes the product: its mates stop at " + blocksText(g, c.deadEnd());
-}
 
 }  // namespace
 
@@ -130,16 +99,9 @@ Command addScheduleCommand(CLI::App& app) {
             if (!opts->precedence.empty()) diagram = parsePrecedenceDiagram(p, opts->precedence, "--precedence");
 
             const std::size_t maxStates = opts->maxStates;
-            std::vector<Representation> reps(3);
-            reps[0].rule = std::make_unique<FixedSequenceRule>(seq);
-            reps[1].rule = std::make_unique<PrecedenceRule>(g, p, diagram);
-            reps[2].rule = std::make_unique<AndOrRule>();
+            std::optional<RepresentationComparison> reps;
             try {
-              for (auto& r : reps) {
-                r.completion = std::make_unique<MateCompletion>(joins, *r.rule, opts->arms, maxStates);
-                r.obstacle = obstacleOf(g, r.rule->name(), *r.completion, opts->arms, &r == &reps[0] ? &seq : nullptr);
-                r.exact = std::make_unique<Workstation>(joins, *r.rule, opts->arms, maxStates);
-              }
+              reps.emplace(g, p, joins, seq, diagram, opts->arms, maxStates);
             } catch (const WorkstationLimit& e) {
               throw InputError(p.sourceFile, "", std::string(e.what()) + " (raise --max-states, or use fewer parts)");
             }
@@ -150,22 +112,20 @@ Command addScheduleCommand(CLI::App& app) {
             // With --time-limit: the orders done when it runs out are the result.
             std::size_t done = 0;
             for (std::size_t o = 0; o < orders.size() && !s.deadline.expired(); ++o, ++done)
-              for (std::size_t r = 0; r < 3; ++r) {
-                if (!reps[r].obstacle.empty()) continue;
+              for (int r = 0; r < RepresentationComparison::kCount; ++r) {
                 try {
-                  auto* trace = opts->actions ? &exact[o][r].trace : nullptr;
-                  exact[o][r].actions = reps[r].exact->leastActions(orders[o], trace);
+                  auto* trace = opts->actions ? &exact[o][static_cast<std::size_t>(r)].trace : nullptr;
+                  exact[o][static_cast<std::size_t>(r)].actions = reps->leastActions(r, orders[o], trace);
                   if (opts->online) {
-                    auto* otrace = opts->actions ? &online[o][r].trace : nullptr;
-                    online[o][r].actions =
-                        onlineActions(joins, *reps[r].rule, *reps[r].completion, opts->arms, orders[o], otrace);
+                    auto* otrace = opts->actions ? &online[o][static_cast<std::size_t>(r)].trace : nullptr;
+                    online[o][static_cast<std::size_t>(r)].actions = reps->onlineActions(r, orders[o], otrace);
                   }
                 } catch (const WorkstationLimit& e) {
                   std::string order;
                   for (int i : orders[o]) order += (order.empty() ? "" : ",") + p.parts[i].name;
                   throw InputError("--max-states", std::to_string(maxStates),
-                                   std::string(e.what()) + " (" + reps[r].rule->name() + ", order " + order +
-                                       "); raise --max-states or use fewer parts");
+                                   std::string(e.what()) + " (" + RepresentationComparison::key(r) + ", order " +
+                                       order + "); raise --max-states or use fewer parts");
                 }
               }
 
@@ -183,7 +143,8 @@ Command addScheduleCommand(CLI::App& app) {
               exact.resize(done);
               online.resize(done);
             }
-            const char* names[3] = {"fixed", "precedence", "andor"};
+            const char* names[3] = {RepresentationComparison::key(0), RepresentationComparison::key(1),
+                                    RepresentationComparison::key(2)};
             auto average = [&](const std::vector<std::vector<Figure>>& f, std::size_t r) -> std::optional<double> {
               long long sum = 0, count = 0;
               for (const auto& row : f)
@@ -235,8 +196,8 @@ Command addScheduleCommand(CLI::App& app) {
                   e["online"] = on;
                 }
                 J reasons = J::object();
-                for (std::size_t r = 0; r < 3; ++r)
-                  if (!reps[r].obstacle.empty()) reasons[names[r]] = reps[r].obstacle;
+                for (int r = 0; r < RepresentationComparison::kCount; ++r)
+                  if (!reps->obstacle(r).empty()) reasons[names[r]] = reps->obstacle(r);
                 if (!reasons.empty()) e["reasons"] = reasons;
                 if (opts->actions) {
                   J acts;
@@ -263,8 +224,8 @@ Command addScheduleCommand(CLI::App& app) {
             if (!partial.empty()) std::cout << "  partial result: " << partial << "\n";
             std::cout << "  fixed sequence:     " << fixedSequenceText(g, seq) << "\n";
             std::cout << "  precedence diagram: " << precedenceDiagramText(p, diagram) << "\n";
-            for (std::size_t r = 0; r < 3; ++r)
-              if (!reps[r].obstacle.empty()) std::cout << "  " << names[r] << ": cannot complete: " << reps[r].obstacle << "\n";
+            for (int r = 0; r < RepresentationComparison::kCount; ++r)
+              if (!reps->obstacle(r).empty()) std::cout << "  " << names[r] << ": cannot complete: " << reps->obstacle(r) << "\n";
             auto cell = [](const std::optional<int>& v) { return v ? std::to_string(*v) : std::string("-"); };
             const auto avgCell = averageText;
             const int w = 12;

@@ -34,6 +34,7 @@ struct ViewOptions {
   bool window = false;
   int antialias = 0;  // 0: 2 headless, 1 in a window
   int width = 1280, height = 720;
+  std::size_t maxStates = 5000000;
 };
 
 std::string readText(const std::string& path) {
@@ -293,6 +294,10 @@ Command addViewCommand(CLI::App& app) {
               "PIXELS");
   checkNumber(sub->add_option("--height", opts->height, "the window's height in pixels (default 720)"), 64, 4096, true,
               "PIXELS");
+  checkNumber(sub->add_option("--max-states", opts->maxStates,
+                              "at most this many search states for one arrival order when scheduling")
+                  ->capture_default_str(),
+              1000, 2e8, true, "N");
   return {sub, [opts]() -> int {
             const bool scripted = !opts->script.empty(), windowed = !scripted || opts->window;
             if (scripted && opts->out.empty()) throw InputError("--out", "", "a script needs --out DIR for its screenshots");
@@ -308,7 +313,7 @@ Command addViewCommand(CLI::App& app) {
             const Product& p = s.analysis->product();
             const AndOrGraph whole = unsplit ? wholeProductGraph(p, s.analysis->directions()) : AndOrGraph{};
             const AndOrGraph& g = unsplit ? whole : s.built.graph;
-            ViewerSession session(*s.analysis, g, scripted ? opts->script : std::string("the panels"));
+            ViewerSession session(*s.analysis, g, scripted ? opts->script : std::string("the panels"), opts->maxStates);
             if (!session.hasPlan()) {
               const std::string why = unsplit ? s.built.message : noPlanReason(p, g);
               if (!unsplit) std::cerr << "asmplan: no assembly plan exists for " << p.name << ": " << why << "\n";

@@ -1,6 +1,7 @@
 #include "app/ViewerSession.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <set>
 
 #include "app/PlanSelection.hpp"
@@ -11,6 +12,7 @@
 #include "core/NoPlanReason.hpp"
 #include "core/PartSetSyntax.hpp"
 #include "core/PrecedenceDiagram.hpp"
+#include "core/RepresentationComparison.hpp"
 #include "core/SplitExplanation.hpp"
 #include "core/Storyboard.hpp"
 #include "core/Workstation.hpp"
@@ -25,8 +27,9 @@ constexpr std::size_t kInfoLines = 8;  // the reason for no plan, in the info pa
 
 }  // namespace
 
-ViewerSession::ViewerSession(const ProductAnalysis& analysis, const AndOrGraph& g, std::string file)
-    : analysis_(analysis), p_(analysis.product()), g_(g), file_(std::move(file)) {
+ViewerSession::ViewerSession(const ProductAnalysis& analysis, const AndOrGraph& g, std::string file,
+                             std::size_t maxStates)
+    : maxStates_(maxStates), analysis_(analysis), p_(analysis.product()), g_(g), file_(std::move(file)) {
   if (!p_.hasGeometry) throw InputError(p_.sourceFile, "", "this product has no geometry (meshes) to view");
   PlanOptions ko;
   ko.k = kListed;
@@ -218,21 +221,32 @@ bool ViewerSession::apply(const ScriptAction& a) {
       // The fixed sequence and the precedence diagram of the selected plan.
       const int planNo = selected >= 1 ? selected : 1;
       const Plan& plan = kbest_.plans[static_cast<std::size_t>(planNo - 1)];
-      const FixedSequenceRule fixed(sequenceOfPlan(plan));
-      const PrecedenceRule precedence(g, p, diagramOfTree(g, p, plan));
-      const AndOrRule andor;
+      auto tooLarge = [&](const WorkstationLimit& e) {
+        return InputError(file, place, std::string(e.what()) + " (raise --max-states, or use fewer parts)");
+      };
+      std::optional<RepresentationComparison> compared;
+      try {
+        compared.emplace(g, p, joins, sequenceOfPlan(plan), diagramOfTree(g, p, plan), kArms, maxStates_);
+      } catch (const WorkstationLimit& e) {
+        throw tooLarge(e);
+      }
+      RepresentationComparison& reps = *compared;
       std::string names;
       for (int i : order) names += (names.empty() ? "" : ",") + p.parts[static_cast<std::size_t>(i)].name;
       fresh();
       c_.title = "opportunistic scheduling, " + std::to_string(kArms) + " manipulators";
       c_.info = {"arrival order " + names, "sequence and diagram of plan " + std::to_string(planNo)};
       c_.asked.order = names;
-      for (const MateRule* rule : std::initializer_list<const MateRule*>{&fixed, &precedence, &andor}) {
-        Workstation ws(joins, *rule, kArms, 5000000);
+      for (int r = 0; r < RepresentationComparison::kCount; ++r) {
         std::vector<WorkstationAction> trace;
-        const auto n = ws.leastActions(order, &trace);
+        std::optional<int> n;
+        try {
+          n = reps.leastActions(r, order, &trace);
+        } catch (const WorkstationLimit& e) {
+          throw tooLarge(e);
+        }
         render::ScheduleChart chart;
-        chart.name = rule == &fixed ? "fixed sequence" : rule == &precedence ? "precedence diagram" : "AND/OR graph";
+        chart.name = RepresentationComparison::title(r);
         chart.arms = kArms;
         if (!n) {
           chart.summary = "cannot finish";
@@ -254,7 +268,7 @@ bool ViewerSession::apply(const ScriptAction& a) {
             chart.actions.push_back(act);
           }
         }
-        c_.info.push_back(chart.name + ": " + chart.summary);
+        c_.info.push_back(chart.name + ": " + chart.summary + (reps.obstacle(r).empty() ? "" : ": " + reps.obstacle(r)));
         c_.schedules.push_back(chart);
       }
       return true;

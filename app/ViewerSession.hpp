@@ -19,7 +19,9 @@ class ViewerSession {
  public:
   // Throws InputError when the product has no geometry; `file` names the
   // script (or the panels) in error messages. Both must outlive the session.
-  ViewerSession(const ProductAnalysis& analysis, const AndOrGraph& g, std::string file);
+  // maxStates bounds a scheduling comparison's search (as schedule's --max-states).
+  ViewerSession(const ProductAnalysis& analysis, const AndOrGraph& g, std::string file,
+                std::size_t maxStates = 5000000);
 
   // The best plans exist (PlanStatus::Solved), else why not.
   bool hasPlan() const { return kbest_.status == PlanStatus::Solved; }
@@ -39,6 +41,7 @@ class ViewerSession {
   const render::ViewerContent& content() const { return c_; }
 
  private:
+  std::size_t maxStates_;
   void selectPlan(int n, const std::string& place);
   void listPlans(int selected);
 

@@ -38,6 +38,7 @@ add_library(asmplan_core STATIC
   ModularCounts.cpp
   NoPlanReason.cpp
   OnlinePolicy.cpp
+  RepresentationComparison.cpp
   PartSetSyntax.cpp
   Plan.cpp
   PlanCosts.cpp

@@ -24,6 +24,7 @@ add_executable(asmplan_core_tests
   core/PartSetTest.cpp
   core/PlanSearchTest.cpp
   core/ScheduleTest.cpp
+  core/RepresentationComparisonTest.cpp
   core/ProductLoaderTest.cpp
   core/StepMotionsTest.cpp
   core/StoryboardTest.cpp
