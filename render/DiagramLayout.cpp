@@ -216,7 +216,16 @@ DiagramLayout layoutVariant(const LayoutInput& in, int variant) {
 // highlight; otherwise dot's layout of the input as given.
 constexpr std::size_t kOrderJunctions = 80;
 
-DiagramLayout bestLayout(const LayoutInput& in) {
+DiagramLayout bestLayout(const LayoutInput& labelled) {
+  // Laid out as boxes without labels (the same layout: the sizes are fixed).
+  // Graphviz 2.42's text sizing reads a font name freed with an earlier
+  // context when a second labelled graph is laid out in one process, so
+  // only positionedDot's one final layout has labels.
+  LayoutInput in = labelled;
+  in.cardStyle.clear();
+  in.junctionStyle.clear();
+  in.upStyle.clear();
+  in.downStyle.clear();
   const bool search = in.orderForHighlights && in.junctions.size() <= kOrderJunctions &&
                       std::find(in.highlighted.begin(), in.highlighted.end(), true) != in.highlighted.end();
   DiagramLayout best = layoutVariant(in, 0);
