@@ -22,7 +22,6 @@
 #include "core/InputError.hpp"
 #include "core/NoPlanReason.hpp"
 #include "render/AnimationExport.hpp"
-#include "render/RenderError.hpp"
 
 namespace asmplan::app {
 
@@ -175,9 +174,6 @@ Command addAnimateCommand(CLI::App& app) {
               std::snprintf(timing, sizeof timing, " in %.1f s, %.0f frames/s", took, r.frames / std::max(took, 1e-6));
               std::cout << "wrote " << opts->out << ": " << r.frames << " frames, " << sb.duration << " s (" << r.codec
                         << ")" << timing << "\n";
-            } catch (const render::RenderError& e) {
-              std::cerr << "asmplan: animate: " << e.what() << "\n";
-              return kBadInput;
             } catch (const Interrupted&) {
               std::cerr << "asmplan: animate: interrupted; nothing was written\n";
               return 128 + stopSignal();

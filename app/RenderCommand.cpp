@@ -17,7 +17,6 @@
 #include "render/Diagram.hpp"
 #include "render/Image.hpp"
 #include "render/StateGraphDiagram.hpp"
-#include "render/RenderError.hpp"
 
 namespace asmplan::app {
 
@@ -55,14 +54,7 @@ int renderStates(const AndOrGraph& g, const RenderOptions& opts) {
   render::StateGraphDiagramOptions o;
   o.title = opts.title;
   o.antialias = opts.antialias;
-  std::string bytes;
-  try {
-    bytes = render::encodePng(render::renderStateGraphImage(g, *states, o));
-  } catch (const render::RenderError& e) {
-    std::cerr << "asmplan: render: " << e.what() << "\n";
-    return kBadInput;
-  }
-  writeOutput(opts.out, bytes);
+  writeOutput(opts.out, render::encodePng(render::renderStateGraphImage(g, *states, o)));
   return kOk;
 }
 
@@ -150,13 +142,7 @@ Command addRenderCommand(CLI::App& app) {
             o.width = opts->width;
             o.height = opts->height;
             o.antialias = opts->antialias;
-            std::string bytes;
-            try {
-              bytes = render::renderDiagram(p, g, o, format);
-            } catch (const render::RenderError& e) {
-              std::cerr << "asmplan: render: " << e.what() << "\n";
-              return kBadInput;
-            }
+            const std::string bytes = render::renderDiagram(p, g, o, format);
             writeOutput(opts->out, bytes, noPlan.empty() ? "" : " (no plan: the cards marked stuck cannot be taken apart)");
             return kOk;
           }};

@@ -12,7 +12,6 @@
 #include "app/PaperReport.hpp"
 #include "core/InputError.hpp"
 #include "core/TemporaryOutput.hpp"
-#include "render/RenderError.hpp"
 
 namespace asmplan::app {
 
@@ -102,12 +101,7 @@ Command addReproduceCommand(CLI::App& app) {
             }
             const fs::path out(opts->out);
             checkReplaceable(out);
-            try {
-              writeReport(out, o);
-            } catch (const render::RenderError& e) {
-              std::cerr << "asmplan: reproduce: " << e.what() << "\n";
-              return kBadInput;
-            }
+            writeReport(out, o);
             std::cout << "wrote " << (out / "index.md").string() << "\n";
             return kOk;
           }};

@@ -23,7 +23,6 @@
 #include "core/PrecedenceDiagram.hpp"
 #include "core/RepresentationComparison.hpp"
 #include "core/Workstation.hpp"
-#include "render/RenderError.hpp"
 
 namespace asmplan::app {
 
@@ -155,12 +154,7 @@ Command addScheduleCommand(CLI::App& app) {
             if (!opts->chart.empty()) {
               std::array<std::optional<double>, 3> averages;
               for (std::size_t r = 0; r < 3; ++r) averages[r] = average(exact, r);
-              try {
-                writePng(scheduleChart(p.name, orders.size(), opts->arms, averages), opts->chart);
-              } catch (const render::RenderError& e) {
-                std::cerr << "asmplan: schedule: " << e.what() << "\n";
-                return kBadInput;
-              }
+              writePng(scheduleChart(p.name, orders.size(), opts->arms, averages), opts->chart);
             }
             auto orderNames = [&](const ArrivalOrder& o) {
               std::vector<std::string> v;

@@ -20,7 +20,6 @@
 #include "core/AndOrGraphBuilder.hpp"
 #include "core/InputError.hpp"
 #include "core/NoPlanReason.hpp"
-#include "render/RenderError.hpp"
 #include "render/ScreenWindow.hpp"
 #include "render/Viewer.hpp"
 
@@ -321,7 +320,7 @@ Command addViewCommand(CLI::App& app) {
             }
             const int antialias = opts->antialias ? opts->antialias : windowed ? 1 : 2;
             RemovedIfEmpty createdOut;
-            try {
+            {
               std::optional<render::ScreenWindow> window;
               if (windowed) window.emplace(opts->width, opts->height, "asmplan view: " + p.name);
               // Only once the window is open: a failure before leaves nothing
@@ -347,9 +346,6 @@ Command addViewCommand(CLI::App& app) {
               }
               std::cout << "wrote " << shots << " screenshot" << (shots == 1 ? "" : "s") << " into " << opts->out << "\n";
               createdOut.dir.clear();  // kept
-            } catch (const render::RenderError& e) {
-              std::cerr << "asmplan: view: " << e.what() << "\n";
-              return kBadInput;
             }
             return kOk;
           }};

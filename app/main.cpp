@@ -10,6 +10,7 @@
 #include "core/ClosestName.hpp"
 #include "core/InputError.hpp"
 #include "core/WorkerThreads.hpp"
+#include "render/RenderError.hpp"
 
 int main(int argc, char** argv) {
   using namespace asmplan;
@@ -73,8 +74,15 @@ int main(int argc, char** argv) {
     return app::kBadInput;
   }
   try {
-    for (auto& c : commands)
-      if (c.parser->parsed()) return c.run();
+    for (auto& c : commands) {
+      if (!c.parser->parsed()) continue;
+      try {
+        return c.run();
+      } catch (const render::RenderError& e) {  // this machine cannot draw: said the same way by every command
+        std::cerr << "asmplan: " << c.parser->get_name() << ": " << e.what() << "\n";
+        return app::kBadInput;
+      }
+    }
     return app::kBadInput;
   } catch (const InputError& e) {
     std::cerr << "asmplan: " << e.what() << "\n";
