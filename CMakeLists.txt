@@ -8,13 +8,17 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# The commands are linked into the modules the asmplan binary loads
+# (app/CommandModules.hpp), so every library is position-independent; no
+# symbol is interposed, which lets the compiler inline as it would without.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(ASMPLAN_WERROR "Treat warnings as errors" ON)
 option(ASMPLAN_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(ASMPLAN_BENCHMARKS "Build the Google Benchmark binaries under bench/" ON)
 option(ASMPLAN_FUZZ "Build only the core and the libFuzzer targets (clang)" OFF)
 
-add_compile_options(-Wall -Wextra)
+add_compile_options(-Wall -Wextra -fno-semantic-interposition)
 # GCC 12 reports false -Wrestrict errors inside std::string concatenation at
 # -O2/-O3 (GCC bug 105651); the warning says nothing about our code.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

@@ -13,7 +13,7 @@
 #include "app/NumberCheck.hpp"
 #include "app/ProductArgument.hpp"
 #include "core/AtomicFile.hpp"
-#include "core/CadAssembly.hpp"
+#include "core/FileKinds.hpp"
 #include "core/InputError.hpp"
 #include "core/MeshWriter.hpp"
 #include "core/GreedyDisassembly.hpp"
@@ -123,7 +123,7 @@ int checkPlans(const ImportedProduct& imp, const fs::path& out) {
 
 }  // namespace
 
-Command addImportCommand(CLI::App& app) {
+Command addImportCommand(CLI::App& app, const FullModuleServices& full) {
   auto opts = std::make_shared<ImportCliOptions>();
   CLI::App* sub = app.add_subcommand("import", "make a product folder from meshes, with liaisons found from contacts");
   sub->add_option("MESHES", opts->source,
@@ -141,7 +141,7 @@ Command addImportCommand(CLI::App& app) {
   sub->add_flag("--no-stability", opts->noStability, "propose no gravity direction and base (every connected subassembly stands)");
   sub->add_flag("--no-check", opts->noCheck, "do not plan the product once it is written (the check takes up to a minute)");
   sub->add_flag("--flatten", opts->flatten, "a STEP or IGES file's subassemblies are not declared (every part planned at one level)");
-  return {sub, [opts]() -> int {
+  return {sub, [opts, readCad = full.readCad]() -> int {
             const fs::path out(opts->out);
             if (fs::exists(out) && !opts->replace)
               throw InputError(opts->out, "--out", "already exists: give a new folder, or --replace (nothing was changed)");
@@ -155,7 +155,7 @@ Command addImportCommand(CLI::App& app) {
             o.flatten = opts->flatten;
             o.stability = !opts->noStability;
             o.analyse = !opts->noCheck;
-            o.readCad = [](const std::string& file) { return readCadAssembly(file); };
+            o.readCad = readCad;
             const ImportedProduct imp = importProduct(opts->source, o);
             printWarnings(imp.product);
             const fs::path parent = out.has_parent_path() ? out.parent_path() : fs::path(".");
@@ -214,6 +214,9 @@ Command addImportCommand(CLI::App& app) {
                       << " s; every liaison is a guess from the geometry (\"detected\"): review them\n";
             if (opts->noCheck || imp.components.size() > 1) return imp.components.size() > 1 ? kNoPlan : kOk;
             return checkPlans(imp, out);
+          },
+          [opts, cad = bool(full.readCad)] {
+            return !cad && isCadFileName(opts->source) && !fs::is_directory(opts->source);
           }};
 }
 

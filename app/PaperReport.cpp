@@ -1,5 +1,7 @@
 #include "app/PaperReport.hpp"
 
+#include "app/AverageText.hpp"
+
 #include <algorithm>
 #include <array>
 #include <filesystem>
@@ -7,6 +9,7 @@
 #include <sstream>
 
 #include "app/AnimationRequest.hpp"
+#include "app/AverageText.hpp"
 #include "app/DiagramRequest.hpp"
 #include "app/PlanSelection.hpp"
 #include "app/ProductArgument.hpp"

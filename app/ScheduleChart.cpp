@@ -1,18 +1,9 @@
 #include "app/ScheduleChart.hpp"
 
-#include <iomanip>
-#include <sstream>
-
+#include "app/AverageText.hpp"
 #include "render/BarChart.hpp"
 
 namespace asmplan::app {
-
-std::string averageText(const std::optional<double>& average) {
-  if (!average) return "-";
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(3) << *average;
-  return os.str();
-}
 
 render::Image scheduleChart(const std::string& product, std::size_t orders, int arms,
                             const std::array<std::optional<double>, 3>& averages) {

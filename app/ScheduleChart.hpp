@@ -11,9 +11,6 @@
 
 namespace asmplan::app {
 
-// "9.833"; "-" when no order was completed.
-std::string averageText(const std::optional<double>& average);
-
 // averages: fixed, precedence, andor (nullopt: none completed).
 render::Image scheduleChart(const std::string& product, std::size_t orders, int arms,
                             const std::array<std::optional<double>, 3>& averages);

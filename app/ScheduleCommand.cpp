@@ -10,11 +10,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/AverageText.hpp"
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
 #include "app/NumberCheck.hpp"
 #include "app/GraphSession.hpp"
-#include "app/ScheduleChart.hpp"
 #include "core/AtomicFile.hpp"
 #include "core/ArrivalOrders.hpp"
 #include "core/FixedSequence.hpp"
@@ -44,7 +44,7 @@ struct Figure {
 
 }  // namespace
 
-Command addScheduleCommand(CLI::App& app) {
+Command addScheduleCommand(CLI::App& app, const FullModuleServices& full) {
   auto opts = std::make_shared<ScheduleOptions>();
   CLI::App* sub = app.add_subcommand(
       "schedule", "least workstation actions per arrival order: fixed sequence, precedence diagram, AND/OR graph");
@@ -64,7 +64,7 @@ Command addScheduleCommand(CLI::App& app) {
               1000, 2e8, true, "N");
   sub->add_flag("--json", opts->json, "print the result as JSON");
   sub->add_option("--chart", opts->chart, "also draw the averages as a bar chart into this PNG file");
-  return {sub, [opts]() -> int {
+  return {sub, [opts, writeChart = full.writeScheduleChart]() -> int {
             if (!opts->chart.empty()) {
               std::string ext = std::filesystem::path(opts->chart).extension().string();
               for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -154,7 +154,7 @@ Command addScheduleCommand(CLI::App& app) {
             if (!opts->chart.empty()) {
               std::array<std::optional<double>, 3> averages;
               for (std::size_t r = 0; r < 3; ++r) averages[r] = average(exact, r);
-              writePng(scheduleChart(p.name, orders.size(), opts->arms, averages), opts->chart);
+              writeChart(p.name, orders.size(), opts->arms, averages, opts->chart);
             }
             auto orderNames = [&](const ArrivalOrder& o) {
               std::vector<std::string> v;
@@ -262,7 +262,8 @@ Command addScheduleCommand(CLI::App& app) {
               std::cout << "(" << orders.size() << " orders: --json lists each one)\n";
             if (!opts->chart.empty()) std::cout << "wrote " << opts->chart << "\n";
             return kOk;
-          }};
+          },
+          [opts, drawn = bool(full.writeScheduleChart)] { return !opts->chart.empty() && !drawn; }};
 }
 
 }  // namespace asmplan::app

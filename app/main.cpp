@@ -1,97 +1,65 @@
 // asmplan: assembly planning with AND/OR graphs.
+//
+// The one command a user runs. It holds no command itself: it loads the
+// module its command needs (app/CommandModules.hpp) and hands it the command
+// line, so that a command which draws nothing starts without loading the
+// renderer's two hundred shared libraries.
+#include <dlfcn.h>
+#include <unistd.h>
+
+#include <filesystem>
 #include <iostream>
 #include <string>
-#include <vector>
+#include <system_error>
 
-#include "app/Command.hpp"
+#include "app/CommandModules.hpp"
 #include "app/ExitCodes.hpp"
-#include "app/StopSignal.hpp"
-#include "app/UnknownOption.hpp"
-#include "core/ClosestName.hpp"
-#include "core/InputError.hpp"
-#include "core/WorkerThreads.hpp"
-#include "render/RenderError.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace asmplan::app;
+
+// The folder of the modules, beside the folder of this binary.
+fs::path moduleFolder(const char* argv0) {
+  std::error_code ec;
+  fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) self = fs::absolute(argv0, ec);
+  return (self.parent_path() / kModuleFolder).lexically_normal();
+}
+
+int runModule(const fs::path& folder, const char* name, int argc, char** argv) {
+  const fs::path file = folder / name;
+  std::error_code ec;
+  if (!fs::exists(file, ec)) {
+    std::cerr << "asmplan: its module " << name << " is not in " << kModuleFolder
+              << " beside the binary (copy or install the build's bin/ and lib/ folders together)\n";
+    return kBadInput;
+  }
+  // The full module's libraries join the global scope: OSG finds GL
+  // functions by name there (dlsym), and they must be libOSMesa's, which the
+  // module lists first, not glvnd's libGL stubs.
+  const bool full = std::string(name) == kFullModule;
+  void* module = dlopen(file.c_str(), RTLD_NOW | (full ? RTLD_GLOBAL : RTLD_LOCAL));
+  if (!module) {
+    std::cerr << "asmplan: internal error: cannot load its module: " << dlerror() << "\n";
+    return kInternal;
+  }
+  using Entry = int (*)(int, char**);
+  const auto entry = reinterpret_cast<Entry>(dlsym(module, kModuleEntry));
+  if (!entry) {
+    std::cerr << "asmplan: internal error: cannot load its module: " << dlerror() << "\n";
+    return kInternal;
+  }
+  return entry(argc, argv);  // the module stays loaded: its static objects live until exit
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  using namespace asmplan;
-  app::installStopHandling();
-  CLI::App cli{"asmplan: the AND/OR graph of a product's assembly plans and its exact counts and searches"};
-  cli.name("asmplan");
-  cli.require_subcommand(1);
-  cli.set_version_flag("-V,--version", std::string("asmplan ") + ASMPLAN_VERSION, "print the version and exit");
-  std::vector<app::Command> commands{
-      app::addGraphCommand(cli),    app::addPartsCommand(cli),   app::addCountCommand(cli),   app::addExplainCommand(cli),
-      app::addBlockingCommand(cli), app::addClusterCommand(cli), app::addImportCommand(cli),
-      app::addPlanCommand(cli),     app::addScheduleCommand(cli), app::addRenderCommand(cli),
-      app::addAnimateCommand(cli),  app::addViewCommand(cli),     app::addReproduceCommand(cli), app::addCompletionCommand(cli),
-      app::addManualCommand(cli)};
-  // The first word names a command: say so when it does not, and list them.
-  std::string known;
-  std::vector<std::string> names;
-  for (const auto& c : commands) {
-    known += (known.empty() ? "" : ", ") + c.parser->get_name();
-    names.push_back(c.parser->get_name());
-  }
-  if (argc == 1) {
-    std::cerr << "asmplan: give a command: " << known << " (see asmplan --help)\n";
-    return app::kBadInput;
-  }
-  if (argv[1][0] != '-') {
-    bool found = false;
-    for (const auto& c : commands) found = found || c.parser->get_name() == argv[1];
-    if (!found) {
-      const std::string near = closestName(argv[1], names);
-      std::cerr << "asmplan: unknown command \"" << argv[1] << "\""
-                << (near.empty() ? "" : ": did you mean \"" + near + "\"?") << " (the commands: " << known
-                << "; see asmplan --help)\n";
-      return app::kBadInput;
-    }
-  }
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return cli.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return cli.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return cli.exit(e);
-  } catch (const CLI::ExtrasError& e) {
-    std::cerr << "asmplan: " << app::unexpectedArguments(cli, e) << "\n";
-    return app::kBadInput;
-  } catch (const CLI::ParseError& e) {
-    std::string help = "asmplan --help";
-    for (const CLI::App* sub : cli.get_subcommands()) help = "asmplan " + sub->get_name() + " --help";
-    std::string what = e.what();
-    // CLI11 says "--fps: 1 required FPS (1 to 120, default 30) missing".
-    if (const std::size_t colon = what.find(": "); what.size() > 8 && what.ends_with(" missing") &&
-                                                   colon != std::string::npos && what.find(" required ") != std::string::npos)
-      what = what.substr(0, colon) + ": its value is missing (write it after the option)";
-    std::cerr << "asmplan: " << what << " (see " << help << ")\n";
-    return app::kBadInput;
-  }
-  if (const std::string why = workerThreadsProblem(); !why.empty()) {
-    std::cerr << "asmplan: " << why << "\n";
-    return app::kBadInput;
-  }
-  try {
-    for (auto& c : commands) {
-      if (!c.parser->parsed()) continue;
-      try {
-        return c.run();
-      } catch (const render::RenderError& e) {  // this machine cannot draw: said the same way by every command
-        std::cerr << "asmplan: " << c.parser->get_name() << ": " << e.what() << "\n";
-        return app::kBadInput;
-      }
-    }
-    return app::kBadInput;
-  } catch (const InputError& e) {
-    std::cerr << "asmplan: " << e.what() << "\n";
-    return app::kBadInput;
-  } catch (const std::bad_alloc&) {
-    std::cerr << "asmplan: out of memory\n";
-    return app::kInternal;
-  } catch (const std::exception& e) {
-    std::cerr << "asmplan: internal error: " << e.what() << "\n";
-    return app::kInternal;
-  }
+  const fs::path folder = moduleFolder(argv[0]);
+  const bool drawing = argc > 1 && fullModuleCommand(argv[1]) != nullptr;
+  const int code = runModule(folder, drawing ? kFullModule : kPlanningModule, argc, argv);
+  if (code == kNeedsFullModule) return runModule(folder, kFullModule, argc, argv);
+  return code;
 }

@@ -29,3 +29,10 @@ target_compile_definitions(asmplan_bench_viewer PRIVATE ASMPLAN_SOURCE_DIR="${PR
 add_executable(asmplan_bench_import ImportBench.cpp)
 target_link_libraries(asmplan_bench_import PRIVATE asmplan::core benchmark::benchmark)
 target_compile_definitions(asmplan_bench_import PRIVATE ASMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The whole asmplan process, as a user runs it (start-up included).
+add_executable(asmplan_bench_startup StartupBench.cpp)
+target_link_libraries(asmplan_bench_startup PRIVATE benchmark::benchmark)
+target_compile_definitions(asmplan_bench_startup PRIVATE
+  ASMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ASMPLAN_BINARY="$<TARGET_FILE:asmplan>")
+add_dependencies(asmplan_bench_startup asmplan)

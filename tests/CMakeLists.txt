@@ -41,13 +41,13 @@ target_link_libraries(asmplan_app_tests PRIVATE asmplan_test_support asmplan::re
 target_compile_definitions(asmplan_app_tests PRIVATE
   ASMPLAN_BINARY="$<TARGET_FILE:asmplan>" ASMPLAN_MAKE_SIMPLE="$<TARGET_FILE:asmplan-make-simple>"
   ASMPLAN_MAKE_STEP="$<TARGET_FILE:asmplan-make-step>" ASMPLAN_MAKE_BOLTED="$<TARGET_FILE:asmplan-make-bolted>")
-add_dependencies(asmplan_app_tests asmplan asmplan-make-simple asmplan-make-step asmplan-make-bolted)
+add_dependencies(asmplan_app_tests asmplan asmplan_manual asmplan-make-simple asmplan-make-step asmplan-make-bolted)
 gtest_discover_tests(asmplan_app_tests PROPERTIES LABELS app DISCOVERY_TIMEOUT 60)
 
 # Renderer tests: headless GL on OSMesa (label gl), golden images in tests/golden.
 pkg_check_modules(LIBAV_TESTS REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
 add_executable(asmplan_render_tests render/GoldenTest.cpp render/LayoutCrossingsTest.cpp render/AnimationTest.cpp render/ViewerTest.cpp render/PaperFiguresTest.cpp support/GoldenImage.cpp)
-target_link_libraries(asmplan_render_tests PRIVATE asmplan_test_support asmplan_app PkgConfig::LIBAV_TESTS GTest::gtest_main)
+target_link_libraries(asmplan_render_tests PRIVATE asmplan_test_support asmplan_app_full PkgConfig::LIBAV_TESTS GTest::gtest_main)
 target_compile_definitions(asmplan_render_tests PRIVATE ASMPLAN_BINARY="$<TARGET_FILE:asmplan>")
 add_dependencies(asmplan_render_tests asmplan)
 gtest_discover_tests(asmplan_render_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)

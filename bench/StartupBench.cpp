@@ -1,0 +1,97 @@
+// The asmplan process as a user meets it: start-up, the command, its output
+// and exit, timed from outside (posix_spawn to waitpid), median of 10. Each
+// case also counts the shared libraries the process loaded, modules included
+// (the dynamic loader's own report, LD_DEBUG=files, taken once and untimed).
+#include <benchmark/benchmark.h>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+#include <vector>
+
+extern char** environ;
+
+namespace {
+
+// Runs asmplan with these arguments, output to /dev/null; its exit code.
+int runAsmplan(const std::vector<std::string>& args, const std::vector<std::string>& extraEnv = {}) {
+  std::vector<std::string> argv{ASMPLAN_BINARY};
+  argv.insert(argv.end(), args.begin(), args.end());
+  std::vector<char*> cargv;
+  for (auto& a : argv) cargv.push_back(a.data());
+  cargv.push_back(nullptr);
+  std::vector<std::string> env;
+  for (char** e = environ; *e; ++e) env.emplace_back(*e);
+  env.insert(env.end(), extraEnv.begin(), extraEnv.end());
+  std::vector<char*> cenv;
+  for (auto& e : env) cenv.push_back(e.data());
+  cenv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  const int failed = posix_spawn(&pid, cargv[0], &actions, nullptr, cargv.data(), cenv.data());
+  posix_spawn_file_actions_destroy(&actions);
+  if (failed) return -1;
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// The shared objects the dynamic loader mapped for this command line.
+int loadedLibraries(const std::vector<std::string>& args) {
+  const auto base = std::filesystem::temp_directory_path() / ("asmplan-startup-" + std::to_string(getpid()));
+  runAsmplan(args, {"LD_DEBUG=files", "LD_DEBUG_OUTPUT=" + base.string()});
+  std::set<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(base.parent_path())) {
+    if (e.path().filename().string().rfind(base.filename().string() + ".", 0) != 0) continue;
+    std::ifstream in(e.path());
+    for (std::string line; std::getline(in, line);) {
+      const auto at = line.find("file=");
+      if (at == std::string::npos || line.find("generating link map") == std::string::npos) continue;
+      files.insert(line.substr(at + 5, line.find(' ', at) - at - 5));
+    }
+    std::filesystem::remove(e.path());
+  }
+  return static_cast<int>(files.size());
+}
+
+void BM_Process(benchmark::State& state, const std::vector<std::string>& args) {
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    const int code = runAsmplan(args);
+    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    if (code != 0) {
+      state.SkipWithError("asmplan failed");
+      return;
+    }
+  }
+  state.counters["libraries"] = loadedLibraries(args);
+}
+
+const std::string kSimple = std::string(ASMPLAN_SOURCE_DIR) + "/assets/products/simple";
+
+#define ASMPLAN_PROCESS(name, ...)                                                                 \
+  BENCHMARK_CAPTURE(BM_Process, name, std::vector<std::string>{__VA_ARGS__})                       \
+      ->UseManualTime()->Repetitions(10)->ReportAggregatesOnly(true)->Iterations(1)->Unit(benchmark::kMillisecond)
+
+ASMPLAN_PROCESS(help, "--help");
+ASMPLAN_PROCESS(version, "--version");
+ASMPLAN_PROCESS(count_simple_json, "count", kSimple, "--json");
+ASMPLAN_PROCESS(plan_simple_json, "plan", kSimple, "--json");
+ASMPLAN_PROCESS(blocking_simple, "blocking", kSimple);
+ASMPLAN_PROCESS(count_complete16_json, "count", "--synthetic", "complete:16", "--json");
+ASMPLAN_PROCESS(count_chain400_json, "count", "--synthetic", "chain:400", "--json");
+ASMPLAN_PROCESS(render_help, "render", "--help");
+
+}  // namespace
+
+BENCHMARK_MAIN();
