@@ -15,7 +15,10 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(ASMPLAN_WERROR "Treat warnings as errors" ON)
 option(ASMPLAN_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
-option(ASMPLAN_BENCHMARKS "Build the Google Benchmark binaries under bench/" ON)
+option(ASMPLAN_RENDER "Build the renderer (render/): diagrams, animations, the viewer" ON)
+option(ASMPLAN_APP "Build the asmplan command (needs ASMPLAN_RENDER)" ON)
+option(ASMPLAN_TESTS "Build the tests (needs ASMPLAN_APP)" ON)
+option(ASMPLAN_BENCHMARKS "Build the Google Benchmark binaries under bench/ (needs ASMPLAN_APP)" ON)
 option(ASMPLAN_FUZZ "Build only the core and the libFuzzer targets (clang)" OFF)
 
 add_compile_options(-Wall -Wextra -fno-semantic-interposition)
@@ -53,16 +56,89 @@ find_package(CLI11 CONFIG QUIET)
 pkg_check_modules(FCL REQUIRED IMPORTED_TARGET fcl)
 
 enable_testing()
+include(GNUInstallDirs)
+
+# The stage folders, in order: each includes only its own and earlier ones
+# (docs/architecture.md; checked by the test StageOrder).
+set(ASMPLAN_CORE_STAGES support mesh model feasibility graph counting search scheduling animation io)
+set(ASMPLAN_RENDER_STAGES gl picture diagram viewer video)
 
 add_subdirectory(core)
 if(ASMPLAN_FUZZ)
   add_subdirectory(tests/fuzz)
   return()
 endif()
-add_subdirectory(render)
-add_subdirectory(app)
-add_subdirectory(assets)
-add_subdirectory(tests)
-if(ASMPLAN_BENCHMARKS)
-  add_subdirectory(bench)
+if(ASMPLAN_RENDER)
+  add_subdirectory(render)
 endif()
+if(ASMPLAN_RENDER AND ASMPLAN_APP)
+  add_subdirectory(app)
+  add_subdirectory(assets)
+  if(ASMPLAN_TESTS)
+    add_subdirectory(tests)
+  endif()
+  if(ASMPLAN_BENCHMARKS)
+    add_subdirectory(bench)
+  endif()
+endif()
+
+# The installed package: the libraries as asmplan::core, asmplan::cad and
+# asmplan::render (find_package(asmplan)), the core in asmplan.pc, the
+# headers as <asmplan/core/...> and <asmplan/render/...>, the asmplan
+# command with its modules, manual page and bash completion.
+include(CMakePackageConfigHelpers)
+set(ASMPLAN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/asmplan)
+set(asmplan_libraries asmplan_core asmplan_cad asmplan_occt)
+install(DIRECTORY core/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/asmplan/core FILES_MATCHING PATTERN "*.hpp")
+if(ASMPLAN_RENDER)
+  list(APPEND asmplan_libraries asmplan_render)
+  install(DIRECTORY render/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/asmplan/render FILES_MATCHING PATTERN "*.hpp")
+endif()
+install(TARGETS ${asmplan_libraries} EXPORT asmplanTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT asmplanTargets NAMESPACE asmplan:: DESTINATION ${ASMPLAN_CMAKE_DIR})
+file(CONFIGURE OUTPUT asmplanConfig.cmake @ONLY CONTENT [=[
+# asmplan's package: find_package(asmplan) gives asmplan::core (planning),
+# asmplan::cad (STEP and IGES, Open CASCADE) and, when built, asmplan::render.
+include(CMakeFindDependencyMacro)
+find_dependency(Eigen3 3.4 NO_MODULE)
+find_dependency(nlohmann_json 3.11)
+find_dependency(Boost 1.74)
+find_dependency(assimp)
+find_dependency(Threads)
+find_dependency(PkgConfig)
+pkg_check_modules(FCL REQUIRED IMPORTED_TARGET fcl)
+get_directory_property(asmplan_definitions COMPILE_DEFINITIONS)
+find_dependency(OpenCASCADE CONFIG)
+set_directory_properties(PROPERTIES COMPILE_DEFINITIONS "${asmplan_definitions}")
+if(@ASMPLAN_RENDER@)
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+  pkg_check_modules(OSG REQUIRED IMPORTED_TARGET openscenegraph-osgViewer openscenegraph-osgText openscenegraph-osgGA
+                    openscenegraph-osgDB openscenegraph-osgUtil openscenegraph-osg)
+  pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+  pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
+  pkg_check_modules(X11 REQUIRED IMPORTED_TARGET x11 xtst)
+endif()
+include(${CMAKE_CURRENT_LIST_DIR}/asmplanTargets.cmake)
+]=])
+write_basic_package_version_file(asmplanConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/asmplanConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/asmplanConfigVersion.cmake
+        DESTINATION ${ASMPLAN_CMAKE_DIR})
+# pkg-config: the core (static), with what it links (FCL and assimp by
+# their libraries: fcl.pc's cflags force -std=c++11); relocatable (the prefix
+# is found from the file's own place, as cmake --install --prefix may move it).
+file(RELATIVE_PATH asmplan_pc_to_prefix /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+file(CONFIGURE OUTPUT asmplan.pc @ONLY CONTENT [=[
+prefix=${pcfiledir}/@asmplan_pc_to_prefix@
+includedir=${prefix}/@CMAKE_INSTALL_INCLUDEDIR@
+libdir=${prefix}/@CMAKE_INSTALL_LIBDIR@
+
+Name: asmplan
+Description: AND/OR graphs of assembly plans: exact counts and searches (the core library)
+Version: @PROJECT_VERSION@
+Requires: eigen3 nlohmann_json
+Cflags: -I${includedir} -I${includedir}/asmplan
+Libs: -L${libdir} -lasmplan_core -lfcl -lccd -loctomap -loctomath -lassimp -pthread
+]=])
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/asmplan.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -19,9 +19,9 @@
 #include "app/ProgressLine.hpp"
 #include "app/StopSignal.hpp"
 #include "app/WrapText.hpp"
-#include "core/InputError.hpp"
-#include "core/NoPlanReason.hpp"
-#include "render/AnimationExport.hpp"
+#include "core/support/InputError.hpp"
+#include "core/search/NoPlanReason.hpp"
+#include "render/video/AnimationExport.hpp"
 
 namespace asmplan::app {
 

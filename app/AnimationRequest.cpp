@@ -1,9 +1,9 @@
 #include "app/AnimationRequest.hpp"
 
 #include "app/PlanSelection.hpp"
-#include "core/InputError.hpp"
-#include "core/PartSetSyntax.hpp"
-#include "core/PlanCosts.hpp"
+#include "core/support/InputError.hpp"
+#include "core/model/PartSetSyntax.hpp"
+#include "core/search/PlanCosts.hpp"
 
 namespace asmplan::app {
 

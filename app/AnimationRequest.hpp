@@ -5,9 +5,9 @@
 
 #include <string>
 
-#include "core/AndOrGraph.hpp"
-#include "core/Product.hpp"
-#include "core/Storyboard.hpp"
+#include "core/graph/AndOrGraph.hpp"
+#include "core/model/Product.hpp"
+#include "core/animation/Storyboard.hpp"
 
 namespace asmplan::app {
 

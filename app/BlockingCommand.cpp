@@ -10,13 +10,13 @@
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
 #include "app/ProductArgument.hpp"
-#include "core/DirectionalBlocking.hpp"
-#include "core/Directions.hpp"
-#include "core/GraphJson.hpp"
-#include "core/InputError.hpp"
-#include "core/Interference.hpp"
-#include "core/Interlock.hpp"
-#include "core/PartSetSyntax.hpp"
+#include "core/feasibility/DirectionalBlocking.hpp"
+#include "core/feasibility/Directions.hpp"
+#include "core/io/GraphJson.hpp"
+#include "core/support/InputError.hpp"
+#include "core/feasibility/Interference.hpp"
+#include "core/feasibility/Interlock.hpp"
+#include "core/model/PartSetSyntax.hpp"
 
 namespace asmplan::app {
 

@@ -84,3 +84,11 @@ add_custom_command(
   VERBATIM)
 add_custom_target(asmplan_manual ALL
   DEPENDS ${ASMPLAN_SHARE}/man/man1/asmplan.1 ${ASMPLAN_SHARE}/bash-completion/completions/asmplan)
+
+# Installed: bin/asmplan and its modules in lib/asmplan (where it looks for
+# them, app/CommandModules.hpp), the manual page and the completion.
+install(TARGETS asmplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS asmplan_module_plan asmplan_module_full LIBRARY DESTINATION lib/asmplan)
+install(FILES ${ASMPLAN_SHARE}/man/man1/asmplan.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${ASMPLAN_SHARE}/bash-completion/completions/asmplan
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)

@@ -1,5 +1,5 @@
 // asmplan cluster PRODUCT [--max-units N] [--write] [--json]: proposes the
-// hierarchy that lets a large product be planned (core/ClusterProposal):
+// hierarchy that lets a large product be planned (core/search/ClusterProposal):
 // groups of interchangeable parts and nested subassemblies, with the
 // candidate splits the planner would face before and after. --write puts the
 // proposal into product.json (replacing its "subassemblies" and
@@ -14,12 +14,12 @@
 #include "app/ExitCodes.hpp"
 #include "app/NumberCheck.hpp"
 #include "app/ProductArgument.hpp"
-#include "core/AndOrGraphBuilder.hpp"
-#include "core/AtomicFile.hpp"
-#include "core/ClusterProposal.hpp"
-#include "core/Hierarchy.hpp"
-#include "core/InputError.hpp"
-#include "core/JsonReader.hpp"
+#include "core/graph/AndOrGraphBuilder.hpp"
+#include "core/support/AtomicFile.hpp"
+#include "core/search/ClusterProposal.hpp"
+#include "core/model/Hierarchy.hpp"
+#include "core/support/InputError.hpp"
+#include "core/support/JsonReader.hpp"
 
 namespace asmplan::app {
 

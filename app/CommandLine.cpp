@@ -7,10 +7,10 @@
 #include "app/ExitCodes.hpp"
 #include "app/StopSignal.hpp"
 #include "app/UnknownOption.hpp"
-#include "core/ClosestName.hpp"
-#include "core/InputError.hpp"
-#include "core/WorkerThreads.hpp"
-#include "render/RenderError.hpp"
+#include "core/support/ClosestName.hpp"
+#include "core/support/InputError.hpp"
+#include "core/support/WorkerThreads.hpp"
+#include "render/gl/RenderError.hpp"
 
 namespace asmplan::app {
 

@@ -4,7 +4,7 @@
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
 #include "app/GraphSession.hpp"
-#include "core/GraphJson.hpp"
+#include "core/io/GraphJson.hpp"
 
 namespace asmplan::app {
 

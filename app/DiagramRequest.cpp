@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "app/PlanSelection.hpp"
-#include "core/InputError.hpp"
+#include "core/support/InputError.hpp"
 
 namespace asmplan::app {
 

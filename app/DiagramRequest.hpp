@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "core/AndOrGraph.hpp"
-#include "core/Product.hpp"
-#include "render/Diagram.hpp"
+#include "core/graph/AndOrGraph.hpp"
+#include "core/model/Product.hpp"
+#include "render/diagram/Diagram.hpp"
 
 namespace asmplan::app {
 

@@ -6,10 +6,10 @@
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
 #include "app/ProductArgument.hpp"
-#include "core/GraphJson.hpp"
-#include "core/Interference.hpp"
-#include "core/PartSetSyntax.hpp"
-#include "core/SplitExplanation.hpp"
+#include "core/io/GraphJson.hpp"
+#include "core/feasibility/Interference.hpp"
+#include "core/model/PartSetSyntax.hpp"
+#include "core/graph/SplitExplanation.hpp"
 
 namespace asmplan::app {
 

@@ -2,8 +2,8 @@
 // and Open CASCADE.
 #include "app/Command.hpp"
 #include "app/ScheduleChart.hpp"
-#include "core/CadAssembly.hpp"
-#include "render/Image.hpp"
+#include "core/io/CadAssembly.hpp"
+#include "render/gl/Image.hpp"
 
 extern "C" __attribute__((visibility("default"))) int asmplan_main(int argc, char** argv) {
   using namespace asmplan;

@@ -7,10 +7,10 @@
 #include "app/OutputTarget.hpp"
 #include "app/NumberCheck.hpp"
 #include "app/GraphSession.hpp"
-#include "core/AtomicFile.hpp"
-#include "core/GraphJson.hpp"
-#include "core/InputError.hpp"
-#include "core/StateGraph.hpp"
+#include "core/support/AtomicFile.hpp"
+#include "core/io/GraphJson.hpp"
+#include "core/support/InputError.hpp"
+#include "core/counting/StateGraph.hpp"
 
 namespace asmplan::app {
 

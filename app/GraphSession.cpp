@@ -10,9 +10,9 @@
 #include "app/ExitCodes.hpp"
 #include "app/NumberCheck.hpp"
 #include "app/ProgressLine.hpp"
-#include "core/ByteSize.hpp"
-#include "core/GreedyDisassembly.hpp"
-#include "core/NoPlanReason.hpp"
+#include "core/support/ByteSize.hpp"
+#include "core/search/GreedyDisassembly.hpp"
+#include "core/search/NoPlanReason.hpp"
 
 namespace asmplan::app {
 

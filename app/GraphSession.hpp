@@ -7,8 +7,8 @@
 #include <string>
 
 #include "app/ProductArgument.hpp"
-#include "core/AndOrGraphBuilder.hpp"
-#include "core/Counts.hpp"
+#include "core/graph/AndOrGraphBuilder.hpp"
+#include "core/counting/Counts.hpp"
 
 namespace asmplan::app {
 

@@ -1,6 +1,6 @@
 // asmplan import MESHES --out DIR: a product folder from a CAD export (a
 // folder of meshes, one part per file, or a manifest listing them), with the
-// liaisons found from contacts and marked as guesses (core/ProductImport.hpp).
+// liaisons found from contacts and marked as guesses (core/io/ProductImport.hpp).
 #include <cctype>
 #include <chrono>
 #include <filesystem>
@@ -12,17 +12,17 @@
 #include "app/ExitCodes.hpp"
 #include "app/NumberCheck.hpp"
 #include "app/ProductArgument.hpp"
-#include "core/AtomicFile.hpp"
-#include "core/FileKinds.hpp"
-#include "core/InputError.hpp"
-#include "core/MeshWriter.hpp"
-#include "core/GreedyDisassembly.hpp"
-#include "core/NoPlanReason.hpp"
-#include "core/PlanSearch.hpp"
-#include "core/ProductAnalysis.hpp"
-#include "core/ProductImport.hpp"
-#include "core/ProductLoader.hpp"
-#include "core/TemporaryOutput.hpp"
+#include "core/support/AtomicFile.hpp"
+#include "core/support/FileKinds.hpp"
+#include "core/support/InputError.hpp"
+#include "core/mesh/MeshWriter.hpp"
+#include "core/search/GreedyDisassembly.hpp"
+#include "core/search/NoPlanReason.hpp"
+#include "core/search/PlanSearch.hpp"
+#include "core/graph/ProductAnalysis.hpp"
+#include "core/io/ProductImport.hpp"
+#include "core/io/ProductLoader.hpp"
+#include "core/support/TemporaryOutput.hpp"
 
 namespace asmplan::app {
 

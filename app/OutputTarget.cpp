@@ -2,8 +2,8 @@
 
 #include <iostream>
 
-#include "core/AtomicFile.hpp"
-#include "core/InputError.hpp"
+#include "core/support/AtomicFile.hpp"
+#include "core/support/InputError.hpp"
 
 namespace asmplan::app {
 

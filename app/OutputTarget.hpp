@@ -1,5 +1,5 @@
 // Where a command's output goes: a file, written under a temporary name and
-// renamed once complete (core/AtomicFile), or standard output for `--out -`,
+// renamed once complete (core/support/AtomicFile), or standard output for `--out -`,
 // written whole once complete, for the next program in a pipe.
 #pragma once
 

@@ -8,7 +8,7 @@
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
 #include "app/ProductArgument.hpp"
-#include "core/Joint.hpp"
+#include "core/model/Joint.hpp"
 
 namespace asmplan::app {
 

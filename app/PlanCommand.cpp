@@ -10,11 +10,11 @@
 #include "app/GraphSession.hpp"
 #include "app/NumberCheck.hpp"
 #include "app/PlanSelection.hpp"
-#include "core/InputError.hpp"
-#include "core/PartSetSyntax.hpp"
-#include "core/PlanSearch.hpp"
-#include "core/PoseJson.hpp"
-#include "core/StepMotions.hpp"
+#include "core/support/InputError.hpp"
+#include "core/model/PartSetSyntax.hpp"
+#include "core/search/PlanSearch.hpp"
+#include "core/io/PoseJson.hpp"
+#include "core/animation/StepMotions.hpp"
 
 namespace asmplan::app {
 

@@ -4,9 +4,9 @@
 #include <map>
 #include <set>
 
-#include "core/InputError.hpp"
-#include "core/PartSetSyntax.hpp"
-#include "core/PlanSearch.hpp"
+#include "core/support/InputError.hpp"
+#include "core/model/PartSetSyntax.hpp"
+#include "core/search/PlanSearch.hpp"
 
 namespace asmplan::app {
 

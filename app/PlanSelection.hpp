@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "core/AndOrGraph.hpp"
-#include "core/Product.hpp"
+#include "core/graph/AndOrGraph.hpp"
+#include "core/model/Product.hpp"
 
 namespace asmplan::app {
 

@@ -2,9 +2,9 @@
 
 #include <iostream>
 
-#include "core/InputError.hpp"
-#include "core/ProductLoader.hpp"
-#include "core/Synthetic.hpp"
+#include "core/support/InputError.hpp"
+#include "core/io/ProductLoader.hpp"
+#include "core/model/Synthetic.hpp"
 
 namespace asmplan::app {
 

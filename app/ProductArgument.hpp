@@ -7,7 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/ProductAnalysis.hpp"
+#include "core/graph/ProductAnalysis.hpp"
 
 namespace asmplan::app {
 

@@ -10,13 +10,13 @@
 #include "app/NumberCheck.hpp"
 #include "app/GraphSession.hpp"
 #include "app/DiagramRequest.hpp"
-#include "core/ByteSize.hpp"
-#include "core/InputError.hpp"
-#include "core/NoPlanReason.hpp"
-#include "core/StateGraph.hpp"
-#include "render/Diagram.hpp"
-#include "render/Image.hpp"
-#include "render/StateGraphDiagram.hpp"
+#include "core/support/ByteSize.hpp"
+#include "core/support/InputError.hpp"
+#include "core/search/NoPlanReason.hpp"
+#include "core/counting/StateGraph.hpp"
+#include "render/diagram/Diagram.hpp"
+#include "render/gl/Image.hpp"
+#include "render/diagram/StateGraphDiagram.hpp"
 
 namespace asmplan::app {
 

@@ -10,8 +10,8 @@
 #include "app/ExitCodes.hpp"
 #include "app/NumberCheck.hpp"
 #include "app/PaperReport.hpp"
-#include "core/InputError.hpp"
-#include "core/TemporaryOutput.hpp"
+#include "core/support/InputError.hpp"
+#include "core/support/TemporaryOutput.hpp"
 
 namespace asmplan::app {
 

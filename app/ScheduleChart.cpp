@@ -1,7 +1,7 @@
 #include "app/ScheduleChart.hpp"
 
 #include "app/AverageText.hpp"
-#include "render/BarChart.hpp"
+#include "render/diagram/BarChart.hpp"
 
 namespace asmplan::app {
 

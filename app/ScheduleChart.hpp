@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "render/Image.hpp"
+#include "render/gl/Image.hpp"
 
 namespace asmplan::app {
 

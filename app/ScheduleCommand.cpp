@@ -15,14 +15,14 @@
 #include "app/ExitCodes.hpp"
 #include "app/NumberCheck.hpp"
 #include "app/GraphSession.hpp"
-#include "core/AtomicFile.hpp"
-#include "core/ArrivalOrders.hpp"
-#include "core/FixedSequence.hpp"
-#include "core/InputError.hpp"
-#include "core/PlanSearch.hpp"
-#include "core/PrecedenceDiagram.hpp"
-#include "core/RepresentationComparison.hpp"
-#include "core/Workstation.hpp"
+#include "core/support/AtomicFile.hpp"
+#include "core/scheduling/ArrivalOrders.hpp"
+#include "core/scheduling/FixedSequence.hpp"
+#include "core/support/InputError.hpp"
+#include "core/search/PlanSearch.hpp"
+#include "core/scheduling/PrecedenceDiagram.hpp"
+#include "core/scheduling/RepresentationComparison.hpp"
+#include "core/scheduling/Workstation.hpp"
 
 namespace asmplan::app {
 

@@ -7,7 +7,7 @@
 
 #include <pthread.h>
 
-#include "core/TemporaryOutput.hpp"
+#include "core/support/TemporaryOutput.hpp"
 
 namespace asmplan::app {
 

@@ -1,7 +1,7 @@
 // Ctrl-C (SIGINT) and termination requests (SIGTERM). installStopHandling()
 // (first thing in main, before any thread starts) sends them to one watcher
 // thread. By default it removes the outputs being written under temporary
-// names (core/TemporaryOutput) and exits with 128 + the signal, so that an
+// names (core/support/TemporaryOutput) and exits with 128 + the signal, so that an
 // interrupted command leaves neither a partial file nor a temporary. A long
 // command that stops by itself at a safe point (the animation export between
 // two frames, the viewer between two frames) calls catchStopSignals(): the

@@ -1,6 +1,6 @@
 #include "app/UnknownOption.hpp"
 
-#include "core/ClosestName.hpp"
+#include "core/support/ClosestName.hpp"
 
 namespace asmplan::app {
 

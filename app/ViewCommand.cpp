@@ -17,11 +17,11 @@
 #include "app/StopSignal.hpp"
 #include "app/ViewerScript.hpp"
 #include "app/ViewerSession.hpp"
-#include "core/AndOrGraphBuilder.hpp"
-#include "core/InputError.hpp"
-#include "core/NoPlanReason.hpp"
-#include "render/ScreenWindow.hpp"
-#include "render/Viewer.hpp"
+#include "core/graph/AndOrGraphBuilder.hpp"
+#include "core/support/InputError.hpp"
+#include "core/search/NoPlanReason.hpp"
+#include "render/viewer/ScreenWindow.hpp"
+#include "render/viewer/Viewer.hpp"
 
 namespace asmplan::app {
 

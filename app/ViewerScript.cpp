@@ -4,8 +4,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "core/InputError.hpp"
-#include "core/PartSetSyntax.hpp"
+#include "core/support/InputError.hpp"
+#include "core/model/PartSetSyntax.hpp"
 
 namespace asmplan::app {
 

@@ -5,17 +5,17 @@
 #include <set>
 
 #include "app/PlanSelection.hpp"
-#include "core/ArmAssignment.hpp"
-#include "core/ArrivalOrders.hpp"
-#include "core/FixedSequence.hpp"
-#include "core/InputError.hpp"
-#include "core/NoPlanReason.hpp"
-#include "core/PartSetSyntax.hpp"
-#include "core/PrecedenceDiagram.hpp"
-#include "core/RepresentationComparison.hpp"
-#include "core/SplitExplanation.hpp"
-#include "core/Storyboard.hpp"
-#include "core/Workstation.hpp"
+#include "core/scheduling/ArmAssignment.hpp"
+#include "core/scheduling/ArrivalOrders.hpp"
+#include "core/scheduling/FixedSequence.hpp"
+#include "core/support/InputError.hpp"
+#include "core/search/NoPlanReason.hpp"
+#include "core/model/PartSetSyntax.hpp"
+#include "core/scheduling/PrecedenceDiagram.hpp"
+#include "core/scheduling/RepresentationComparison.hpp"
+#include "core/graph/SplitExplanation.hpp"
+#include "core/animation/Storyboard.hpp"
+#include "core/scheduling/Workstation.hpp"
 
 namespace asmplan::app {
 

@@ -8,10 +8,10 @@
 #include <string>
 
 #include "app/ViewerScript.hpp"
-#include "core/AndOrGraph.hpp"
-#include "core/PlanSearch.hpp"
-#include "core/ProductAnalysis.hpp"
-#include "render/Viewer.hpp"
+#include "core/graph/AndOrGraph.hpp"
+#include "core/search/PlanSearch.hpp"
+#include "core/graph/ProductAnalysis.hpp"
+#include "render/viewer/Viewer.hpp"
 
 namespace asmplan::app {
 

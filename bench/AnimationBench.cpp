@@ -4,10 +4,10 @@
 
 #include <filesystem>
 
-#include "core/PlanSearch.hpp"
-#include "core/ProductAnalysis.hpp"
-#include "core/ProductLoader.hpp"
-#include "render/AnimationExport.hpp"
+#include "core/search/PlanSearch.hpp"
+#include "core/graph/ProductAnalysis.hpp"
+#include "core/io/ProductLoader.hpp"
+#include "render/video/AnimationExport.hpp"
 
 namespace {
 

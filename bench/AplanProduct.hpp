@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "core/JsonReader.hpp"
-#include "core/MeshLoader.hpp"
-#include "core/Product.hpp"
+#include "core/support/JsonReader.hpp"
+#include "core/mesh/MeshLoader.hpp"
+#include "core/model/Product.hpp"
 
 namespace asmplan::bench {
 

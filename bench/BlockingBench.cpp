@@ -5,11 +5,11 @@
 
 #include <benchmark/benchmark.h>
 
-#include "core/Counts.hpp"
-#include "core/JsonReader.hpp"
-#include "core/MeshLoader.hpp"
-#include "core/ProductAnalysis.hpp"
-#include "core/ProductLoader.hpp"
+#include "core/counting/Counts.hpp"
+#include "core/support/JsonReader.hpp"
+#include "core/mesh/MeshLoader.hpp"
+#include "core/graph/ProductAnalysis.hpp"
+#include "core/io/ProductLoader.hpp"
 
 namespace {
 

@@ -1,9 +1,9 @@
 // Graph generation and exact counting on the synthetic families.
 #include <benchmark/benchmark.h>
 
-#include "core/Counts.hpp"
-#include "core/ProductAnalysis.hpp"
-#include "core/Synthetic.hpp"
+#include "core/counting/Counts.hpp"
+#include "core/graph/ProductAnalysis.hpp"
+#include "core/model/Synthetic.hpp"
 
 namespace {
 

@@ -18,13 +18,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "core/ClusterProposal.hpp"
-#include "core/DirectionalBlocking.hpp"
-#include "core/Directions.hpp"
-#include "core/PlanSearch.hpp"
-#include "core/GreedyDisassembly.hpp"
-#include "core/ProductAnalysis.hpp"
-#include "core/ProductImport.hpp"
+#include "core/search/ClusterProposal.hpp"
+#include "core/feasibility/DirectionalBlocking.hpp"
+#include "core/feasibility/Directions.hpp"
+#include "core/search/PlanSearch.hpp"
+#include "core/search/GreedyDisassembly.hpp"
+#include "core/graph/ProductAnalysis.hpp"
+#include "core/io/ProductImport.hpp"
 
 namespace {
 

@@ -4,14 +4,14 @@
 
 #include <filesystem>
 
-#include "core/JsonReader.hpp"
-#include "core/MeshLoader.hpp"
-#include "core/PlanSearch.hpp"
-#include "core/ProductAnalysis.hpp"
-#include "core/ProductLoader.hpp"
-#include "core/Synthetic.hpp"
-#include "render/Diagram.hpp"
-#include "render/Thumbnails.hpp"
+#include "core/support/JsonReader.hpp"
+#include "core/mesh/MeshLoader.hpp"
+#include "core/search/PlanSearch.hpp"
+#include "core/graph/ProductAnalysis.hpp"
+#include "core/io/ProductLoader.hpp"
+#include "core/model/Synthetic.hpp"
+#include "render/diagram/Diagram.hpp"
+#include "render/picture/Thumbnails.hpp"
 #include "bench/AplanProduct.hpp"
 
 namespace {

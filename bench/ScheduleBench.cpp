@@ -2,15 +2,15 @@
 // products, for each plan representation, exact and online.
 #include <benchmark/benchmark.h>
 
-#include "core/ArrivalOrders.hpp"
-#include "core/FixedSequence.hpp"
-#include "core/MateCompletion.hpp"
-#include "core/OnlinePolicy.hpp"
-#include "core/PlanSearch.hpp"
-#include "core/PrecedenceDiagram.hpp"
-#include "core/ProductAnalysis.hpp"
-#include "core/Synthetic.hpp"
-#include "core/Workstation.hpp"
+#include "core/scheduling/ArrivalOrders.hpp"
+#include "core/scheduling/FixedSequence.hpp"
+#include "core/scheduling/MateCompletion.hpp"
+#include "core/scheduling/OnlinePolicy.hpp"
+#include "core/search/PlanSearch.hpp"
+#include "core/scheduling/PrecedenceDiagram.hpp"
+#include "core/graph/ProductAnalysis.hpp"
+#include "core/model/Synthetic.hpp"
+#include "core/scheduling/Workstation.hpp"
 
 namespace {
 

@@ -1,10 +1,10 @@
 // AO* against the exhaustive bottom-up programme: time and expanded nodes.
 #include <benchmark/benchmark.h>
 
-#include "core/ProductAnalysis.hpp"
-#include "core/ProductLoader.hpp"
-#include "core/PlanSearch.hpp"
-#include "core/Synthetic.hpp"
+#include "core/graph/ProductAnalysis.hpp"
+#include "core/io/ProductLoader.hpp"
+#include "core/search/PlanSearch.hpp"
+#include "core/model/Synthetic.hpp"
 
 namespace {
 

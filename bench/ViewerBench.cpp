@@ -8,11 +8,11 @@
 #include <filesystem>
 
 #include "bench/AplanProduct.hpp"
-#include "core/PlanSearch.hpp"
-#include "core/ProductAnalysis.hpp"
-#include "core/ProductLoader.hpp"
-#include "core/Storyboard.hpp"
-#include "render/Viewer.hpp"
+#include "core/search/PlanSearch.hpp"
+#include "core/graph/ProductAnalysis.hpp"
+#include "core/io/ProductLoader.hpp"
+#include "core/animation/Storyboard.hpp"
+#include "render/viewer/Viewer.hpp"
 
 namespace {
 

@@ -1,71 +1,76 @@
 add_library(asmplan_core STATIC
-  AndOrGraph.cpp
-  AndOrGraphBuilder.cpp
-  ArmAssignment.cpp
-  ArrivalOrders.cpp
-  ClosestName.cpp
-  AoStarSearch.cpp
-  AtomicFile.cpp
-  ClusterProposal.cpp
-  ComponentGaps.cpp
-  ContactDetection.cpp
-  FastenerDetection.cpp
-  FileKinds.cpp
-  CostModel.cpp
-  Counts.cpp
-  DirectionalBlocking.cpp
-  SilhouetteSweep.cpp
-  Interlock.cpp
-  ExhaustiveSearch.cpp
-  FamilySizes.cpp
-  FixedSequence.cpp
-  GraphJson.cpp
-  GreedyDisassembly.cpp
-  Hierarchy.cpp
-  Interference.cpp
-  JoinIndex.cpp
-  Directions.cpp
-  Joint.cpp
-  JsonReader.cpp
-  KBestTrees.cpp
-  MateCompletion.cpp
-  MeshErosion.cpp
-  MeshLoader.cpp
-  MeshQuality.cpp
-  MeshShape.cpp
-  MeshWriter.cpp
-  Mobility.cpp
-  ModularCounts.cpp
-  NoPlanReason.cpp
-  OnlinePolicy.cpp
-  RepresentationComparison.cpp
-  PartSetSyntax.cpp
-  Plan.cpp
-  PlanCosts.cpp
-  PlanSearch.cpp
-  PrecedenceDiagram.cpp
-  PoseJson.cpp
-  Product.cpp
-  ProductAnalysis.cpp
-  ProductImport.cpp
-  RayHits.cpp
-  ProductLoader.cpp
-  SplitExplanation.cpp
-  SplitFeasibility.cpp
-  Stability.cpp
-  StateGraph.cpp
-  StorageComparison.cpp
-  StepMotions.cpp
-  Storyboard.cpp
-  Synthetic.cpp
-  TemporaryOutput.cpp
-  WeightTerms.cpp
-  WorkerThreads.cpp
-  Workstation.cpp
+  support/AtomicFile.cpp
+  support/ClosestName.cpp
+  support/FileKinds.cpp
+  support/JsonReader.cpp
+  support/TemporaryOutput.cpp
+  support/WorkerThreads.cpp
+  mesh/ComponentGaps.cpp
+  mesh/ContactDetection.cpp
+  mesh/FastenerDetection.cpp
+  mesh/MeshErosion.cpp
+  mesh/MeshLoader.cpp
+  mesh/MeshQuality.cpp
+  mesh/MeshShape.cpp
+  mesh/MeshWriter.cpp
+  mesh/RayHits.cpp
+  mesh/SilhouetteSweep.cpp
+  model/CostModel.cpp
+  model/Hierarchy.cpp
+  model/Joint.cpp
+  model/PartSetSyntax.cpp
+  model/Product.cpp
+  model/Synthetic.cpp
+  feasibility/DirectionalBlocking.cpp
+  feasibility/Directions.cpp
+  feasibility/Interference.cpp
+  feasibility/Interlock.cpp
+  feasibility/Mobility.cpp
+  feasibility/SplitFeasibility.cpp
+  feasibility/Stability.cpp
+  graph/AndOrGraph.cpp
+  graph/AndOrGraphBuilder.cpp
+  graph/JoinIndex.cpp
+  graph/ProductAnalysis.cpp
+  graph/SplitExplanation.cpp
+  counting/Counts.cpp
+  counting/FamilySizes.cpp
+  counting/ModularCounts.cpp
+  counting/StateGraph.cpp
+  counting/StorageComparison.cpp
+  search/AoStarSearch.cpp
+  search/ClusterProposal.cpp
+  search/ExhaustiveSearch.cpp
+  search/GreedyDisassembly.cpp
+  search/KBestTrees.cpp
+  search/NoPlanReason.cpp
+  search/Plan.cpp
+  search/PlanCosts.cpp
+  search/PlanSearch.cpp
+  search/WeightTerms.cpp
+  scheduling/ArmAssignment.cpp
+  scheduling/ArrivalOrders.cpp
+  scheduling/FixedSequence.cpp
+  scheduling/MateCompletion.cpp
+  scheduling/OnlinePolicy.cpp
+  scheduling/PrecedenceDiagram.cpp
+  scheduling/RepresentationComparison.cpp
+  scheduling/Workstation.cpp
+  animation/StepMotions.cpp
+  animation/Storyboard.cpp
+  io/GraphJson.cpp
+  io/PoseJson.cpp
+  io/ProductImport.cpp
+  io/ProductLoader.cpp
 )
 add_library(asmplan::core ALIAS asmplan_core)
 find_package(Threads REQUIRED)  # the blocking relation is computed on every core
-target_include_directories(asmplan_core PUBLIC ${PROJECT_SOURCE_DIR})
+# Inside the build, "core/graph/AndOrGraph.hpp" from the repository root;
+# installed, <asmplan/core/graph/AndOrGraph.hpp> (the headers' own includes
+# are found through include/asmplan).
+target_include_directories(asmplan_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/asmplan>)
+set_target_properties(asmplan_core PROPERTIES EXPORT_NAME core)
 target_link_libraries(asmplan_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Boost::headers
   PRIVATE assimp::assimp PkgConfig::FCL Threads::Threads)
@@ -89,6 +94,8 @@ target_link_libraries(asmplan_occt INTERFACE
   TKXDESTEP TKXDEIGES TKXCAF TKSTEP TKSTEPBase TKIGES TKXSBase TKLCAF TKCAF TKMesh TKBO TKPrim TKShHealing TKTopAlgo
   TKBRep TKGeomBase TKG3d TKMath TKernel)
 
-add_library(asmplan_cad STATIC CadAssembly.cpp)
+add_library(asmplan_cad STATIC io/CadAssembly.cpp)
 add_library(asmplan::cad ALIAS asmplan_cad)
+set_target_properties(asmplan_cad PROPERTIES EXPORT_NAME cad)
+set_target_properties(asmplan_occt PROPERTIES EXPORT_NAME occt)
 target_link_libraries(asmplan_cad PUBLIC asmplan_core PRIVATE asmplan_occt)

@@ -12,27 +12,28 @@ pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libswsca
 pkg_check_modules(X11 REQUIRED IMPORTED_TARGET x11 xtst)
 
 add_library(asmplan_render STATIC
-  Animation.cpp
-  Viewer.cpp
-  ScreenWindow.cpp
-  AnimationExport.cpp
-  BarChart.cpp
-  Diagram.cpp
-  DiagramLayout.cpp
-  LayoutCrossings.cpp
-  GlContext.cpp
-  Image.cpp
-  OffscreenRenderer.cpp
-  Picture.cpp
-  PictureOsg.cpp
-  PictureSvg.cpp
-  ProductScene.cpp
-  StateGraphDiagram.cpp
-  Thumbnails.cpp
-  VideoWriter.cpp
+  gl/GlContext.cpp
+  gl/Image.cpp
+  gl/OffscreenRenderer.cpp
+  picture/Picture.cpp
+  picture/PictureOsg.cpp
+  picture/PictureSvg.cpp
+  picture/ProductScene.cpp
+  picture/Thumbnails.cpp
+  diagram/BarChart.cpp
+  diagram/Diagram.cpp
+  diagram/DiagramLayout.cpp
+  diagram/LayoutCrossings.cpp
+  diagram/StateGraphDiagram.cpp
+  viewer/ScreenWindow.cpp
+  viewer/Viewer.cpp
+  video/Animation.cpp
+  video/AnimationExport.cpp
+  video/VideoWriter.cpp
 )
 add_library(asmplan::render ALIAS asmplan_render)
-target_include_directories(asmplan_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(asmplan_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+set_target_properties(asmplan_render PROPERTIES EXPORT_NAME render)
 # libOSMesa first: GL symbols must resolve to Mesa, not to glvnd's libGL stubs.
 target_link_libraries(asmplan_render
   PUBLIC asmplan::core

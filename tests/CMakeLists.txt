@@ -35,6 +35,20 @@ add_executable(asmplan_core_tests
 target_link_libraries(asmplan_core_tests PRIVATE asmplan_test_support asmplan::cad PkgConfig::FCL GTest::gtest_main)
 gtest_discover_tests(asmplan_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
 
+# The stage folders' include rule (docs/architecture.md).
+string(REPLACE ";" "," core_stages "${ASMPLAN_CORE_STAGES}")  # a list would split the argument
+string(REPLACE ";" "," render_stages "${ASMPLAN_RENDER_STAGES}")
+add_test(NAME StageOrder COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+         "-DCORE_STAGES=${core_stages}" "-DRENDER_STAGES=${render_stages}"
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/StageOrder.cmake)
+set_tests_properties(StageOrder PROPERTIES LABELS core)
+
+# The installed package, used as a user's project would (find_package and
+# pkg-config): tests/cmake_export.
+add_test(NAME ConsumerOfTheInstalledPackage
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(ConsumerOfTheInstalledPackage PROPERTIES LABELS app)
+
 # Tests of the executables and the committed assets.
 add_executable(asmplan_app_tests app/CliTest.cpp app/CliConventionsTest.cpp app/PaperReportTest.cpp app/ClusterCliTest.cpp app/ErrorCatalogueTest.cpp app/ReproducibleOutputTest.cpp app/InterruptTest.cpp app/DocsTest.cpp app/RenderCliTest.cpp assets/SimpleProductMeshesTest.cpp assets/StepProductsTest.cpp assets/BoltedPlatesTest.cpp)
 target_link_libraries(asmplan_app_tests PRIVATE asmplan_test_support asmplan::render asmplan::cad GTest::gtest_main)

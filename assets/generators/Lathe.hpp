@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/Mesh.hpp"
+#include "core/mesh/Mesh.hpp"
 
 namespace asmplan::generators {
 

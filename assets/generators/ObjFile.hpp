@@ -9,7 +9,7 @@
 #include <fstream>
 #include <string>
 
-#include "core/Mesh.hpp"
+#include "core/mesh/Mesh.hpp"
 
 namespace asmplan::generators {
 

@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "core/ClosestName.hpp"
+#include "core/support/ClosestName.hpp"
 #include "tests/app/CliRun.hpp"
 
 namespace asmplan {

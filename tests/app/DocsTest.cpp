@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
-#include "core/ProductLoader.hpp"
+#include "core/io/ProductLoader.hpp"
 #include "tests/support/TestProducts.hpp"
 
 namespace asmplan {

@@ -137,7 +137,7 @@ TEST(ErrorCatalogue, EveryMessageOfTheSourcesIsCatalogued) {
   std::vector<std::string> missing;
   int checked = 0;
   for (const char* folder : {"core", "app", "render"}) {
-    for (const auto& f : std::filesystem::directory_iterator(test::sourceRoot() / folder)) {
+    for (const auto& f : std::filesystem::recursive_directory_iterator(test::sourceRoot() / folder)) {
       if (f.path().extension() != ".cpp") continue;
       const std::string src = test::readFile(f.path());
       // The commands' own messages too: those printed with the program's name.

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
-#include "render/Image.hpp"
+#include "render/gl/Image.hpp"
 #include "tests/support/TestProducts.hpp"
 
 namespace asmplan {

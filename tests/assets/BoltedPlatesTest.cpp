@@ -8,9 +8,9 @@
 
 #include <gtest/gtest.h>
 
-#include "core/PlanSearch.hpp"
-#include "core/ProductAnalysis.hpp"
-#include "core/ProductImport.hpp"
+#include "core/search/PlanSearch.hpp"
+#include "core/graph/ProductAnalysis.hpp"
+#include "core/io/ProductImport.hpp"
 #include "tests/support/TestProducts.hpp"
 
 namespace asmplan {

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/MeshLoader.hpp"
+#include "core/mesh/MeshLoader.hpp"
 #include "tests/support/TestProducts.hpp"
 
 namespace asmplan {

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/CadAssembly.hpp"
+#include "core/io/CadAssembly.hpp"
 #include "tests/support/TestProducts.hpp"
 
 namespace asmplan {

@@ -1,4 +1,4 @@
-#include "core/AndOrGraph.hpp"
+#include "core/graph/AndOrGraph.hpp"
 
 #include <cmath>
 #include <map>
@@ -6,12 +6,12 @@
 
 #include <gtest/gtest.h>
 
-#include "core/AndOrGraphBuilder.hpp"
-#include "core/GraphJson.hpp"
-#include "core/PartSetSyntax.hpp"
-#include "core/ProductAnalysis.hpp"
-#include "core/ProductLoader.hpp"
-#include "core/Synthetic.hpp"
+#include "core/graph/AndOrGraphBuilder.hpp"
+#include "core/io/GraphJson.hpp"
+#include "core/model/PartSetSyntax.hpp"
+#include "core/graph/ProductAnalysis.hpp"
+#include "core/io/ProductLoader.hpp"
+#include "core/model/Synthetic.hpp"
 #include "tests/support/SimpleProduct.hpp"
 #include "tests/support/TestProducts.hpp"
 

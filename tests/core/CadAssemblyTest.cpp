@@ -2,7 +2,7 @@
 // assets/products/step (written by asmplan-make-step) come back as their
 // parts, trees, colours and sizes, in millimetres, as closed outward meshes;
 // bad files are refused with one clear message.
-#include "core/CadAssembly.hpp"
+#include "core/io/CadAssembly.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,8 +10,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/InputError.hpp"
-#include "core/MeshQuality.hpp"
+#include "core/support/InputError.hpp"
+#include "core/mesh/MeshQuality.hpp"
 #include "tests/support/TestProducts.hpp"
 
 namespace asmplan {

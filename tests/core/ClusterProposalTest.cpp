@@ -1,17 +1,17 @@
-// The cluster proposal (core/ClusterProposal) on small products built from
+// The cluster proposal (core/search/ClusterProposal) on small products built from
 // boxes, where the right answer can be seen: a tower of plates with pins on
 // top, planned in levels of a few units.
-#include "core/ClusterProposal.hpp"
+#include "core/search/ClusterProposal.hpp"
 
 #include <gtest/gtest.h>
 
 #include <set>
 #include <string>
 
-#include "core/AndOrGraphBuilder.hpp"
-#include "core/Counts.hpp"
-#include "core/Hierarchy.hpp"
-#include "core/ProductAnalysis.hpp"
+#include "core/graph/AndOrGraphBuilder.hpp"
+#include "core/counting/Counts.hpp"
+#include "core/model/Hierarchy.hpp"
+#include "core/graph/ProductAnalysis.hpp"
 #include "tests/support/TestProducts.hpp"
 
 namespace asmplan {

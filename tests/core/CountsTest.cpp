@@ -1,13 +1,13 @@
-#include "core/Counts.hpp"
+#include "core/counting/Counts.hpp"
 
 #include <gtest/gtest.h>
 
-#include "core/AndOrGraphBuilder.hpp"
-#include "core/ModularCounts.hpp"
-#include "core/PartSetSyntax.hpp"
-#include "core/ProductAnalysis.hpp"
-#include "core/StateGraph.hpp"
-#include "core/Synthetic.hpp"
+#include "core/graph/AndOrGraphBuilder.hpp"
+#include "core/counting/ModularCounts.hpp"
+#include "core/model/PartSetSyntax.hpp"
+#include "core/graph/ProductAnalysis.hpp"
+#include "core/counting/StateGraph.hpp"
+#include "core/model/Synthetic.hpp"
 #include "tests/support/BruteForce.hpp"
 
 namespace asmplan {

@@ -1,8 +1,8 @@
-#include "core/DirectionalBlocking.hpp"
+#include "core/feasibility/DirectionalBlocking.hpp"
 
 #include <gtest/gtest.h>
 
-#include "core/ProductLoader.hpp"
+#include "core/io/ProductLoader.hpp"
 #include "tests/support/TestProducts.hpp"
 
 namespace asmplan {

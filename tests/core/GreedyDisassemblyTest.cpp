@@ -1,15 +1,15 @@
-// The greedy disassembly (core/GreedyDisassembly.hpp): the simple product
+// The greedy disassembly (core/search/GreedyDisassembly.hpp): the simple product
 // comes apart; a chain whose two-part subassemblies are declared glued is
 // stuck on one of them, and the message says which split is forbidden;
 // whether it came apart agrees with the AND/OR graph built flat.
-#include "core/GreedyDisassembly.hpp"
+#include "core/search/GreedyDisassembly.hpp"
 
 #include <gtest/gtest.h>
 
-#include "core/Connectivity.hpp"
-#include "core/PartSetSyntax.hpp"
-#include "core/PlanSearch.hpp"
-#include "core/ProductLoader.hpp"
+#include "core/model/Connectivity.hpp"
+#include "core/model/PartSetSyntax.hpp"
+#include "core/search/PlanSearch.hpp"
+#include "core/io/ProductLoader.hpp"
 #include "tests/support/TestProducts.hpp"
 
 namespace asmplan {

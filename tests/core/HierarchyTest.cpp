@@ -1,20 +1,20 @@
-// Declared subassemblies and interchangeable parts (core/Hierarchy and the
+// Declared subassemblies and interchangeable parts (core/model/Hierarchy and the
 // builder's levels), checked against counts of the levels built on their own.
-#include "core/Hierarchy.hpp"
+#include "core/model/Hierarchy.hpp"
 
 #include <sstream>
 
 #include <gtest/gtest.h>
 
-#include "core/AndOrGraphBuilder.hpp"
-#include "core/Counts.hpp"
-#include "core/GraphJson.hpp"
-#include "core/InputError.hpp"
-#include "core/PartSetSyntax.hpp"
-#include "core/PlanSearch.hpp"
-#include "core/ProductLoader.hpp"
-#include "core/Storyboard.hpp"
-#include "core/Synthetic.hpp"
+#include "core/graph/AndOrGraphBuilder.hpp"
+#include "core/counting/Counts.hpp"
+#include "core/io/GraphJson.hpp"
+#include "core/support/InputError.hpp"
+#include "core/model/PartSetSyntax.hpp"
+#include "core/search/PlanSearch.hpp"
+#include "core/io/ProductLoader.hpp"
+#include "core/animation/Storyboard.hpp"
+#include "core/model/Synthetic.hpp"
 #include "tests/support/TestProducts.hpp"
 
 namespace asmplan {

@@ -1,4 +1,4 @@
-// Import from meshes (core/ProductImport.hpp) on the Bourjault pens of
+// Import from meshes (core/io/ProductImport.hpp) on the Bourjault pens of
 // ../shared/data/aplan, with expectations from their geometry: the pen is a
 // coaxial stack along x (ink in the cartridge, the cartridge in the head,
 // the head in the body, the button and the cap on the body's ends), so
@@ -12,16 +12,16 @@
 
 #include <gtest/gtest.h>
 
-#include "core/AndOrGraphBuilder.hpp"
-#include "core/DirectionalBlocking.hpp"
-#include "core/Directions.hpp"
-#include "core/InputError.hpp"
-#include "core/MeshWriter.hpp"
-#include "core/ProductAnalysis.hpp"
-#include "core/PlanSearch.hpp"
-#include "core/ProductImport.hpp"
-#include "core/ProductLoader.hpp"
-#include "core/RayHits.hpp"
+#include "core/graph/AndOrGraphBuilder.hpp"
+#include "core/feasibility/DirectionalBlocking.hpp"
+#include "core/feasibility/Directions.hpp"
+#include "core/support/InputError.hpp"
+#include "core/mesh/MeshWriter.hpp"
+#include "core/graph/ProductAnalysis.hpp"
+#include "core/search/PlanSearch.hpp"
+#include "core/io/ProductImport.hpp"
+#include "core/io/ProductLoader.hpp"
+#include "core/mesh/RayHits.hpp"
 #include "tests/support/TestProducts.hpp"
 
 namespace asmplan {

@@ -1,18 +1,18 @@
-// Interpenetrating meshes as an engineer reads them (core/Interference.hpp):
+// Interpenetrating meshes as an engineer reads them (core/feasibility/Interference.hpp):
 // a pin pressed into an undersized bore and a bolt whose thread is modelled
 // into its nut are fits along their axis; a conical face through a plate is
 // a modelling defect. The blocking relation honours what product.json says
 // of such a pair: a "fit" slides along its axis only, an ignored overlap
 // never blocks.
-#include "core/Interference.hpp"
+#include "core/feasibility/Interference.hpp"
 
 #include <gtest/gtest.h>
 
-#include "core/DirectionalBlocking.hpp"
-#include "core/Directions.hpp"
-#include "core/MeshErosion.hpp"
-#include "core/MeshWriter.hpp"
-#include "core/ProductImport.hpp"
+#include "core/feasibility/DirectionalBlocking.hpp"
+#include "core/feasibility/Directions.hpp"
+#include "core/mesh/MeshErosion.hpp"
+#include "core/mesh/MeshWriter.hpp"
+#include "core/io/ProductImport.hpp"
 #include "tests/support/TestProducts.hpp"
 
 namespace asmplan {

@@ -1,13 +1,13 @@
-// Pairs that no plan can separate (core/Interlock.hpp): a pin with a head
+// Pairs that no plan can separate (core/feasibility/Interlock.hpp): a pin with a head
 // at each end through a ring is interlocked without any overlap; the planner
 // refuses it at once, saying how far the pin goes and where it meets the
 // ring, and plans it once product.json says the pin leaves along -z.
-#include "core/Interlock.hpp"
+#include "core/feasibility/Interlock.hpp"
 
 #include <gtest/gtest.h>
 
-#include "core/PlanSearch.hpp"
-#include "core/ProductAnalysis.hpp"
+#include "core/search/PlanSearch.hpp"
+#include "core/graph/ProductAnalysis.hpp"
 #include "tests/support/TestProducts.hpp"
 
 namespace asmplan {

@@ -1,4 +1,4 @@
-#include "core/LargeArray.hpp"
+#include "core/support/LargeArray.hpp"
 
 #include <cstdint>
 

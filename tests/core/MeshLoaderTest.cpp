@@ -1,9 +1,9 @@
-#include "core/MeshLoader.hpp"
-#include "core/MeshQuality.hpp"
+#include "core/mesh/MeshLoader.hpp"
+#include "core/mesh/MeshQuality.hpp"
 
 #include <gtest/gtest.h>
 
-#include "core/InputError.hpp"
+#include "core/support/InputError.hpp"
 #include "tests/support/TestProducts.hpp"
 
 namespace asmplan {

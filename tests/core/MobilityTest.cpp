@@ -1,9 +1,9 @@
-#include "core/Mobility.hpp"
+#include "core/feasibility/Mobility.hpp"
 
 #include <gtest/gtest.h>
 
-#include "core/PartSetSyntax.hpp"
-#include "core/ProductLoader.hpp"
+#include "core/model/PartSetSyntax.hpp"
+#include "core/io/ProductLoader.hpp"
 #include "tests/support/TestProducts.hpp"
 
 namespace asmplan {

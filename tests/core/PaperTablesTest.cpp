@@ -8,11 +8,11 @@
 
 #include <gtest/gtest.h>
 
-#include "core/FamilySizes.hpp"
-#include "core/ProductAnalysis.hpp"
-#include "core/StorageComparison.hpp"
-#include "core/Synthetic.hpp"
-#include "core/WeightTerms.hpp"
+#include "core/counting/FamilySizes.hpp"
+#include "core/graph/ProductAnalysis.hpp"
+#include "core/counting/StorageComparison.hpp"
+#include "core/model/Synthetic.hpp"
+#include "core/search/WeightTerms.hpp"
 #include "tests/support/SimpleProduct.hpp"
 
 namespace asmplan {

@@ -1,4 +1,4 @@
-#include "core/PartSet.hpp"
+#include "core/model/PartSet.hpp"
 
 #include <gtest/gtest.h>
 

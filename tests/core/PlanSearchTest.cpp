@@ -1,4 +1,4 @@
-#include "core/PlanSearch.hpp"
+#include "core/search/PlanSearch.hpp"
 
 #include <algorithm>
 #include <functional>
@@ -6,15 +6,15 @@
 
 #include <gtest/gtest.h>
 
-#include "core/AoStarSearch.hpp"
-#include "core/InputError.hpp"
-#include "core/ExhaustiveSearch.hpp"
-#include "core/KBestTrees.hpp"
-#include "core/PartSetSyntax.hpp"
-#include "core/ProductAnalysis.hpp"
-#include "core/ProductLoader.hpp"
-#include "core/StateGraph.hpp"
-#include "core/Synthetic.hpp"
+#include "core/search/AoStarSearch.hpp"
+#include "core/support/InputError.hpp"
+#include "core/search/ExhaustiveSearch.hpp"
+#include "core/search/KBestTrees.hpp"
+#include "core/model/PartSetSyntax.hpp"
+#include "core/graph/ProductAnalysis.hpp"
+#include "core/io/ProductLoader.hpp"
+#include "core/counting/StateGraph.hpp"
+#include "core/model/Synthetic.hpp"
 #include "tests/support/SimpleProduct.hpp"
 #include "tests/support/TestProducts.hpp"
 

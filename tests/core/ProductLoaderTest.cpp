@@ -1,8 +1,8 @@
-#include "core/ProductLoader.hpp"
+#include "core/io/ProductLoader.hpp"
 
 #include <gtest/gtest.h>
 
-#include "core/InputError.hpp"
+#include "core/support/InputError.hpp"
 #include "tests/support/TestProducts.hpp"
 
 namespace asmplan {

@@ -15,13 +15,13 @@
 #include <fcl/narrowphase/collision.h>
 #include <gtest/gtest.h>
 
-#include "core/ClusterProposal.hpp"
-#include "core/FclMesh.hpp"
-#include "core/MeshErosion.hpp"
-#include "core/PlanSearch.hpp"
-#include "core/ProductAnalysis.hpp"
-#include "core/ProductImport.hpp"
-#include "core/Storyboard.hpp"
+#include "core/search/ClusterProposal.hpp"
+#include "core/mesh/FclMesh.hpp"
+#include "core/mesh/MeshErosion.hpp"
+#include "core/search/PlanSearch.hpp"
+#include "core/graph/ProductAnalysis.hpp"
+#include "core/io/ProductImport.hpp"
+#include "core/animation/Storyboard.hpp"
 #include "tests/support/TestProducts.hpp"
 
 namespace asmplan {

@@ -1,15 +1,15 @@
-// The three-representation comparison (core/RepresentationComparison): the
+// The three-representation comparison (core/scheduling/RepresentationComparison): the
 // same figures as each representation's own search and online policy, and
 // the reasons found up front when no order can be completed.
-#include "core/RepresentationComparison.hpp"
+#include "core/scheduling/RepresentationComparison.hpp"
 
 #include <gtest/gtest.h>
 
-#include "core/ArrivalOrders.hpp"
-#include "core/OnlinePolicy.hpp"
-#include "core/PlanSearch.hpp"
-#include "core/ProductAnalysis.hpp"
-#include "core/Synthetic.hpp"
+#include "core/scheduling/ArrivalOrders.hpp"
+#include "core/scheduling/OnlinePolicy.hpp"
+#include "core/search/PlanSearch.hpp"
+#include "core/graph/ProductAnalysis.hpp"
+#include "core/model/Synthetic.hpp"
 #include "tests/support/SimpleProduct.hpp"
 
 namespace asmplan {

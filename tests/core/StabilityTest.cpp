@@ -1,10 +1,10 @@
-// Stability from geometry (core/Stability.hpp): a subassembly is a node only
+// Stability from geometry (core/feasibility/Stability.hpp): a subassembly is a node only
 // if, held by its base or its largest part, nothing of it falls along
 // gravity. On a fixture of a base plate, two pins standing in blind holes
 // of the base, a block over them (the pins pass its holes with clearance)
 // and a lid resting on the pins' ends, no plan hangs a pin or stands pins
 // on an upside-down lid: every subassembly that holds a pin holds the base.
-#include "core/Stability.hpp"
+#include "core/feasibility/Stability.hpp"
 
 #include <array>
 #include <filesystem>
@@ -12,11 +12,11 @@
 
 #include <gtest/gtest.h>
 
-#include "core/MeshWriter.hpp"
-#include "core/PartSetSyntax.hpp"
-#include "core/ProductAnalysis.hpp"
-#include "core/ProductImport.hpp"
-#include "core/SplitExplanation.hpp"
+#include "core/mesh/MeshWriter.hpp"
+#include "core/model/PartSetSyntax.hpp"
+#include "core/graph/ProductAnalysis.hpp"
+#include "core/io/ProductImport.hpp"
+#include "core/graph/SplitExplanation.hpp"
 #include "tests/support/TestProducts.hpp"
 
 namespace asmplan {

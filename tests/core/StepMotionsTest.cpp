@@ -3,12 +3,12 @@
 // child of its hyperarc along a unit vector the planner found free, and its
 // parts' poses before and after are the assembled poses and those poses
 // moved back along it.
-#include "core/StepMotions.hpp"
+#include "core/animation/StepMotions.hpp"
 
 #include <gtest/gtest.h>
 
-#include "core/PartSetSyntax.hpp"
-#include "core/PlanSearch.hpp"
+#include "core/model/PartSetSyntax.hpp"
+#include "core/search/PlanSearch.hpp"
 #include "tests/support/SimpleProduct.hpp"
 
 namespace asmplan {

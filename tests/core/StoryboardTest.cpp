@@ -1,15 +1,15 @@
 // The animation's storyboard, without GL: poses at the start and the end,
 // parallel steps overlapping, and no two parts colliding at sampled times
 // (FCL on meshes eroded by half the contact tolerance, as for blocking).
-#include "core/Storyboard.hpp"
+#include "core/animation/Storyboard.hpp"
 
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/narrowphase/collision.h>
 #include <gtest/gtest.h>
 
-#include "core/MeshErosion.hpp"
-#include "core/PartSetSyntax.hpp"
-#include "core/PlanSearch.hpp"
+#include "core/mesh/MeshErosion.hpp"
+#include "core/model/PartSetSyntax.hpp"
+#include "core/search/PlanSearch.hpp"
 #include "tests/support/SimpleProduct.hpp"
 
 namespace asmplan {

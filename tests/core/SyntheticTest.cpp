@@ -1,8 +1,8 @@
-#include "core/Synthetic.hpp"
+#include "core/model/Synthetic.hpp"
 
 #include <gtest/gtest.h>
 
-#include "core/InputError.hpp"
+#include "core/support/InputError.hpp"
 
 namespace asmplan {
 namespace {

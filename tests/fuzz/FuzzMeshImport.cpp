@@ -1,8 +1,8 @@
 // libFuzzer target: mesh files through assimp with our limits (lowered so
 // that an input cannot grow past what a fuzzing run can hold). The first
 // byte chooses the format by the file's extension.
-#include "core/InputError.hpp"
-#include "core/MeshLoader.hpp"
+#include "core/support/InputError.hpp"
+#include "core/mesh/MeshLoader.hpp"
 #include "tests/fuzz/FuzzInput.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,8 +1,8 @@
-// libFuzzer target: product.json files (core/ProductLoader), meshes not
+// libFuzzer target: product.json files (core/io/ProductLoader), meshes not
 // read. Bad input must end in InputError, never in a crash, a hang or
 // another exception.
-#include "core/InputError.hpp"
-#include "core/ProductLoader.hpp"
+#include "core/support/InputError.hpp"
+#include "core/io/ProductLoader.hpp"
 #include "tests/fuzz/FuzzInput.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

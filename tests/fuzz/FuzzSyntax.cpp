@@ -1,13 +1,13 @@
 // libFuzzer target: the command-line syntaxes over a product (part sets,
 // splits, configurations, precedence diagrams, fixed sequences), on the
 // chain of six parts p1..p6. The first byte chooses the parser.
-#include "core/AndOrGraphBuilder.hpp"
-#include "core/FixedSequence.hpp"
-#include "core/InputError.hpp"
-#include "core/JoinIndex.hpp"
-#include "core/PartSetSyntax.hpp"
-#include "core/PrecedenceDiagram.hpp"
-#include "core/Synthetic.hpp"
+#include "core/graph/AndOrGraphBuilder.hpp"
+#include "core/scheduling/FixedSequence.hpp"
+#include "core/support/InputError.hpp"
+#include "core/graph/JoinIndex.hpp"
+#include "core/model/PartSetSyntax.hpp"
+#include "core/scheduling/PrecedenceDiagram.hpp"
+#include "core/model/Synthetic.hpp"
 #include "tests/fuzz/FuzzInput.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

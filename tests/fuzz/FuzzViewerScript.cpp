@@ -1,6 +1,6 @@
 // libFuzzer target: viewer scripts (app/ViewerScript, which only needs core).
 #include "app/ViewerScript.hpp"
-#include "core/InputError.hpp"
+#include "core/support/InputError.hpp"
 #include "tests/fuzz/FuzzInput.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -13,7 +13,7 @@ extern "C" {
 }
 
 #include "app/AnimationRequest.hpp"
-#include "render/AnimationExport.hpp"
+#include "render/video/AnimationExport.hpp"
 #include "tests/support/GoldenImage.hpp"
 #include "tests/support/SimpleProduct.hpp"
 

@@ -3,10 +3,10 @@
 #include <gtest/gtest.h>
 
 #include "app/DiagramRequest.hpp"
-#include "core/ProductAnalysis.hpp"
-#include "core/Synthetic.hpp"
-#include "render/Diagram.hpp"
-#include "render/Thumbnails.hpp"
+#include "core/graph/ProductAnalysis.hpp"
+#include "core/model/Synthetic.hpp"
+#include "render/diagram/Diagram.hpp"
+#include "render/picture/Thumbnails.hpp"
 #include "tests/support/GoldenImage.hpp"
 #include "tests/support/SimpleProduct.hpp"
 

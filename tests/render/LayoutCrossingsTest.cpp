@@ -1,15 +1,15 @@
-// Edge crossings of the AND/OR diagram (render/LayoutCrossings): counted
+// Edge crossings of the AND/OR diagram (render/diagram/LayoutCrossings): counted
 // right on drawn curves, and fewer for the highlighted plan once the
 // layout orders its nodes for it.
-#include "render/LayoutCrossings.hpp"
+#include "render/diagram/LayoutCrossings.hpp"
 
 #include <gtest/gtest.h>
 
 #include <iostream>
 
 #include "app/DiagramRequest.hpp"
-#include "core/ProductAnalysis.hpp"
-#include "render/DiagramPainter.hpp"
+#include "core/graph/ProductAnalysis.hpp"
+#include "render/diagram/DiagramPainter.hpp"
 #include "tests/support/SimpleProduct.hpp"
 
 namespace asmplan {

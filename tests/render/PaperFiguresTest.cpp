@@ -10,13 +10,13 @@
 #include <stdexcept>
 #include <tuple>
 
-#include "core/StateGraph.hpp"
-#include "core/Synthetic.hpp"
-#include "render/BarChart.hpp"
-#include "render/Diagram.hpp"
-#include "render/RenderError.hpp"
-#include "render/StateGraphDiagram.hpp"
-#include "render/StateGraphPicture.hpp"
+#include "core/counting/StateGraph.hpp"
+#include "core/model/Synthetic.hpp"
+#include "render/diagram/BarChart.hpp"
+#include "render/diagram/Diagram.hpp"
+#include "render/gl/RenderError.hpp"
+#include "render/diagram/StateGraphDiagram.hpp"
+#include "render/diagram/StateGraphPicture.hpp"
 #include "tests/support/GoldenImage.hpp"
 #include "tests/support/SimpleProduct.hpp"
 

@@ -8,8 +8,8 @@
 #include <set>
 #include <vector>
 
-#include "core/Counts.hpp"
-#include "core/Product.hpp"
+#include "core/counting/Counts.hpp"
+#include "core/model/Product.hpp"
 
 namespace asmplan::test {
 

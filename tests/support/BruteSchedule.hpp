@@ -8,10 +8,10 @@
 #include <tuple>
 #include <vector>
 
-#include "core/AndOrGraph.hpp"
-#include "core/FixedSequence.hpp"
-#include "core/PrecedenceDiagram.hpp"
-#include "core/Product.hpp"
+#include "core/graph/AndOrGraph.hpp"
+#include "core/scheduling/FixedSequence.hpp"
+#include "core/scheduling/PrecedenceDiagram.hpp"
+#include "core/model/Product.hpp"
 #include "tests/support/BruteForce.hpp"
 
 namespace asmplan::test {

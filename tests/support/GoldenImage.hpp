@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "render/Image.hpp"
+#include "render/gl/Image.hpp"
 
 namespace asmplan::test {
 

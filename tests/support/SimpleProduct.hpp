@@ -2,9 +2,9 @@
 // AND/OR graph built once per test process.
 #pragma once
 
-#include "core/AndOrGraphBuilder.hpp"
-#include "core/ProductAnalysis.hpp"
-#include "core/ProductLoader.hpp"
+#include "core/graph/AndOrGraphBuilder.hpp"
+#include "core/graph/ProductAnalysis.hpp"
+#include "core/io/ProductLoader.hpp"
 #include "tests/support/TestProducts.hpp"
 
 namespace asmplan::test {

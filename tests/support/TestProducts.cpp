@@ -7,7 +7,7 @@
 #include <unistd.h>
 
 #include "assets/generators/Lathe.hpp"
-#include "core/ProductLoader.hpp"
+#include "core/io/ProductLoader.hpp"
 
 namespace asmplan::test {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "core/Mesh.hpp"
-#include "core/Product.hpp"
+#include "core/mesh/Mesh.hpp"
+#include "core/model/Product.hpp"
 
 namespace asmplan::test {
 

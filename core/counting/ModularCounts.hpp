@@ -1,0 +1,26 @@
+// Exact tree and sequence counts of binary AND/OR graphs by multi-modular
+// arithmetic: the recurrences run modulo several primes below 2^62, and the
+// Chinese remainder theorem recovers the integer. A first pass in long double
+// bounds the result, which fixes how many primes are needed. Each hyperarc
+// then costs one 64x64-bit product per prime instead of a big-integer
+// multiplication.
+#pragma once
+
+#include <optional>
+
+#include "core/graph/AndOrGraph.hpp"
+#include "core/counting/Counts.hpp"
+
+namespace asmplan {
+
+struct TreeSequenceCounts {
+  BigInt trees, sequences;
+};
+
+// nullopt when the graph has k-connectors, or when the bound overflows long
+// double (callers then use the big-integer recurrences). A count not asked
+// for is not computed and comes back as 0.
+std::optional<TreeSequenceCounts> countTreesAndSequencesModular(const AndOrGraph& g, bool trees = true,
+                                                                bool sequences = true);
+
+}  // namespace asmplan

@@ -1,0 +1,274 @@
+#include "core/feasibility/DirectionalBlocking.hpp"
+
+#include <atomic>
+#include <thread>
+
+#include "core/mesh/FclMesh.hpp"
+#include "core/mesh/SilhouetteSweep.hpp"
+#include "core/feasibility/Interference.hpp"
+#include "core/mesh/MeshErosion.hpp"
+#include "core/support/WorkerThreads.hpp"
+
+#include <map>
+#include <memory>
+#include <stdexcept>
+
+#include <Eigen/SVD>
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/narrowphase/collision.h>
+
+namespace asmplan {
+
+namespace {
+
+using Model = SweepModel;
+const auto makeModel = makeSweepModel;
+
+bool collides(const std::shared_ptr<Model>& a, const std::shared_ptr<Model>& b) { return fclCollide(a, b); }
+
+// Conservative cull: j can only block i along d if their shadows on the plane
+// normal to d overlap and some of j lies ahead of i.
+bool mayBlock(const Eigen::AlignedBox3d& bi, const Eigen::AlignedBox3d& bj, const Eigen::Vector3d& d) {
+  Eigen::Vector3d u = d.unitOrthogonal();
+  Eigen::Vector3d w = d.cross(u);
+  auto range = [](const Eigen::AlignedBox3d& b, const Eigen::Vector3d& axis) {
+    double lo = 1e300, hi = -1e300;
+    for (int c = 0; c < 8; ++c) {
+      const double x = b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)).dot(axis);
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+    return std::pair{lo, hi};
+  };
+  for (const auto& axis : {u, w}) {
+    auto [a0, a1] = range(bi, axis);
+    auto [b0, b1] = range(bj, axis);
+    if (a1 < b0 || b1 < a0) return false;
+  }
+  auto [i0, i1] = range(bi, d);
+  auto [j0, j1] = range(bj, d);
+  (void)i1;
+  (void)j0;
+  return j1 > i0;
+}
+
+// The parts' meshes in the global frame, eroded by half the contact
+// tolerance, with their boxes and collision models.
+struct Scene {
+  std::vector<TriangleMesh> meshes;
+  std::vector<Eigen::AlignedBox3d> boxes;
+  std::vector<std::shared_ptr<Model>> models;
+  Eigen::AlignedBox3d all;
+};
+
+Scene erodedScene(const Product& p) {
+  Scene s;
+  for (const auto& part : p.parts) {
+    if (!part.mesh) throw std::logic_error("DirectionalBlocking: part " + part.name + " has no mesh");
+    s.meshes.push_back(erode(part.mesh->transformed(part.pose), p.contactTolerance / 2));
+    s.boxes.push_back(s.meshes.back().bounds());
+    s.all.extend(s.boxes.back());
+    s.models.push_back(makeModel(s.meshes.back().vertices, s.meshes.back().triangles));
+  }
+  return s;
+}
+
+// A pair's meshes as the sweeps test them when they interpenetrate.
+struct Shrunk {
+  TriangleMesh mesh;
+  EdgeTable table;
+  std::shared_ptr<Model> model;
+};
+struct PairMeshes {
+  std::shared_ptr<const Shrunk> a, b;
+};
+
+// Interpenetrating pairs. A shallow one (modelled interference: a mesh a
+// little too big) is tested as a zero-clearance fit: both meshes shrunk
+// until they no longer meet, at most kShallowShare of the smaller part's
+// least extent. A deeper one blocks in every direction, unless its liaison
+// declares it a fit (a thread, a press fit: tested with the inner part
+// drawn in towards the axis) or a modelling error to ignore.
+void scanOverlaps(const Product& p, const Scene& scene, DirectionalBlocking::Overlaps& out,
+                  std::map<std::pair<int, int>, PairMeshes>* pairs) {
+  const int n = p.partCount();
+  std::map<std::pair<int, double>, std::shared_ptr<Shrunk>> shrunkCache;  // (part, depth)
+  auto shrunk = [&](int i, double depth) {
+    auto& slot = shrunkCache[{i, depth}];
+    if (!slot) {
+      auto s = std::make_shared<Shrunk>();
+      s->mesh = erode(p.parts[i].mesh->transformed(p.parts[i].pose), depth / 2);
+      s->model = makeModel(s->mesh.vertices, s->mesh.triangles);
+      slot = s;
+    }
+    return std::shared_ptr<const Shrunk>(slot);
+  };
+  auto own = [](TriangleMesh m) {
+    auto s = std::make_shared<Shrunk>();
+    s->mesh = std::move(m);
+    s->model = makeModel(s->mesh.vertices, s->mesh.triangles);
+    return std::shared_ptr<Shrunk>(s);
+  };
+  std::vector<std::shared_ptr<Shrunk>> drawn;
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      if (!scene.boxes[i].intersects(scene.boxes[j]) || !collides(scene.models[i], scene.models[j])) continue;
+      const double least = std::min(scene.boxes[i].sizes().minCoeff(), scene.boxes[j].sizes().minCoeff());
+      bool separated = false;
+      for (double depth = 4 * p.contactTolerance; !separated && depth <= kShallowShare * least; depth *= 2) {
+        const PairMeshes pm{shrunk(i, depth), shrunk(j, depth)};
+        if (collides(pm.a->model, pm.b->model)) continue;
+        out.shallow.push_back({i, j, depth});
+        if (pairs) pairs->emplace(std::pair{i, j}, pm);
+        separated = true;
+      }
+      if (separated) continue;
+      const Liaison* l = p.liaisonBetween(i, j);
+      if (l && l->overlapIgnored) {
+        out.ignored.push_back({i, j});
+        continue;
+      }
+      if (l && l->hasFit) {
+        int inner = l->fit.inside;
+        if (inner < 0)
+          inner = analyseInterference(scene.meshes[i], scene.meshes[j], 4 * p.contactTolerance).inner == 0 ? i : j;
+        const int outer = inner == i ? j : i;
+        TriangleMesh m;
+        const double depth = fitSeparation(scene.meshes[inner], scene.meshes[outer], l->fit.point, l->fit.axis,
+                                           4 * p.contactTolerance, 0, &m);
+        if (depth > 0) {
+          out.fits.push_back({i, j, inner, depth});
+          if (pairs) {
+            drawn.push_back(own(std::move(m)));
+            auto fixed = own(scene.meshes[outer]);
+            drawn.push_back(fixed);
+            pairs->emplace(std::pair{i, j}, inner == i ? PairMeshes{drawn[drawn.size() - 2], fixed}
+                                                       : PairMeshes{fixed, drawn[drawn.size() - 2]});
+          }
+          continue;
+        }
+      }
+      out.deep.push_back({i, j});
+    }
+  }
+  if (!pairs) return;
+  for (auto& [key, s] : shrunkCache)  // the edge tables of the shrunk meshes in use
+    if (s.use_count() > 1) s->table = edgeTable(s->mesh);
+  for (auto& s : drawn) s->table = edgeTable(s->mesh);
+}
+
+}  // namespace
+
+DirectionalBlocking::Overlaps DirectionalBlocking::findOverlaps(const Product& p) {
+  Overlaps out;
+  scanOverlaps(p, erodedScene(p), out, nullptr);
+  return out;
+}
+
+DirectionalBlocking DirectionalBlocking::compute(const Product& p, const DirectionSet& directions) {
+  DirectionalBlocking b;
+  b.parts_ = p.partCount();
+  b.dirs_ = directions.size();
+  b.blockers_.assign(static_cast<std::size_t>(b.parts_) * b.dirs_, PartSet{});
+
+  const Scene scene = erodedScene(p);
+  const int n = b.parts_;
+  Overlaps lists;
+  std::map<std::pair<int, int>, PairMeshes> shallow;
+  scanOverlaps(p, scene, lists, &shallow);
+  b.overlaps_ = lists.deep;
+  b.shallow_ = lists.shallow;
+  b.fits_ = lists.fits;
+  b.ignored_ = lists.ignored;
+  auto overlapping = [&](int i, int j) {
+    for (auto [a, c] : b.overlaps_)
+      if ((a == i && c == j) || (a == j && c == i)) return true;
+    return false;
+  };
+  auto ignored = [&](int i, int j) {
+    for (auto [a, c] : b.ignored_)
+      if ((a == i && c == j) || (a == j && c == i)) return true;
+    return false;
+  };
+  const auto& meshes = scene.meshes;
+  const auto& boxes = scene.boxes;
+  const auto& models = scene.models;
+  const double length = 2.0 * scene.all.diagonal().norm() + 1.0;  // past everything
+
+  std::vector<EdgeTable> tables;
+  for (const auto& m : meshes) tables.push_back(edgeTable(m));
+
+  // Each direction with its opposite is one task: i moving along d against
+  // j is the same relative motion as j moving along -d against i. The tasks
+  // share nothing but the read-only models and run on every core; each
+  // builds its sweeps lazily (many pairs are culled by their boxes) and
+  // drops them when done.
+  std::vector<int> tasks;
+  for (int d = 0; d < b.dirs_; ++d)
+    if (directions.opposite[d] < 0 || d < directions.opposite[d]) tasks.push_back(d);
+  std::atomic<std::size_t> next{0};
+  std::atomic<long long> swept{0};
+  auto work = [&] {
+    for (std::size_t t; (t = next++) < tasks.size();) {
+      const int d = tasks[t], od = directions.opposite[d];
+      std::vector<std::shared_ptr<Model>> sweeps(static_cast<std::size_t>(2 * n));
+      std::vector<char> built(sweeps.size(), 0);
+      std::map<std::pair<const Shrunk*, const Eigen::Vector3d*>, std::shared_ptr<Model>> shrunkSweeps;
+      auto sweep = [&](int part, int which) -> const std::shared_ptr<Model>& {  // which 0: along d, 1: along od
+        const std::size_t k = static_cast<std::size_t>(which) * n + part;
+        if (!built[k]) {
+          sweeps[k] = silhouetteSweep(meshes[part], tables[part], directions.vectors[which ? od : d], length);
+          built[k] = 1;
+        }
+        return sweeps[k];
+      };
+      for (int pass = 0; pass < (od >= 0 && od != d ? 2 : 1); ++pass) {
+        const int dd = pass ? od : d;
+        const Eigen::Vector3d& dv = directions.vectors[dd];
+        for (int i = 0; i < n; ++i) {
+          for (int j = i + 1; j < n; ++j) {
+            if (ignored(i, j)) continue;
+            bool blocked = overlapping(i, j);
+            if (auto it = shallow.find({i, j}); it != shallow.end()) {
+              const PairMeshes& pm = it->second;
+              const Eigen::Vector3d& back = directions.vectors[pass ? d : (od >= 0 ? od : d)];
+              auto sweepShrunk = [&](const std::shared_ptr<const Shrunk>& m, const Eigen::Vector3d& v) {
+                auto& slot = shrunkSweeps[{m.get(), &v}];
+                if (!slot) slot = silhouetteSweep(m->mesh, m->table, v, length);
+                return slot;
+              };
+              blocked = collides(sweepShrunk(pm.a, dv), pm.b->model) ||
+                        (od >= 0 && collides(sweepShrunk(pm.b, back), pm.a->model));
+              ++swept;
+            } else if (!blocked && mayBlock(boxes[i], boxes[j], dv)) {
+              ++swept;
+              blocked = collides(sweep(i, pass), models[j]) || collides(sweep(j, 1 - pass), models[i]);
+            }
+            if (blocked) {
+              b.blockers_[static_cast<std::size_t>(dd) * n + i].set(j);
+              if (od >= 0) b.blockers_[static_cast<std::size_t>(pass ? d : od) * n + j].set(i);
+            }
+          }
+        }
+      }
+    }
+  };
+  const unsigned threads = std::max(1u, std::min(workerThreads(), static_cast<unsigned>(tasks.size())));
+  std::vector<std::thread> pool;
+  for (unsigned k = 1; k < threads; ++k) pool.emplace_back(work);
+  work();
+  for (auto& th : pool) th.join();
+  b.sweeps_ = swept;
+  // A declared path: the part leaves its partner along it, and the partner
+  // leaves the part the opposite way, whatever the straight sweeps found.
+  for (const auto& w : p.declaredWaysOut()) {
+    const int mover = w.part, other = w.from;
+    const int d = directions.find(w.along);
+    if (d < 0) throw std::logic_error("DirectionalBlocking: a declared \"leaves\" is not a candidate direction");
+    b.blockers_[static_cast<std::size_t>(d) * n + mover].reset(other);
+    if (const int od = directions.opposite[d]; od >= 0) b.blockers_[static_cast<std::size_t>(od) * n + other].reset(mover);
+  }
+  return b;
+}
+
+}  // namespace asmplan

@@ -1,0 +1,216 @@
+#include "core/mesh/MeshLoader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <unordered_map>
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include "core/support/ByteSize.hpp"
+#include "core/support/InputError.hpp"
+
+namespace asmplan {
+
+namespace {
+
+std::string number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
+// Before anything is read: the file exists, is a file, opens, and is not
+// larger than the limit.
+void checkFile(const std::string& path, const MeshLimits& limits) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(path, "", "the mesh file does not exist");
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a folder, not a mesh file");
+  {
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe) throw InputError(path, "", "cannot open the mesh file for reading");
+  }
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > limits.maxFileBytes)
+    throw InputError(path, "", "the mesh file has " + byteSizeText(static_cast<double>(bytes)) + ", more than the limit of " +
+                                   byteSizeText(static_cast<double>(limits.maxFileBytes)) +
+                                   ": simplify the mesh (a part rarely needs more than a million triangles)");
+}
+
+void checkVertex(const std::string& path, const std::string& place, unsigned index, const aiVector3D& p,
+                 const MeshLimits& limits) {
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+    throw InputError(path, place, "vertex " + std::to_string(index) + " has a non-finite coordinate");
+  const double m = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  if (m > limits.maxCoordinate)
+    throw InputError(path, place, "vertex " + std::to_string(index) + " has a coordinate of " + number(m) +
+                                      ", beyond " + number(limits.maxCoordinate) +
+                                      " (in the product's units): a unit or export error");
+}
+
+void checkTriangleCount(const std::string& path, unsigned long long faces, const MeshLimits& limits) {
+  if (faces > limits.maxTriangles)
+    throw InputError(path, "", "the mesh has " + std::to_string(faces) + " triangles, more than the limit of " +
+                                   std::to_string(limits.maxTriangles) + ": simplify it");
+}
+
+void checkTriangles(const std::string& path, const aiScene* scene, const MeshLimits& limits) {
+  std::size_t faces = 0;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) faces += scene->mMeshes[m]->mNumFaces;
+  checkTriangleCount(path, faces, limits);
+}
+
+// An OFF file declares its face count in its header, and assimp allocates
+// for it before reading a face: a count past the limit is refused first.
+void checkOffHeader(const std::string& path, const MeshLimits& limits) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(256, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  const std::size_t at = head.find("OFF");
+  if (at == std::string::npos || at > 8) return;
+  const char* p = head.c_str() + at + 3;
+  std::strtoull(p, const_cast<char**>(&p), 10);  // the vertex count
+  const unsigned long long faces = std::strtoull(p, nullptr, 10);  // saturates at ULLONG_MAX
+  checkTriangleCount(path, faces, limits);
+}
+
+// Why assimp gave no scene, in our words where we know its wording: a file
+// whose only primitives are points or lines ends with no mesh at all.
+InputError readError(const std::string& path, const Assimp::Importer& importer) {
+  const std::string why = importer.GetErrorString();
+  for (const char* empty : {"No meshes remaining", "contains no faces", "mNumMeshes is 0"})
+    if (why.find(empty) != std::string::npos)
+      return InputError(path, "", "the mesh has no triangles (only points or lines, or nothing)");
+  const std::size_t end = why.find_last_not_of(" \t\r\n");
+  return InputError(path, "", "cannot read the mesh: " + why.substr(0, end == std::string::npos ? 0 : end + 1));
+}
+
+}  // namespace
+
+TriangleMesh loadMesh(const std::string& path, const MeshLimits& limits) {
+  checkFile(path, limits);
+  checkOffHeader(path, limits);
+
+  Assimp::Importer importer;
+  // Points and lines are dropped; node transforms are applied so that a
+  // multi-mesh file arrives in its own frame.
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const aiScene* scene = importer.ReadFile(
+      path, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
+                aiProcess_PreTransformVertices);
+  if (!scene) throw readError(path, importer);
+  checkTriangles(path, scene, limits);
+
+  TriangleMesh out;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    if (!(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
+    const auto base = static_cast<std::uint32_t>(out.vertices.size());
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      const aiVector3D& p = mesh->mVertices[v];
+      checkVertex(path, "", v, p, limits);
+      out.vertices.emplace_back(p.x, p.y, p.z);
+    }
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      out.triangles.push_back({base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
+    }
+  }
+  out = weldVertices(out);
+  if (out.triangles.empty()) throw InputError(path, "", "the mesh has no triangles");
+  return out;
+}
+
+std::vector<std::pair<std::string, TriangleMesh>> loadMeshParts(const std::string& path, const MeshLimits& limits) {
+  checkFile(path, limits);
+  checkOffHeader(path, limits);
+  Assimp::Importer importer;
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+  if (!scene || !scene->mRootNode) throw readError(path, importer);
+  checkTriangles(path, scene, limits);
+  const std::string stem = std::filesystem::path(path).stem().string();
+  std::vector<std::pair<std::string, TriangleMesh>> parts;
+  std::vector<std::string> taken;
+  // Depth first, each node's transform composed with its parents'.
+  std::vector<std::pair<const aiNode*, aiMatrix4x4>> stack{{scene->mRootNode, scene->mRootNode->mTransformation}};
+  while (!stack.empty()) {
+    const auto [node, toWorld] = stack.back();
+    stack.pop_back();
+    for (unsigned c = node->mNumChildren; c-- > 0;)
+      stack.push_back({node->mChildren[c], toWorld * node->mChildren[c]->mTransformation});
+    TriangleMesh mesh;
+    for (unsigned k = 0; k < node->mNumMeshes; ++k) {
+      const aiMesh* m = scene->mMeshes[node->mMeshes[k]];
+      if (!(m->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
+      const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
+      for (unsigned v = 0; v < m->mNumVertices; ++v) {
+        const aiVector3D p = toWorld * m->mVertices[v];
+        checkVertex(path, std::string(node->mName.C_Str()), v, p, limits);
+        mesh.vertices.emplace_back(p.x, p.y, p.z);
+      }
+      for (unsigned f = 0; f < m->mNumFaces; ++f)
+        if (m->mFaces[f].mNumIndices == 3)
+          mesh.triangles.push_back({base + m->mFaces[f].mIndices[0], base + m->mFaces[f].mIndices[1], base + m->mFaces[f].mIndices[2]});
+    }
+    mesh = weldVertices(mesh);
+    if (mesh.triangles.empty()) continue;
+    std::string name = node->mName.C_Str();
+    if (name.empty() || std::find(taken.begin(), taken.end(), name) != taken.end())
+      name = stem + "_" + std::to_string(parts.size() + 1);
+    taken.push_back(name);
+    parts.emplace_back(name, std::move(mesh));
+  }
+  if (parts.empty()) throw InputError(path, "", "the file has no triangles");
+  return parts;
+}
+
+TriangleMesh weldVertices(const TriangleMesh& in) {
+  // Exact positions: CAD exports repeat each shared vertex bit for bit.
+  struct Key {
+    double x, y, z;
+    bool operator==(const Key& o) const { return x == o.x && y == o.y && z == o.z; }
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const {
+      std::uint64_t h = 0;
+      for (double d : {k.x, k.y, k.z}) {
+        std::uint64_t bits;
+        std::memcpy(&bits, &d, sizeof bits);
+        h = (h ^ bits) * 0x9E3779B97F4A7C15ull;
+      }
+      return static_cast<std::size_t>(h ^ (h >> 29));
+    }
+  };
+  TriangleMesh out;
+  std::unordered_map<Key, std::uint32_t, KeyHash> index;
+  index.reserve(in.vertices.size());
+  std::vector<std::uint32_t> remap(in.vertices.size());
+  for (std::size_t v = 0; v < in.vertices.size(); ++v) {
+    const auto& p = in.vertices[v];
+    const Key k{p.x() + 0.0, p.y() + 0.0, p.z() + 0.0};  // + 0.0 folds -0 into 0
+    auto [it, fresh] = index.emplace(k, static_cast<std::uint32_t>(out.vertices.size()));
+    if (fresh) out.vertices.push_back(p);
+    remap[v] = it->second;
+  }
+  out.triangles.reserve(in.triangles.size());
+  for (const auto& t : in.triangles) {
+    const std::array<std::uint32_t, 3> r{remap[t[0]], remap[t[1]], remap[t[2]]};
+    if (r[0] == r[1] || r[1] == r[2] || r[0] == r[2]) continue;
+    const auto& a = out.vertices[r[0]];
+    if ((out.vertices[r[1]] - a).cross(out.vertices[r[2]] - a).squaredNorm() == 0.0) continue;  // no area
+    out.triangles.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace asmplan

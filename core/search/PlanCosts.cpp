@@ -1,0 +1,51 @@
+#include "core/search/PlanCosts.hpp"
+
+#include <algorithm>
+
+namespace asmplan {
+
+ArcCosts::ArcCosts(const AndOrGraph& g, const Product& p, CostKind kind) : g_(&g) {
+  if (kind == CostKind::Assembly) return;
+  own_.resize(g.hyperarcCount());
+  for (std::size_t h = 0; h < own_.size(); ++h) {
+    std::int32_t w = p.operations[g.arcOperation(h)].disassemblyComplexity;
+    for (std::uint32_t child : g.arcChildren(h)) w += g.nodeDof(child);
+    own_[h] = w;
+  }
+}
+
+ArcCosts hyperarcCosts(const AndOrGraph& g, const Product& p, CostKind kind) { return ArcCosts(g, p, kind); }
+
+PlanHeuristic::PlanHeuristic(const AndOrGraph& g, const Product& p, CostKind kind, bool goalsAreSingletons)
+    : g_(g), singletons_(goalsAreSingletons), arity_(std::max(2, g.maxArity())) {
+  upward_.resize(p.parts.size());
+  for (const auto& l : p.liaisons) {
+    const auto& op = p.operations[l.operation];
+    const int c = kind == CostKind::Assembly ? op.complexity : op.disassemblyComplexity;
+    upward_[std::min(l.a, l.b)].push_back({std::max(l.a, l.b), c});
+  }
+  // Disassembly weights use the operation of the most complex liaison by
+  // assembly complexity, so per-liaison disassembly values only bound it
+  // from below through the smallest one.
+  if (kind == CostKind::Disassembly) singletons_ = false;
+}
+
+Cost PlanHeuristic::operator()(std::size_t node) const {
+  const PartSet s = g_.nodeParts(node);
+  const int size = s.count();
+  if (size <= 1) return 0;
+  std::vector<int> inside;
+  s.forEach([&](int i) {
+    for (auto [j, c] : upward_[i])
+      if (s.test(j)) inside.push_back(c);
+  });
+  if (inside.empty()) return 0;
+  std::sort(inside.begin(), inside.end());
+  if (!singletons_) return inside.front();
+  const int m = (size - 1 + arity_ - 2) / (arity_ - 1);
+  Cost bound = inside.back();
+  for (int k = 0; k < m - 1 && k < static_cast<int>(inside.size()) - 1; ++k) bound += inside[k];
+  return bound;
+}
+
+}  // namespace asmplan
