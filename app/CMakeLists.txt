@@ -24,6 +24,7 @@ add_library(asmplan_app STATIC
   ProductArgument.cpp
   ScheduleCommand.cpp
   StopSignal.cpp
+  ThreadCount.cpp
   UnknownOption.cpp
   WrapText.cpp
 )

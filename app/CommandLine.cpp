@@ -9,7 +9,7 @@
 #include "app/UnknownOption.hpp"
 #include "core/support/ClosestName.hpp"
 #include "core/support/InputError.hpp"
-#include "core/support/WorkerThreads.hpp"
+#include "app/ThreadCount.hpp"
 #include "render/gl/RenderError.hpp"
 
 namespace asmplan::app {
@@ -64,7 +64,7 @@ int runCommandLine(int argc, char** argv, const std::function<std::vector<Comman
     std::cerr << "asmplan: " << what << " (see " << help << ")\n";
     return kBadInput;
   }
-  if (const std::string why = workerThreadsProblem(); !why.empty()) {
+  if (const std::string why = threadCountProblem(); !why.empty()) {
     std::cerr << "asmplan: " << why << "\n";
     return kBadInput;
   }

@@ -12,6 +12,7 @@
 #include "app/ExitCodes.hpp"
 #include "app/NumberCheck.hpp"
 #include "app/ProductArgument.hpp"
+#include "app/ThreadCount.hpp"
 #include "core/support/AtomicFile.hpp"
 #include "core/support/FileKinds.hpp"
 #include "core/support/InputError.hpp"
@@ -155,6 +156,7 @@ Command addImportCommand(CLI::App& app, const FullModuleServices& full) {
             o.flatten = opts->flatten;
             o.stability = !opts->noStability;
             o.analyse = !opts->noCheck;
+            o.threads = threadCount();
             o.readCad = readCad;
             const ImportedProduct imp = importProduct(opts->source, o);
             printWarnings(imp.product);

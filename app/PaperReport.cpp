@@ -13,6 +13,7 @@
 #include "app/DiagramRequest.hpp"
 #include "app/PlanSelection.hpp"
 #include "app/ProductArgument.hpp"
+#include "app/ThreadCount.hpp"
 #include "app/ScheduleChart.hpp"
 #include "core/graph/AndOrGraphBuilder.hpp"
 #include "core/scheduling/ArrivalOrders.hpp"
@@ -495,7 +496,7 @@ class Report {
     Product product = imported.product;
     row.how = "imported, planned flat";
     if (estimateCandidateSplits(product).splits > kFlatSplits) {
-      const ProductAnalysis flat(product);
+      const ProductAnalysis flat(product, threadCount());
       const ClusterProposal c = proposeClusters(flat);
       for (const auto& s : c.subassemblies) product.subassemblies.push_back(s.set);
       for (const auto& s : c.interchangeable) product.interchangeable.push_back(s.set);
@@ -505,7 +506,7 @@ class Report {
       row.how = "imported, clustered (" + count(c.subassemblies.size(), "subassembly", "subassemblies") + ", " +
                 count(c.interchangeable.size(), "group", "groups") + ")";
     }
-    const ProductAnalysis analysis(std::move(product));
+    const ProductAnalysis analysis(std::move(product), threadCount());
     const BuildResult built = analysis.buildGraph();
     if (built.status != BuildStatus::Complete) {
       row.noPlan = built.message;

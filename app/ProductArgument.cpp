@@ -1,4 +1,5 @@
 #include "app/ProductArgument.hpp"
+#include "app/ThreadCount.hpp"
 
 #include <iostream>
 
@@ -33,7 +34,7 @@ void printWarnings(const Product& p) {
 }
 
 std::unique_ptr<ProductAnalysis> ProductArgument::load() const {
-  return std::make_unique<ProductAnalysis>(loadProductOnly());
+  return std::make_unique<ProductAnalysis>(loadProductOnly(), threadCount());
 }
 
 }  // namespace asmplan::app

@@ -165,7 +165,7 @@ DirectionalBlocking::Overlaps DirectionalBlocking::findOverlaps(const Product& p
   return out;
 }
 
-DirectionalBlocking DirectionalBlocking::compute(const Product& p, const DirectionSet& directions) {
+DirectionalBlocking DirectionalBlocking::compute(const Product& p, const DirectionSet& directions, unsigned threadCount) {
   DirectionalBlocking b;
   b.parts_ = p.partCount();
   b.dirs_ = directions.size();
@@ -253,7 +253,7 @@ DirectionalBlocking DirectionalBlocking::compute(const Product& p, const Directi
       }
     }
   };
-  const unsigned threads = std::max(1u, std::min(workerThreads(), static_cast<unsigned>(tasks.size())));
+  const unsigned threads = std::max(1u, std::min(threadCount, static_cast<unsigned>(tasks.size())));
   std::vector<std::thread> pool;
   for (unsigned k = 1; k < threads; ++k) pool.emplace_back(work);
   work();

@@ -9,6 +9,7 @@
 #include "core/feasibility/Directions.hpp"
 #include "core/model/PartSet.hpp"
 #include "core/model/Product.hpp"
+#include "core/support/WorkerThreads.hpp"
 
 namespace asmplan {
 
@@ -19,7 +20,8 @@ inline constexpr double kShallowShare = 0.1;
 class DirectionalBlocking {
  public:
   // Every part needs a mesh. Touching within p.contactTolerance does not block.
-  static DirectionalBlocking compute(const Product& p, const DirectionSet& directions);
+  static DirectionalBlocking compute(const Product& p, const DirectionSet& directions,
+                                     unsigned threads = machineThreads());
 
   int partCount() const { return parts_; }
   int directionCount() const { return dirs_; }

@@ -157,7 +157,7 @@ std::string wayOutLine(const std::string& part, const std::string& from, const E
 }
 
 std::string inseparableReason(const Product& p, const DirectionalBlocking& blocking,
-                              const std::vector<std::pair<int, int>>& pairs) {
+                              const std::vector<std::pair<int, int>>& pairs, unsigned threads) {
   if (pairs.empty()) return "";
   std::string s = pairs.size() == 1 ? "a pair of parts can never be separated:"
                                     : std::to_string(pairs.size()) + " pairs of parts can never be separated:";
@@ -168,7 +168,7 @@ std::string inseparableReason(const Product& p, const DirectionalBlocking& block
     for (std::size_t k; (k = next++) < advice.size();) advice[k] = inseparableAdvice(p, pairs[k].first, pairs[k].second, blocking);
   };
   std::vector<std::thread> pool;
-  for (unsigned k = 1; k < std::min<std::size_t>(workerThreads(), advice.size()); ++k) pool.emplace_back(work);
+  for (unsigned k = 1; k < std::min<std::size_t>(threads, advice.size()); ++k) pool.emplace_back(work);
   work();
   for (auto& th : pool) th.join();
   for (const std::string& a : advice) s += "\n  - " + a;

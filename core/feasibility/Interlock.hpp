@@ -46,6 +46,6 @@ std::string wayOutLine(const std::string& part, const std::string& from, const E
 // Why the product has no plan when some pairs are inseparable (at most
 // four described in full), or "" when there are none.
 std::string inseparableReason(const Product& p, const DirectionalBlocking& blocking,
-                              const std::vector<std::pair<int, int>>& pairs);
+                              const std::vector<std::pair<int, int>>& pairs, unsigned threads = machineThreads());
 
 }  // namespace asmplan

@@ -4,10 +4,10 @@
 
 namespace asmplan {
 
-ProductAnalysis::ProductAnalysis(Product product) : product_(std::move(product)) {
+ProductAnalysis::ProductAnalysis(Product product, unsigned threads) : product_(std::move(product)), threads_(threads) {
   if (product_.hasGeometry) {
     directions_ = candidateDirections(product_);
-    blocking_ = DirectionalBlocking::compute(product_, directions_);
+    blocking_ = DirectionalBlocking::compute(product_, directions_, threads_);
   } else if (!product_.splitOverrides.empty()) {
     directions_ = candidateDirections(product_);
   }
@@ -15,7 +15,8 @@ ProductAnalysis::ProductAnalysis(Product product) : product_(std::move(product))
   findInseparable();
 }
 
-ProductAnalysis::ProductAnalysis(Product product, const ProductAnalysis& geometry) : product_(std::move(product)) {
+ProductAnalysis::ProductAnalysis(Product product, const ProductAnalysis& geometry)
+    : product_(std::move(product)), threads_(geometry.threads_) {
   if (product_.hasGeometry) {
     directions_ = candidateDirections(product_);
     if (geometry.blocking_ && directions_.vectors == geometry.directions_.vectors) {
@@ -23,7 +24,7 @@ ProductAnalysis::ProductAnalysis(Product product, const ProductAnalysis& geometr
       if (product_.splitOverrides.empty() && geometry.product_.splitOverrides.empty())
         inseparable_ = geometry.inseparable_;
     } else {
-      blocking_ = DirectionalBlocking::compute(product_, directions_);
+      blocking_ = DirectionalBlocking::compute(product_, directions_, threads_);
     }
   } else if (!product_.splitOverrides.empty()) {
     directions_ = candidateDirections(product_);
@@ -40,7 +41,7 @@ void ProductAnalysis::findInseparable() {
 const std::string& ProductAnalysis::inseparableReason() const {
   Inseparable& s = *inseparable_;
   std::call_once(s.described, [&] {
-    if (blocking_) s.reason = asmplan::inseparableReason(product_, *blocking_, s.pairs);
+    if (blocking_) s.reason = asmplan::inseparableReason(product_, *blocking_, s.pairs, threads_);
   });
   return s.reason;
 }

@@ -16,13 +16,16 @@
 #include "core/model/Product.hpp"
 #include "core/feasibility/SplitFeasibility.hpp"
 #include "core/feasibility/Stability.hpp"
+#include "core/support/WorkerThreads.hpp"
 
 namespace asmplan {
 
 class ProductAnalysis {
  public:
-  explicit ProductAnalysis(Product product);
-  // The same, with `geometry`'s directions and blocking relation when the
+  // threads: for the blocking relation and the advice on inseparable pairs
+  // (the results are the same for any count).
+  explicit ProductAnalysis(Product product, unsigned threads = machineThreads());
+  // The same, with `geometry`'s threads, and its directions and blocking relation when the
   // product's candidate directions are its: the caller promises the same
   // meshes, poses, liaisons and tolerance (a product that differs only in
   // its stability, subassemblies or groups), and saves the sweeps.
@@ -58,6 +61,7 @@ class ProductAnalysis {
   };
 
   Product product_;
+  unsigned threads_;
   DirectionSet directions_;
   std::optional<DirectionalBlocking> blocking_;
   std::unique_ptr<SplitFeasibility> feasibility_;

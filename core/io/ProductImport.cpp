@@ -563,7 +563,7 @@ ImportedProduct importProduct(const std::string& sourcePath, const ImportOptions
   // The blocking relation, swept once: for the stability proposal and for
   // planning what is written (ImportedProduct::analysis).
   if (o.stability || o.analyse) {
-    const ProductAnalysis geometry(p);
+    const ProductAnalysis geometry(p, o.threads);
     if (o.stability) proposeStability(p, out, geometry);
     out.analysis = std::make_shared<const ProductAnalysis>(p, geometry);
     keepPlannableSubassemblies(p, out);

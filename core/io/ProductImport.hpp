@@ -27,6 +27,7 @@
 #include "core/mesh/ContactDetection.hpp"
 #include "core/model/Product.hpp"
 #include "core/graph/ProductAnalysis.hpp"
+#include "core/support/WorkerThreads.hpp"
 
 namespace asmplan {
 
@@ -41,6 +42,7 @@ struct ImportOptions {
   bool flatten = false;  // a CAD file's assembly tree gives no declared subassemblies
   bool stability = true;  // propose a gravity direction and a base from the geometry
   bool analyse = false;   // ImportedProduct::analysis even without a stability proposal
+  unsigned threads = machineThreads();  // for the blocking relation (core/graph/ProductAnalysis)
 };
 
 struct ImportedProduct {
