@@ -1,4 +1,6 @@
 // The command line shared by both modules (app/CommandModules.hpp).
+#include <malloc.h>
+
 #include <iostream>
 #include <string>
 #include <vector>
@@ -15,6 +17,12 @@
 namespace asmplan::app {
 
 int runCommandLine(int argc, char** argv, const std::function<std::vector<Command>(CLI::App&)>& addCommands) {
+  // assimp's OBJ reader allocates and fills a 16 MiB buffer for every mesh
+  // file. Served from the heap and kept there once freed, the memory is
+  // mapped once per run rather than once per mesh: a quarter of the time of
+  // `count` on the example product goes otherwise to the page faults.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
   CLI::App cli{"asmplan: the AND/OR graph of a product's assembly plans and its exact counts and searches"};
   cli.name("asmplan");
   cli.require_subcommand(1);

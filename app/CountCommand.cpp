@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "app/Command.hpp"
+#include "app/ThreadCount.hpp"
 #include "app/ExitCodes.hpp"
 #include "app/GraphSession.hpp"
 #include "core/io/GraphJson.hpp"
@@ -23,7 +24,7 @@ Command addCountCommand(CLI::App& app) {
   return {sub, [opts]() -> int {
             GraphSession& s = opts->session;
             if (int rc = s.build(); rc != kOk) return rc;
-            const GraphCounts c = countAll(s.built.graph);
+            const GraphCounts c = countAll(s.built.graph, threadCount());
             if (opts->json) {
               std::cout << countsJson(c).dump() << "\n";
             } else {

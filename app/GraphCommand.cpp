@@ -3,6 +3,7 @@
 #include <map>
 
 #include "app/Command.hpp"
+#include "app/ThreadCount.hpp"
 #include "app/ExitCodes.hpp"
 #include "app/OutputTarget.hpp"
 #include "app/NumberCheck.hpp"
@@ -69,7 +70,7 @@ Command addGraphCommand(CLI::App& app) {
             if (!opts->out.empty()) checkOutputTarget(opts->out);  // before the build, which can take long
             GraphSession& s = opts->session;
             if (int rc = s.build(); rc != kOk) return rc;
-            const GraphCounts counts = countAll(s.built.graph);
+            const GraphCounts counts = countAll(s.built.graph, threadCount());
             const Product& p = s.analysis->product();
             std::optional<StateGraph> states;
             if (opts->states) {

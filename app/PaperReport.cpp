@@ -199,7 +199,7 @@ class Report {
     BuildResult built = analysis_->buildGraph();
     if (built.status != BuildStatus::Complete) throw InputError(simple(), "", built.message);
     g_ = std::move(built.graph);
-    counts_ = countAll(g_);
+    counts_ = countAll(g_, threadCount());
     if (counts_.trees.is_zero()) throw InputError(simple(), "", "no assembly plan: " + noPlanReason(p(), g_));
   }
   const Product& p() const { return analysis_->product(); }

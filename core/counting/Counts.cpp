@@ -191,11 +191,11 @@ BigInt countStates(const AndOrGraph& g) {
   return StateCounter<kMaxParts / 64>(g).count();
 }
 
-GraphCounts countAll(const AndOrGraph& g) {
+GraphCounts countAll(const AndOrGraph& g, unsigned threads) {
   GraphCounts c;
   c.nodes = g.nodeCount();
   c.hyperarcs = g.hyperarcCount();
-  if (auto m = countTreesAndSequencesModular(g)) {
+  if (auto m = countTreesAndSequencesModular(g, true, true, threads)) {
     c.trees = std::move(m->trees);
     c.sequences = std::move(m->sequences);
   } else {

@@ -7,6 +7,7 @@
 #include <boost/multiprecision/cpp_int.hpp>
 
 #include "core/graph/AndOrGraph.hpp"
+#include "core/support/WorkerThreads.hpp"
 
 namespace asmplan {
 
@@ -31,7 +32,8 @@ BigInt countSequences(const AndOrGraph& g);
 // States: partitions of all parts into blocks that are nodes.
 BigInt countStates(const AndOrGraph& g);
 
-GraphCounts countAll(const AndOrGraph& g);
+// threads: for the multi-modular trees and sequences (the same counts for any number).
+GraphCounts countAll(const AndOrGraph& g, unsigned threads = machineThreads());
 
 // The same recurrences in big-integer arithmetic throughout: the reference
 // for the multi-modular path (ModularCounts.hpp), and the path for

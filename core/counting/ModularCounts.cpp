@@ -1,7 +1,10 @@
 #include "core/counting/ModularCounts.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <mutex>
+#include <thread>
 
 namespace asmplan {
 
@@ -75,7 +78,8 @@ BigInt crt(const std::vector<u64>& residues, const std::vector<u64>& ps) {
 
 }  // namespace
 
-std::optional<TreeSequenceCounts> countTreesAndSequencesModular(const AndOrGraph& g, bool trees, bool sequences) {
+std::optional<TreeSequenceCounts> countTreesAndSequencesModular(const AndOrGraph& g, bool trees, bool sequences,
+                                                                unsigned threads) {
   const std::size_t n = g.nodeCount();
   if (n == 0) return TreeSequenceCounts{0, 0};
   if (g.maxArity() > 2) return std::nullopt;
@@ -110,61 +114,76 @@ std::optional<TreeSequenceCounts> countTreesAndSequencesModular(const AndOrGraph
   const std::vector<u64> ps = primes(total);
 
   // Residues, eight primes at a time: one cache line per node and group.
+  // The groups are independent: they share the workers, each with its own
+  // residue arrays (16 words a node), as many at once as 1 GiB allows.
   constexpr std::size_t G = 8;
   std::vector<u64> treeRes(total), seqRes(total);
-  std::vector<u64> t(n * G), e(n * G);
-  for (std::size_t g0 = 0; g0 < total; g0 += G) {
-    const std::size_t gn = std::min(G, total - g0);
-    const bool doT = g0 < pt, doE = g0 < pe;
-    std::vector<u64> inv((static_cast<std::size_t>(parts) + 1) * G, 0);
-    for (int k = 1; k <= parts; ++k)
-      for (std::size_t j = 0; j < gn; ++j) inv[k * G + j] = powMod(static_cast<u64>(k), ps[g0 + j] - 2, ps[g0 + j]);
-    for (std::size_t v = n; v-- > 0;) {
-      u64* tv = &t[v * G];
-      u64* ev = &e[v * G];
-      if (size[v] == 1) {
-        for (std::size_t j = 0; j < G; ++j) tv[j] = ev[j] = 1;
-        continue;
-      }
-      u128 at[G] = {}, ae[G] = {};
-      int pending = 0;
-      for (std::uint32_t h = g.firstArc(v); h < g.lastArc(v); ++h) {
-        const auto k = g.arcChildren(h);
-        const u64* ta = &t[k[0] * G];
-        const u64* tb = &t[k[1] * G];
-        const u64* ea = &e[k[0] * G];
-        const u64* eb = &e[k[1] * G];
-        if (doT)
-          for (std::size_t j = 0; j < G; ++j) at[j] += static_cast<u128>(ta[j]) * tb[j];
-        if (doE)
-          for (std::size_t j = 0; j < G; ++j) ae[j] += static_cast<u128>(ea[j]) * eb[j];
-        // Products are below 2^124: fifteen of them fit in 128 bits.
-        if (++pending == 15) {
-          for (std::size_t j = 0; j < gn; ++j) {
-            if (doT) at[j] %= ps[g0 + j];
-            if (doE) ae[j] %= ps[g0 + j];
-          }
-          pending = 0;
-        }
-      }
-      for (std::size_t j = 0; j < G; ++j) {
-        if (j >= gn) {
-          tv[j] = ev[j] = 0;
+  const std::size_t groups = (total + G - 1) / G;
+  const std::size_t arrayBytes = n * G * 2 * sizeof(u64);
+  const std::size_t workers =
+      std::clamp<std::size_t>(std::min<std::size_t>(threads, (std::size_t{1} << 30) / std::max<std::size_t>(arrayBytes, 1)),
+                              1, groups);
+  std::atomic<std::size_t> nextGroup{0};
+  auto work = [&] {
+    std::vector<u64> t(n * G), e(n * G);
+    for (std::size_t group; (group = nextGroup++) < groups;) {
+      const std::size_t g0 = group * G;
+      const std::size_t gn = std::min(G, total - g0);
+      const bool doT = g0 < pt, doE = g0 < pe;
+      std::vector<u64> inv((static_cast<std::size_t>(parts) + 1) * G, 0);
+      for (int k = 1; k <= parts; ++k)
+        for (std::size_t j = 0; j < gn; ++j) inv[k * G + j] = powMod(static_cast<u64>(k), ps[g0 + j] - 2, ps[g0 + j]);
+      for (std::size_t v = n; v-- > 0;) {
+        u64* tv = &t[v * G];
+        u64* ev = &e[v * G];
+        if (size[v] == 1) {
+          for (std::size_t j = 0; j < G; ++j) tv[j] = ev[j] = 1;
           continue;
         }
+        u128 at[G] = {}, ae[G] = {};
+        int pending = 0;
+        for (std::uint32_t h = g.firstArc(v); h < g.lastArc(v); ++h) {
+          const auto k = g.arcChildren(h);
+          const u64* ta = &t[k[0] * G];
+          const u64* tb = &t[k[1] * G];
+          const u64* ea = &e[k[0] * G];
+          const u64* eb = &e[k[1] * G];
+          if (doT)
+            for (std::size_t j = 0; j < G; ++j) at[j] += static_cast<u128>(ta[j]) * tb[j];
+          if (doE)
+            for (std::size_t j = 0; j < G; ++j) ae[j] += static_cast<u128>(ea[j]) * eb[j];
+          // Products are below 2^124: fifteen of them fit in 128 bits.
+          if (++pending == 15) {
+            for (std::size_t j = 0; j < gn; ++j) {
+              if (doT) at[j] %= ps[g0 + j];
+              if (doE) ae[j] %= ps[g0 + j];
+            }
+            pending = 0;
+          }
+        }
+        for (std::size_t j = 0; j < G; ++j) {
+          if (j >= gn) {
+            tv[j] = ev[j] = 0;
+            continue;
+          }
+          const u64 p = ps[g0 + j];
+          tv[j] = doT ? static_cast<u64>(at[j] % p) : 0;
+          ev[j] = doE ? mulMod(static_cast<u64>(ae[j] % p), inv[(size[v] - 1) * G + j], p) : 0;
+        }
+      }
+      for (std::size_t j = 0; j < gn; ++j) {
         const u64 p = ps[g0 + j];
-        tv[j] = doT ? static_cast<u64>(at[j] % p) : 0;
-        ev[j] = doE ? mulMod(static_cast<u64>(ae[j] % p), inv[(size[v] - 1) * G + j], p) : 0;
+        treeRes[g0 + j] = t[j];
+        u64 f = 1;  // S(root) = (N-1)! E(root)
+        for (int i = 2; i < parts; ++i) f = mulMod(f, static_cast<u64>(i), p);
+        seqRes[g0 + j] = mulMod(e[j], f, p);
       }
     }
-    for (std::size_t j = 0; j < gn; ++j) {
-      const u64 p = ps[g0 + j];
-      treeRes[g0 + j] = t[j];
-      u64 f = 1;  // S(root) = (N-1)! E(root)
-      for (int i = 2; i < parts; ++i) f = mulMod(f, static_cast<u64>(i), p);
-      seqRes[g0 + j] = mulMod(e[j], f, p);
-    }
-  }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t k = 1; k < workers; ++k) pool.emplace_back(work);
+  work();
+  for (auto& th : pool) th.join();
   treeRes.resize(pt);
   seqRes.resize(pe);
   std::vector<u64> ptPrimes(ps.begin(), ps.begin() + static_cast<std::ptrdiff_t>(pt));

@@ -10,6 +10,7 @@
 
 #include "core/graph/AndOrGraph.hpp"
 #include "core/counting/Counts.hpp"
+#include "core/support/WorkerThreads.hpp"
 
 namespace asmplan {
 
@@ -19,8 +20,10 @@ struct TreeSequenceCounts {
 
 // nullopt when the graph has k-connectors, or when the bound overflows long
 // double (callers then use the big-integer recurrences). A count not asked
-// for is not computed and comes back as 0.
+// for is not computed and comes back as 0. The primes are shared among
+// `threads` workers (the counts are the same for any number).
 std::optional<TreeSequenceCounts> countTreesAndSequencesModular(const AndOrGraph& g, bool trees = true,
-                                                                bool sequences = true);
+                                                                bool sequences = true,
+                                                                unsigned threads = machineThreads());
 
 }  // namespace asmplan

@@ -541,7 +541,11 @@ class Builder {
   // and stability remove some): single parts, and at each level the
   // connected sets of two or more of its units.
   double estimateNodes() const {
-    if (levels_.empty()) return estimateConnectedSets(root(), adj_);
+    if (levels_.empty()) {
+      double total = 0;
+      for (double c : connectedFromEach()) total += c;
+      return total;
+    }
     double total = root().count();
     for (std::size_t l = 0; l < levels_.size(); ++l) {
       if (!inRoot(l)) continue;
@@ -569,12 +573,20 @@ class Builder {
   // limits, the estimate below is not needed.
   double hyperarcBound() const {
     double total = 0;
-    const Set all = root();
-    all.forEach([&](int v) {
-      const double c = estimateSplits(all.minus(Set::firstN(v)), adj_, 200);
-      total += c * c;
-    });
+    for (double c : connectedFromEach()) total += c * c;
     return total;
+  }
+  // For each part v of the root, in order: the connected sets of the root's
+  // parts from v on whose lowest part is v, estimated (the terms of
+  // estimateConnectedSets of the root, which both estimates above use).
+  const std::vector<double>& connectedFromEach() const {
+    if (!connectedFrom_) {
+      std::vector<double> c;
+      const Set all = root();
+      all.forEach([&](int v) { c.push_back(estimateSplits(all.minus(Set::firstN(v)), adj_, 200)); });
+      connectedFrom_ = std::move(c);
+    }
+    return *connectedFrom_;
   }
   // 0 when it would take too long (long random paths: sparse graphs, whose
   // bound above is small anyway).
@@ -797,6 +809,7 @@ class Builder {
   SubsetTable<W, Direct> table_;
   std::vector<std::uint64_t> zob_;
   std::vector<Set> adj_;
+  mutable std::optional<std::vector<double>> connectedFrom_;  // connectedFromEach(), once
   std::unordered_set<Set, PartSetHash> unstable_;
   std::unordered_set<Set, PartSetHash> opaque_;  // nodes not split (BuildOptions::expandRootUnits)
   bool allRigid_ = true;
