@@ -45,8 +45,13 @@ set_tests_properties(StageOrder PROPERTIES LABELS core)
 
 # The installed package, used as a user's project would (find_package and
 # pkg-config): tests/cmake_export.
+# A sanitized build's libraries need the sanitizers' runtime in the program too.
+set(consumer_flags "")
+if(ASMPLAN_SANITIZE)
+  set(consumer_flags "-fsanitize=address,undefined")
+endif()
 add_test(NAME ConsumerOfTheInstalledPackage
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR} "${consumer_flags}")
 set_tests_properties(ConsumerOfTheInstalledPackage PROPERTIES LABELS app)
 
 # Tests of the executables and the committed assets.
