@@ -231,13 +231,7 @@ DiagramPicture DiagramPainter::paint(const DiagramOptions& options) {
   for (const auto& l : legend) legendW = std::max(legendW, textWidth(l, 9) + 30);
   pic.width = std::max({lay.width + 2 * kMargin, minW, legendW + 2 * kMargin});
   pic.height = lay.height + 2 * kMargin + titleH + legendH;
-  const double ox = (pic.width - lay.width) / 2, oy = kMargin + legendH;
-  auto at = [&](Point q) { return Point{q.x + ox, q.y + oy}; };
-  auto moved = [&](const std::vector<Point>& pts) {
-    std::vector<Point> out;
-    for (const auto& q : flattenBezier(pts)) out.push_back(at(q));
-    return out;
-  };
+  const Placement place{(pic.width - lay.width) / 2, kMargin + legendH};
 
   // Which highlights each hyperarc and node belongs to.
   std::map<std::uint32_t, std::vector<std::size_t>> arcHl, nodeHl, markHl;
@@ -294,9 +288,9 @@ DiagramPicture DiagramPainter::paint(const DiagramOptions& options) {
   for (std::size_t i = 0; i < arcList.size(); ++i) {
     const std::uint32_t h = arcList[i];
     const auto& hl = arcHl[h];
-    std::vector<std::vector<Point>> paths{moved(lay.up[i])};
-    for (const auto& d : lay.down[i]) paths.push_back(moved(d));
-    const Point jc = at(lay.junction[i]);
+    std::vector<std::vector<Point>> paths{place.curve(lay.up[i])};
+    for (const auto& d : lay.down[i]) paths.push_back(place.curve(d));
+    const Point jc = place.at(lay.junction[i]);
     b.arcs[h] = {paths, jc.x - in.junctions[i].width / 2, jc.y - in.junctions[i].height / 2, in.junctions[i].width,
                  in.junctions[i].height};
     if (hl.empty()) {
@@ -310,7 +304,7 @@ DiagramPicture DiagramPainter::paint(const DiagramOptions& options) {
   for (std::size_t i = 0; i < arcList.size(); ++i) {
     const std::uint32_t h = arcList[i];
     const auto& hl = arcHl[h];
-    const Point c = at(lay.junction[i]);
+    const Point c = place.at(lay.junction[i]);
     const double w = in.junctions[i].width, jh = in.junctions[i].height;
     // The k-connector: an arc across the child lines where they leave the
     // junction (its bottom centre, dot's south port).
@@ -318,7 +312,7 @@ DiagramPicture DiagramPainter::paint(const DiagramOptions& options) {
     const double r = 16;
     std::vector<double> angles;
     for (const auto& d : lay.down[i]) {
-      for (const auto& q : moved(d))
+      for (const auto& q : place.curve(d))
         if (std::hypot(q.x - foot.x, q.y - foot.y) >= r) {
           angles.push_back(std::atan2(q.y - foot.y, q.x - foot.x));
           break;
@@ -351,7 +345,7 @@ DiagramPicture DiagramPainter::paint(const DiagramOptions& options) {
   }
   for (std::size_t i = 0; i < cards.size(); ++i) {
     const Card& cd = cards[i];
-    const Point c = at(lay.card[i]);
+    const Point c = place.at(lay.card[i]);
     const double w = in.cards[i].width, h = in.cards[i].height;
     const double x0 = c.x - w / 2, y0 = c.y - h / 2;
     const auto& hl = cd.summaryLayer >= 0 ? std::vector<std::size_t>{} : nodeHl[cd.node];

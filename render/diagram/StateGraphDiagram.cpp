@@ -195,17 +195,11 @@ StateGraphPicture paintStateGraph(const AndOrGraph& g, const StateGraph& s, cons
   const double minW = std::max({textWidth(title, 15, true), textWidth(subtitle, 9), 26 + textWidth(legend, 9)});
   pic.width = std::max(lay.width, minW) + 2 * kMargin;
   pic.height = lay.height + 2 * kMargin + titleH + legendH;
-  const double ox = (pic.width - lay.width) / 2, oy = kMargin + legendH;
-  auto at = [&](Point q) { return Point{q.x + ox, q.y + oy}; };
-  auto moved = [&](const std::vector<Point>& pts) {
-    std::vector<Point> v;
-    for (const auto& q : flattenBezier(pts)) v.push_back(at(q));
-    return v;
-  };
+  const Placement place{(pic.width - lay.width) / 2, kMargin + legendH};
 
   // Boxes first, so that no edge can hide under one.
   for (std::size_t i = 0; i < n; ++i) {
-    const Point c = at(lay.card[i]);
+    const Point c = place.at(lay.card[i]);
     const double w = in.cards[i].width, h = in.cards[i].height, x0 = c.x - w / 2, y0 = c.y - h / 2;
     out.states.push_back({x0, y0, w, h});
     pic.items.push_back(Picture::Rect{x0, y0, w, h, kCardFill, kBorder, 1.0});
@@ -223,7 +217,7 @@ StateGraphPicture paintStateGraph(const AndOrGraph& g, const StateGraph& s, cons
 
   // The labels, where dot put them.
   for (std::size_t k = 0; k < s.edges.size(); ++k) {
-    const Point c = at(lay.junction[k]);
+    const Point c = place.at(lay.junction[k]);
     const double w = in.junctions[k].width, h = in.junctions[k].height;
     out.labels.push_back({c.x - w / 2, c.y - h / 2, w, h});
   }
@@ -272,12 +266,12 @@ StateGraphPicture paintStateGraph(const AndOrGraph& g, const StateGraph& s, cons
     std::vector<Point> lower, upper;
     if (tail.y < labelBottom.y) lower = vertical(tail, labelBottom);
     if (lower.empty() || !clear(lower, k)) {
-      lower = moved(lay.down[k].empty() ? std::vector<Point>{} : lay.down[k][0]);
+      lower = place.curve(lay.down[k].empty() ? std::vector<Point>{} : lay.down[k][0]);
       std::reverse(lower.begin(), lower.end());
     }
     if (labelTop.y < head.y) upper = vertical(labelTop, head);
     if (upper.empty() || !clear(upper, k)) {
-      upper = moved(lay.up[k]);
+      upper = place.curve(lay.up[k]);
       std::reverse(upper.begin(), upper.end());
     }
     if (lower.size() >= 2) pic.items.push_back(Picture::Line{lower, kGrey, 1.0});

@@ -18,6 +18,12 @@ double textWidth(const std::string& text, double size, bool bold) {
   return em * size * (bold ? 1.1 : 1.0);
 }
 
+std::vector<Point> Placement::curve(const std::vector<Point>& control) const {
+  std::vector<Point> out;
+  for (const auto& q : flattenBezier(control)) out.push_back(at(q));
+  return out;
+}
+
 std::vector<Point> flattenBezier(const std::vector<Point>& c, int steps) {
   std::vector<Point> out;
   if (c.empty()) return out;

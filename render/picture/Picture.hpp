@@ -59,4 +59,12 @@ double textWidth(const std::string& text, double size, bool bold = false);
 // Points along a cubic Bezier chain (1 + 3k control points).
 std::vector<Point> flattenBezier(const std::vector<Point>& control, int stepsPerSegment = 12);
 
+// A layout placed in a picture: its points moved by (dx, dy), its Bezier
+// edges flattened on the way (the diagrams' cards, junctions and edges).
+struct Placement {
+  double dx = 0, dy = 0;
+  Point at(Point q) const { return {q.x + dx, q.y + dy}; }
+  std::vector<Point> curve(const std::vector<Point>& control) const;
+};
+
 }  // namespace asmplan::render
