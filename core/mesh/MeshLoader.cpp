@@ -1,6 +1,7 @@
 #include "core/mesh/MeshLoader.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
@@ -66,8 +67,11 @@ void checkTriangles(const std::string& path, const aiScene* scene, const MeshLim
   checkTriangleCount(path, faces, limits);
 }
 
-// An OFF file declares its face count in its header, and assimp allocates
-// for it before reading a face: a count past the limit is refused first.
+// An OFF file declares its vertex and face counts in its header, and assimp
+// allocates for them before reading a vertex: a face count past the limit,
+// or more vertices than the file has room for (each takes at least the six
+// characters of "0 0 0\n"), is refused first. A 105-byte file declaring a
+// 58-digit vertex count made assimp take 16 GB (found by the fuzzer).
 void checkOffHeader(const std::string& path, const MeshLimits& limits) {
   std::ifstream in(path, std::ios::binary);
   std::string head(256, '\0');
@@ -76,9 +80,16 @@ void checkOffHeader(const std::string& path, const MeshLimits& limits) {
   const std::size_t at = head.find("OFF");
   if (at == std::string::npos || at > 8) return;
   const char* p = head.c_str() + at + 3;
-  std::strtoull(p, const_cast<char**>(&p), 10);  // the vertex count
-  const unsigned long long faces = std::strtoull(p, nullptr, 10);  // saturates at ULLONG_MAX
+  const unsigned long long vertices = std::strtoull(p, const_cast<char**>(&p), 10);  // saturates at ULLONG_MAX
+  const unsigned long long faces = std::strtoull(p, nullptr, 10);
   checkTriangleCount(path, faces, limits);
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(path, ec);
+  if (!ec && vertices > bytes / 6)
+    throw InputError(path, "", "the OFF header declares " +
+                                   (vertices == ULLONG_MAX ? std::string("too many") : std::to_string(vertices)) +
+                                   " vertices, more than a file of " + byteSizeText(static_cast<double>(bytes)) +
+                                   " can hold");
 }
 
 // Why assimp gave no scene, in our words where we know its wording: a file
