@@ -1,9 +1,6 @@
 // asmplan plan PRODUCT [--release P | --from CONFIG] [--all] [--k N] [--json]
-#include <cmath>
 #include <iostream>
 #include <map>
-
-#include <nlohmann/json.hpp>
 
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
@@ -13,8 +10,7 @@
 #include "core/support/InputError.hpp"
 #include "core/model/PartSetSyntax.hpp"
 #include "core/search/PlanSearch.hpp"
-#include "core/io/PoseJson.hpp"
-#include "core/animation/StepMotions.hpp"
+#include "core/io/PlanJson.hpp"
 
 namespace asmplan::app {
 
@@ -26,13 +22,6 @@ struct PlanCommandOptions {
   bool all = false, json = false, sequences = false;
   std::size_t k = 0, maxSequences = 100;
 };
-
-nlohmann::ordered_json partsJson(const AndOrGraph& g, std::size_t node) {
-  nlohmann::ordered_json a = nlohmann::ordered_json::array();
-  g.nodeParts(node).forEach([&](int i) { a.push_back(g.partNames[i]); });
-  return a;
-}
-
 
 void printTree(std::ostream& os, const AndOrGraph& g, const std::map<std::uint32_t, std::uint32_t>& split,
                const ArcCosts& costs, std::uint32_t node, int depth) {
@@ -52,25 +41,6 @@ std::string stepText(const AndOrGraph& g, std::uint32_t h, PlanDirection dir) {
   for (std::uint32_t c : g.arcChildren(h)) kids += (kids.empty() ? "" : dir == PlanDirection::Assembly ? " + " : " | ") + g.nodeName(c);
   const std::string parent = g.nodeName(g.arcParent(h));
   return dir == PlanDirection::Assembly ? "join " + kids + " -> " + parent : "split " + parent + " -> " + kids;
-}
-
-// A step's motion for the next tool (docs/plan-json.md): what moves, the
-// way it travels, and its parts' poses before and after.
-void motionJson(nlohmann::ordered_json& sj, const Product& p, const StepMotion& m) {
-  nlohmann::ordered_json moving = nlohmann::ordered_json::array();
-  m.moving.forEach([&](int i) { moving.push_back(p.parts[static_cast<std::size_t>(i)].name); });
-  sj["moving"] = moving;
-  sj["travel"] = roundedVector(m.travel);
-  sj["distance"] = std::round(m.distance * 1e6) / 1e6;
-  if (m.asideDistance > 0)
-    sj["aside"] = {{"travel", roundedVector(m.aside)}, {"distance", std::round(m.asideDistance * 1e6) / 1e6}};
-  if (m.screw) sj["screw"] = {{"axis_point", roundedVector(m.axisPoint)}, {"turns", m.turns}};
-  nlohmann::ordered_json poses = nlohmann::ordered_json::array();
-  for (const PartMotion& pm : m.parts)
-    poses.push_back({{"part", p.parts[static_cast<std::size_t>(pm.part)].name},
-                     {"before", poseJson(pm.before)},
-                     {"after", poseJson(pm.after)}});
-  sj["poses"] = poses;
 }
 
 }  // namespace
@@ -113,51 +83,12 @@ Command addPlanCommand(CLI::App& app) {
             }
             const auto costs = hyperarcCosts(g, p, rel->count() == 0 ? CostKind::Assembly : CostKind::Disassembly);
             if (opts->json) {
-              nlohmann::ordered_json j;
-              j["status"] = r.status == PlanStatus::Solved ? "solved" : "no-plan";
-              if (r.status != PlanStatus::Solved) {
-                j["reason"] = r.reason;
-              } else {
-                j["cost"] = r.cost;
-                nlohmann::ordered_json plans = nlohmann::ordered_json::array();
-                for (const auto& plan : r.plans) {
-                  nlohmann::ordered_json pj;
-                  pj["cost"] = plan.cost;
-                  pj["hyperarcs"] = plan.hyperarcs;
-                  nlohmann::ordered_json steps = nlohmann::ordered_json::array();
-                  std::map<std::uint32_t, StepMotion> motions;
-                  for (auto& m : stepMotions(g, p, plan,
-                                             rel->count() > 0 ? MotionKind::Disassembly : MotionKind::Assembly))
-                    motions.emplace(m.hyperarc, std::move(m));
-                  for (const auto& st : plan.steps) {
-                    nlohmann::ordered_json sj;
-                    sj["hyperarc"] = st.hyperarc;
-                    sj["parent"] = partsJson(g, g.arcParent(st.hyperarc));
-                    nlohmann::ordered_json kids = nlohmann::ordered_json::array();
-                    for (std::uint32_t c : g.arcChildren(st.hyperarc)) kids.push_back(partsJson(g, c));
-                    sj["children"] = kids;
-                    sj["operation"] = g.operationNames[g.arcOperation(st.hyperarc)];
-                    sj["weight"] = st.weight;
-                    sj["level"] = st.level;
-                    if (const auto m = motions.find(st.hyperarc); m != motions.end()) motionJson(sj, p, m->second);
-                    steps.push_back(sj);
-                  }
-                  pj["steps"] = steps;
-                  if (opts->sequences) {
-                    const auto seqs = planSequences(g, plan, r.direction, opts->maxSequences);
-                    pj["sequences"] = seqs.sequences;
-                    pj["sequences_complete"] = seqs.complete;
-                  }
-                  plans.push_back(pj);
-                }
-                j["plans"] = plans;
-                if (opts->all) {
-                  j["optimal_trees"] = r.optimalTrees.str();
-                  j["listed_all"] = r.listedAll;
-                }
-              }
-              j["search"] = {{"method", r.method}, {"expanded", r.expanded}, {"nodes", g.nodeCount()}};
-              std::cout << j.dump(2) << "\n";
+              PlanJsonOptions jo;
+              jo.motions = rel->count() > 0 ? MotionKind::Disassembly : MotionKind::Assembly;
+              jo.ties = opts->all;
+              jo.sequences = opts->sequences;
+              jo.maxSequences = opts->maxSequences;
+              writePlanJson(std::cout, g, p, r, jo);
             } else if (r.status != PlanStatus::Solved) {
               // Said once, on standard error, below.
             } else {

@@ -59,6 +59,7 @@ add_library(asmplan_core STATIC
   animation/StepMotions.cpp
   animation/Storyboard.cpp
   io/GraphJson.cpp
+  io/PlanJson.cpp
   io/PoseJson.cpp
   io/ProductImport.cpp
   io/ProductLoader.cpp

@@ -22,6 +22,7 @@ add_executable(asmplan_core_tests
   core/MobilityTest.cpp
   core/PaperTablesTest.cpp
   core/PartSetTest.cpp
+  core/PlanJsonTest.cpp
   core/PlanSearchTest.cpp
   core/ScheduleTest.cpp
   core/RepresentationComparisonTest.cpp
