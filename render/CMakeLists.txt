@@ -15,6 +15,7 @@ add_library(asmplan_render STATIC
   gl/GlContext.cpp
   gl/Image.cpp
   gl/OffscreenRenderer.cpp
+  picture/Fonts.cpp
   picture/Picture.cpp
   picture/PictureOsg.cpp
   picture/PictureSvg.cpp

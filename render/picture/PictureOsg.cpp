@@ -14,20 +14,18 @@
 #include <osgText/Text>
 
 #include "render/gl/OffscreenRenderer.hpp"
+#include "render/picture/Fonts.hpp"
 
 namespace asmplan::render {
 
 namespace {
-
-constexpr const char* kFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-constexpr const char* kBoldFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf";
 
 // A font of its own for each picture, not osgDB's shared cached one: the
 // glyphs a picture draws then lie in its own texture atlas, in the same
 // places however many pictures the process drew before, so a picture's
 // pixels do not depend on what else was drawn (asmplan reproduce draws many
 // in one run, and each must equal the one its own command draws).
-osg::ref_ptr<osgText::Font> freshFont(const char* file) {
+osg::ref_ptr<osgText::Font> freshFont(const std::string& file) {
   auto options = osg::ref_ptr<osgDB::Options>(new osgDB::Options);
   options->setObjectCacheHint(osgDB::Options::CACHE_NONE);
   return osgText::readRefFontFile(file, options.get());
@@ -132,7 +130,7 @@ osg::ref_ptr<osg::Node> pictureNode(const Picture& picture, double pixelsPerPoin
     } else if (const auto* tx = std::get_if<Picture::Text>(&item)) {
       auto t = osg::ref_ptr<osgText::Text>(new osgText::Text);
       osg::ref_ptr<osgText::Font>& font = tx->bold ? bold : regular;
-      if (!font) font = freshFont(tx->bold ? kBoldFont : kFont);
+      if (!font) font = freshFont(fontPath(tx->bold ? FontFace::Bold : FontFace::Regular));
       t->setFont(font.get());
       const unsigned res = static_cast<unsigned>(std::clamp(tx->size * pixelsPerPoint, 8.0, 256.0));
       t->setFontResolution(res, res);

@@ -24,6 +24,7 @@
 #include "core/search/PlanCosts.hpp"
 #include "render/diagram/DiagramPainter.hpp"
 #include "render/gl/OffscreenRenderer.hpp"
+#include "render/picture/Fonts.hpp"
 #include "render/picture/PictureOsg.hpp"
 #include "render/picture/ProductScene.hpp"
 
@@ -31,7 +32,6 @@ namespace asmplan::render {
 
 namespace {
 
-constexpr const char* kFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 constexpr double kPi = 3.14159265358979323846;
 
 osg::Matrixd toOsg(const Eigen::Isometry3d& m) {
@@ -281,7 +281,7 @@ struct Viewer::Impl {
     for (int k = 0; k < static_cast<int>(ViewerKey::Count); ++k) io.KeyMap[keyOf(static_cast<ViewerKey>(k))] = k;
     // The text follows the frame height: 17 px at 720 lines.
     const float px = std::clamp(static_cast<float>(o.height) / 42.0f, 11.0f, 30.0f);
-    io.Fonts->AddFontFromFileTTF(kFont, px * static_cast<float>(s));
+    io.Fonts->AddFontFromFileTTF(fontPath(FontFace::Regular).c_str(), px * static_cast<float>(s));
     io.MousePos = ImVec2(-1e6f, -1e6f);
     ImGui::StyleColorsLight();
     ImGuiStyle& style = ImGui::GetStyle();

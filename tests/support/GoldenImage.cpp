@@ -2,10 +2,31 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
+#include "render/picture/Fonts.hpp"
 #include "tests/support/TestProducts.hpp"
 
 namespace asmplan::test {
+
+namespace {
+
+std::filesystem::path fontsRecord() { return sourceRoot() / "tests" / "golden" / "fonts.txt"; }
+
+}  // namespace
+
+std::string recordedFonts() {
+  std::ifstream in(fontsRecord());
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+std::string fontsNote(const std::string& recorded, const std::string& current) {
+  if (recorded == current) return "";
+  return "; the goldens were drawn with the fonts \"" + recorded + "\" (tests/golden/fonts.txt), this machine has \"" +
+         current + "\": text is placed by the font's metrics, so a different font version moves it";
+}
 
 ImageDiff compareImages(const render::Image& a, const render::Image& e, int channel) {
   ImageDiff d;
@@ -37,6 +58,7 @@ ImageDiff compareImages(const render::Image& a, const render::Image& e, int chan
   const char* update = std::getenv("ASMPLAN_UPDATE_GOLDENS");
   if (update && std::string(update) == "1") {
     render::writePng(actual, golden.string());
+    std::ofstream(fontsRecord()) << render::fontsDescription() << "\n";
     return ::testing::AssertionSuccess() << "updated " << golden;
   }
   if (!std::filesystem::exists(golden))
@@ -59,7 +81,7 @@ ImageDiff compareImages(const render::Image& a, const render::Image& e, int chan
   else
     f << name << ": " << d.differing << " pixels differ by more than " << t.channel << " levels (allowed " << allowed
       << ")";
-  return f << "; images in " << dir;
+  return f << "; images in " << dir << fontsNote(recordedFonts(), render::fontsDescription());
 }
 
 }  // namespace asmplan::test

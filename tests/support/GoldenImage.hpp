@@ -18,7 +18,8 @@ struct Tolerance {
   double share = 0.0001;   // the share of pixels allowed to differ by more
 };
 
-// Compares with tests/golden/<name>.png.
+// Compares with tests/golden/<name>.png. A failure names a change of fonts
+// since the goldens were drawn (tests/golden/fonts.txt, written with them).
 ::testing::AssertionResult matchesGolden(const render::Image& actual, const std::string& name, Tolerance t = {});
 
 // The comparison alone: pixels over the threshold, and a diff picture
@@ -28,6 +29,11 @@ struct ImageDiff {
   std::size_t differing = 0;
   render::Image picture;
 };
+// The fonts the goldens were drawn with, and what a failure adds when this
+// machine's differ ("" when they are the same).
+std::string recordedFonts();
+std::string fontsNote(const std::string& recorded, const std::string& current);
+
 ImageDiff compareImages(const render::Image& actual, const render::Image& expected, int channel);
 
 }  // namespace asmplan::test
