@@ -14,6 +14,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include "core/mesh/PlyLayout.hpp"
 #include "core/support/ByteSize.hpp"
 #include "core/support/InputError.hpp"
 
@@ -92,6 +93,15 @@ void checkOffHeader(const std::string& path, const MeshLimits& limits) {
                                    " can hold");
 }
 
+// A PLY file's declared counts, walked through before assimp allocates for
+// them (core/mesh/PlyLayout.hpp).
+void checkPly(const std::string& path, const MeshLimits& limits) {
+  const PlyLayout layout = checkPlyLayout(path);
+  if (!layout.isPly) return;
+  if (!layout.problem.empty()) throw InputError(path, "", layout.problem);
+  checkTriangleCount(path, layout.faces, limits);
+}
+
 // Why assimp gave no scene, in our words where we know its wording: a file
 // whose only primitives are points or lines ends with no mesh at all.
 InputError readError(const std::string& path, const Assimp::Importer& importer) {
@@ -108,6 +118,7 @@ InputError readError(const std::string& path, const Assimp::Importer& importer) 
 TriangleMesh loadMesh(const std::string& path, const MeshLimits& limits) {
   checkFile(path, limits);
   checkOffHeader(path, limits);
+  checkPly(path, limits);
 
   Assimp::Importer importer;
   // Points and lines are dropped; node transforms are applied so that a
@@ -143,6 +154,7 @@ TriangleMesh loadMesh(const std::string& path, const MeshLimits& limits) {
 std::vector<std::pair<std::string, TriangleMesh>> loadMeshParts(const std::string& path, const MeshLimits& limits) {
   checkFile(path, limits);
   checkOffHeader(path, limits);
+  checkPly(path, limits);
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const aiScene* scene =

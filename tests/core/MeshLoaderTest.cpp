@@ -92,6 +92,82 @@ TEST(MeshLoader, RefusesHugeOrNonFiniteCoordinatesAndMeshesBeyondTheLimits) {
 }
 
 
+// The unit cube as PLY: ASCII, or binary in either byte order, with float
+// vertices and quads listed with a uchar count and int indices.
+std::string cubePly(const std::string& format) {
+  const double v[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  const int q[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  std::string s = "ply\nformat " + format + " 1.0\ncomment a cube\nelement vertex 8\nproperty float x\nproperty float y\n"
+                  "property float z\nelement face 6\nproperty list uchar int vertex_indices\nend_header\n";
+  const bool big = format == "binary_big_endian";
+  auto bytes = [&](const void* p, int n) {
+    const auto* b = static_cast<const char*>(p);
+    for (int k = 0; k < n; ++k) s += b[big ? n - 1 - k : k];  // this machine is little-endian
+  };
+  for (const auto& p : v)
+    if (format == "ascii") {
+      s += std::to_string(p[0]) + " " + std::to_string(p[1]) + " " + std::to_string(p[2]) + "\n";
+    } else {
+      for (double c : p) {
+        const float f = static_cast<float>(c);
+        bytes(&f, 4);
+      }
+    }
+  for (const auto& f : q)
+    if (format == "ascii") {
+      s += "4 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + " " +
+           std::to_string(f[3]) + "\n";
+    } else {
+      s += '\4';
+      for (int i : f) bytes(&i, 4);
+    }
+  return s;
+}
+
+TEST(MeshLoader, ReadsPlyInEachFormat) {
+  const auto d = test::tempDir();
+  for (const std::string format : {"ascii", "binary_little_endian", "binary_big_endian"}) {
+    test::writeFile(d / "cube.ply", cubePly(format));
+    ASSERT_EQ(loadError(d / "cube.ply"), "") << format;
+    const TriangleMesh m = loadMesh((d / "cube.ply").string());
+    EXPECT_EQ(m.triangles.size(), 12u) << format;
+    EXPECT_EQ(m.vertices.size(), 8u) << format;
+  }
+}
+
+// Found by fuzzing: assimp allocates for a PLY file's declared counts before
+// it reads them, and a file of a few hundred bytes declaring 400 million
+// vertices, or a face listing two billion indices, took gigabytes. They are
+// refused before assimp reads the file, as are counts past the face limit.
+TEST(MeshLoader, RefusesPlyCountsTheFileCannotHold) {
+  const auto d = test::tempDir();
+  auto refused = [&](const std::string& text, const std::string& expected) {
+    test::writeFile(d / "bad.ply", text);
+    const std::string why = loadError(d / "bad.ply");
+    EXPECT_NE(why.find("bad.ply: " + expected), std::string::npos) << expected << " / " << why;
+  };
+  std::string cube = cubePly("ascii");
+  std::string many = cube;
+  many.replace(many.find("vertex 8"), 8, "vertex 400000000");
+  refused(many, "the PLY header declares 400000000 vertex elements, more than a file of");
+  std::string longFace = cube;
+  longFace.replace(longFace.rfind('\n', longFace.size() - 2) + 1, 1, "2000000000");  // the last face's count
+  refused(longFace, "the PLY face 6 lists 2000000000 items, more than the rest of the file holds");
+  refused(cube.substr(0, cube.size() - 10), "the PLY file ends inside its 6 face elements");
+  std::string binary = cubePly("binary_little_endian");
+  std::string longBinaryFace = binary;
+  longBinaryFace[binary.size() - 17] = '\xff';  // the last face's count: 255 indices, 16 bytes left
+  refused(longBinaryFace, "the PLY face 6 lists 255 items, more than the rest of the file holds");
+  std::string shortVertices = binary;
+  shortVertices.replace(shortVertices.find("vertex 8"), 8, "vertex 90");
+  refused(shortVertices, "the PLY file ends inside its 90 vertex elements");
+  test::writeFile(d / "cube.ply", cube);
+  MeshLimits small;
+  small.maxTriangles = 5;
+  const std::string faces = loadError(d / "cube.ply", small);
+  EXPECT_NE(faces.find("the mesh has 6 triangles, more than the limit of 5"), std::string::npos) << faces;
+}
+
 // Found by fuzzing (tests/fuzz/regressions/mesh): an OFF file with a
 // malformed face made assimp abort in its post-processing; with assimp's
 // own validation first, it loads or is refused, and never stops the process.

@@ -1,0 +1,207 @@
+#include "core/mesh/PlyLayout.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <sstream>
+#include <vector>
+
+#include "core/support/ByteSize.hpp"
+
+namespace asmplan {
+
+namespace {
+
+// The size in bytes of a PLY scalar type; 0 when the name is unknown.
+int typeBytes(const std::string& type) {
+  if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
+  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
+  if (type == "int" || type == "uint" || type == "int32" || type == "uint32" || type == "float" || type == "float32")
+    return 4;
+  if (type == "double" || type == "float64") return 8;
+  return 0;
+}
+
+struct Property {
+  int bytes = 0;       // a scalar's size, or a list's item size
+  int countBytes = 0;  // a list's count size; 0 for a scalar
+  bool countSigned = false;
+};
+
+struct Element {
+  std::string name;
+  std::uint64_t count = 0;
+  std::vector<Property> properties;
+};
+
+struct FileCloser {
+  void operator()(std::FILE* f) const { std::fclose(f); }
+};
+
+std::string plural(std::uint64_t n, const std::string& what) { return std::to_string(n) + " " + what; }
+
+class Walk {
+ public:
+  Walk(std::FILE* f, std::uint64_t size, std::uint64_t at) : f_(f), left_(size - at) {}
+
+  // Binary: the next `bytes` bytes as an unsigned (or sign-extended) number.
+  bool number(int bytes, bool bigEndian, bool isSigned, std::int64_t& out) {
+    unsigned char b[8];
+    if (static_cast<std::uint64_t>(bytes) > left_ || std::fread(b, 1, static_cast<std::size_t>(bytes), f_) != static_cast<std::size_t>(bytes))
+      return false;
+    left_ -= static_cast<std::uint64_t>(bytes);
+    std::uint64_t v = 0;
+    for (int k = 0; k < bytes; ++k) v = (v << 8) | b[bigEndian ? k : bytes - 1 - k];
+    if (isSigned && bytes < 8 && (v >> (8 * bytes - 1)) != 0) v |= ~std::uint64_t{0} << (8 * bytes);
+    out = static_cast<std::int64_t>(v);
+    return true;
+  }
+  bool skip(std::uint64_t bytes) {
+    if (bytes > left_) return false;
+    left_ -= bytes;
+    return std::fseek(f_, static_cast<long>(bytes), SEEK_CUR) == 0;
+  }
+  // ASCII: the next whitespace-separated token.
+  bool token(std::string& out) {
+    out.clear();
+    for (int c; left_ > 0 && (c = std::getc(f_)) != EOF;) {
+      --left_;
+      const bool space = c == ' ' || c == '\t' || c == '\r' || c == '\n';
+      if (space && !out.empty()) break;
+      if (!space) out += static_cast<char>(c);
+    }
+    return !out.empty();
+  }
+  std::uint64_t left() const { return left_; }
+
+ private:
+  std::FILE* f_;
+  std::uint64_t left_;
+};
+
+}  // namespace
+
+PlyLayout checkPlyLayout(const std::string& path) {
+  PlyLayout out;
+  std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
+  if (!file) return out;
+  std::FILE* f = file.get();
+  // The header: lines up to end_header, at most 64 KiB of them.
+  std::string header;
+  for (int c; header.size() < (64u << 10) && (c = std::getc(f)) != EOF;) {
+    header += static_cast<char>(c);
+    if (c == '\n' && header.size() >= 11 && header.compare(header.size() - 11, 10, "end_header") == 0) break;
+    if (c == '\n' && header.size() >= 12 && header.compare(header.size() - 12, 11, "end_header\r") == 0) break;
+  }
+  if (header.compare(0, 3, "ply") != 0 || (header.size() > 3 && header[3] != '\n' && header[3] != '\r')) return out;
+  out.isPly = true;
+  if (header.back() != '\n' || header.find("end_header") == std::string::npos) return out;
+  std::fseek(f, 0, SEEK_END);
+  const long end = std::ftell(f);
+  if (end < 0) return out;
+  const auto size = static_cast<std::uint64_t>(end);
+  std::fseek(f, static_cast<long>(header.size()), SEEK_SET);
+
+  std::istringstream lines(header);
+  std::string line, format;
+  std::vector<Element> elements;
+  while (std::getline(lines, line)) {
+    std::istringstream words(line);
+    std::string word;
+    words >> word;
+    if (word == "format") {
+      words >> format;
+    } else if (word == "element") {
+      Element e;
+      std::string count;
+      words >> e.name >> count;
+      e.count = std::strtoull(count.c_str(), nullptr, 10);  // saturates
+      if (e.count > size)
+        out.problem = "the PLY header declares " + plural(e.count, e.name) + " elements, more than a file of " +
+                      byteSizeText(static_cast<double>(size)) + " can hold";
+      if (e.name == "face") out.faces = e.count;
+      elements.push_back(e);
+    } else if (word == "property" && !elements.empty()) {
+      std::string type, countType, itemType;
+      words >> type;
+      Property p;
+      if (type == "list") {
+        words >> countType >> itemType;
+        p.countBytes = typeBytes(countType);
+        p.countSigned = countType == "char" || countType == "int8" || countType == "short" || countType == "int16" ||
+                        countType == "int" || countType == "int32";
+        p.bytes = typeBytes(itemType);
+        if (p.countBytes == 0) return out;
+      } else {
+        p.bytes = typeBytes(type);
+      }
+      if (p.bytes == 0) return out;
+      elements.back().properties.push_back(p);
+    }
+  }
+  if (!out.problem.empty()) return out;
+  const bool binary = format == "binary_little_endian" || format == "binary_big_endian";
+  if (!binary && format != "ascii") return out;
+  const bool bigEndian = format == "binary_big_endian";
+
+  Walk walk(f, size, header.size());
+  std::string tok;
+  for (const Element& e : elements) {
+    bool hasList = false;
+    std::uint64_t rowBytes = 0;
+    for (const Property& p : e.properties) {
+      hasList = hasList || p.countBytes > 0;
+      rowBytes += static_cast<std::uint64_t>(p.bytes);
+    }
+    if (e.properties.empty()) continue;
+    const std::string ends = "the PLY file ends inside its " + plural(e.count, e.name) +
+                             " elements (the header declares more than the file holds)";
+    if (binary && !hasList) {
+      if (rowBytes * e.count > walk.left() || !walk.skip(rowBytes * e.count)) {
+        out.problem = ends;
+        return out;
+      }
+      continue;
+    }
+    for (std::uint64_t row = 0; row < e.count; ++row)
+      for (const Property& p : e.properties) {
+        std::int64_t n = 1;
+        if (binary) {
+          if (p.countBytes > 0 && !walk.number(p.countBytes, bigEndian, p.countSigned, n)) {
+            out.problem = ends;
+            return out;
+          }
+          if (n < 0) return out;  // the reader reports a negative length
+          if (static_cast<std::uint64_t>(n) * static_cast<std::uint64_t>(p.bytes) > walk.left()) {
+            out.problem = "the PLY " + e.name + " " + std::to_string(row + 1) + " lists " + std::to_string(n) +
+                          " items, more than the rest of the file holds";
+            return out;
+          }
+          if (!walk.skip(static_cast<std::uint64_t>(n) * static_cast<std::uint64_t>(p.bytes))) return out;
+          continue;
+        }
+        if (!walk.token(tok)) {
+          out.problem = ends;
+          return out;
+        }
+        if (p.countBytes == 0) continue;
+        char* rest = nullptr;
+        const long long length = std::strtoll(tok.c_str(), &rest, 10);
+        if (rest == tok.c_str() || length < 0) return out;  // not a length: the reader says so
+        // Each item is a token and a separator: at least two bytes.
+        if (static_cast<std::uint64_t>(length) > (walk.left() + 1) / 2) {
+          out.problem = "the PLY " + e.name + " " + std::to_string(row + 1) + " lists " + std::to_string(length) +
+                        " items, more than the rest of the file holds";
+          return out;
+        }
+        for (long long k = 0; k < length; ++k)
+          if (!walk.token(tok)) {
+            out.problem = ends;
+            return out;
+          }
+      }
+  }
+  return out;
+}
+
+}  // namespace asmplan
