@@ -58,6 +58,7 @@ add_library(asmplan_core STATIC
   scheduling/RepresentationComparison.cpp
   scheduling/Workstation.cpp
   animation/StepMotions.cpp
+  animation/StoryCaption.cpp
   animation/Storyboard.cpp
   io/GraphJson.cpp
   io/PlanJson.cpp

@@ -28,6 +28,7 @@ add_executable(asmplan_core_tests
   core/RepresentationComparisonTest.cpp
   core/ProductLoaderTest.cpp
   core/StepMotionsTest.cpp
+  core/StoryCaptionTest.cpp
   core/StoryboardTest.cpp
   core/RealPlansTest.cpp
   core/StabilityTest.cpp

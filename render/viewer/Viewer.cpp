@@ -22,6 +22,7 @@
 #include <osg/Texture2D>
 
 #include "core/search/PlanCosts.hpp"
+#include "core/animation/StoryCaption.hpp"
 #include "render/diagram/DiagramPainter.hpp"
 #include "render/gl/OffscreenRenderer.hpp"
 #include "render/picture/Fonts.hpp"
@@ -331,11 +332,7 @@ struct Viewer::Impl {
     if (c.storyboard.chains.size() != static_cast<std::size_t>(p.partCount()))
       c.storyboard.chains.assign(static_cast<std::size_t>(p.partCount()), {});
     const Storyboard& sb = c.storyboard;
-    weight.clear();
-    for (const auto& st : sb.steps)
-      weight.push_back(st.kind == StoryStep::Join    ? g.arcWeight(st.hyperarc)
-                       : st.kind == StoryStep::Split ? static_cast<long long>(disassembly[st.hyperarc])
-                                                     : 0);
+    weight = storyWeights(sb, g, disassembly);
     for (int i = 0; i < p.partCount(); ++i) {
       osg::MatrixTransform* t = transforms[static_cast<std::size_t>(i)].get();
       t->setStateSet(nullptr);
@@ -833,56 +830,6 @@ struct Viewer::Impl {
 
   // ---- panels -----------------------------------------------------------
 
-  // The block whose fall starts a recovery.
-  std::string fallenName() const {
-    const PartSet& f = c.storyboard.fallen;
-    return f.none() || f == p.allParts() ? "the product" : p.partSetName(f);
-  }
-
-  std::string caption() const {
-    const Storyboard& sb = c.storyboard;
-    const int k = sb.stepAt(now);
-    if (k < 0) {
-      if (sb.steps.empty()) return "at rest";
-      if (now < sb.steps.front().start) return "ready";
-      // Between two steps: say how far the plan got, "done" only at the end.
-      // Steps are the plan's (joins and splits), numbered as plan prints them.
-      int finished = 0, total = 0;
-      for (const auto& st : sb.steps) {
-        if (st.kind != StoryStep::Join && st.kind != StoryStep::Split) continue;
-        ++total;
-        if (st.end <= now) ++finished;
-      }
-      if (finished >= total) return "done";
-      if (finished == 0) return "execution error: " + fallenName() + " fell apart";
-      return "step " + std::to_string(finished) + " of " + std::to_string(total) + " done";
-    }
-    const StoryStep& st = sb.steps[static_cast<std::size_t>(k)];
-    int index = 0, total = 0;
-    for (std::size_t j = 0; j < sb.steps.size(); ++j) {
-      if (sb.steps[j].kind != StoryStep::Join && sb.steps[j].kind != StoryStep::Split) continue;
-      ++total;
-      if (static_cast<int>(j) <= k) ++index;
-    }
-    if (st.kind == StoryStep::FallApart) return "execution error: " + fallenName() + " falls apart";
-    if (st.kind == StoryStep::Lift) return "released: " + p.partSetName(st.moving) + " is taken out";
-    const std::string op = g.operationNames[static_cast<std::size_t>(g.arcOperation(st.hyperarc))];
-    const PartSet fixed = g.nodeParts(g.arcParent(st.hyperarc)).minus(st.moving);
-    const std::string verb = st.kind == StoryStep::Join
-                                 ? op + " " + p.partSetName(st.moving) + " into " + p.partSetName(fixed)
-                                 : "undo " + op + ": take " + p.partSetName(st.moving) + " off " + p.partSetName(fixed);
-    return "step " + std::to_string(index) + " of " + std::to_string(total) + ": " + verb + "  (weight " +
-           std::to_string(weight[static_cast<std::size_t>(k)]) + ")";
-  }
-
-  // The weights of the steps finished by now: a step counts once it is done.
-  long long costSoFar() const {
-    long long cost = 0;
-    for (std::size_t k = 0; k < c.storyboard.steps.size(); ++k)
-      if (c.storyboard.steps[k].end <= now) cost += weight[k];
-    return cost;
-  }
-
   void panels() {
     const float H = static_cast<float>(o.height * s), u = unit();
     const float x0 = static_cast<float>(sidebarWidth() * s), x1 = x0 + static_cast<float>(viewWidth() * s);
@@ -932,7 +879,7 @@ struct Viewer::Impl {
     // a caption still too long wraps, the box growing upwards to hold it.
     const ImGuiStyle& style = ImGui::GetStyle();
     const float boxW = x1 - x0 - 32 * u, textW = boxW - 2 * style.WindowPadding.x;
-    std::string first = caption(), weight;
+    std::string first = storyCaption(sb, g, p, this->weight, now), weight;
     const std::size_t cut = first.rfind("  (weight ");
     if (cut != std::string::npos && ImGui::CalcTextSize(first.c_str()).x > textW) {
       weight = first.substr(cut + 3, first.size() - cut - 4) + "   ";
@@ -947,7 +894,7 @@ struct Viewer::Impl {
     ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + textW);
     ImGui::TextUnformatted(first.c_str());
     ImGui::PopTextWrapPos();
-    ImGui::TextDisabled("%scost so far %lld   t = %.1f s of %.1f s", weight.c_str(), costSoFar(), now, sb.duration);
+    ImGui::TextDisabled("%scost so far %lld   t = %.1f s of %.1f s", weight.c_str(), costSoFar(sb, this->weight, now), now, sb.duration);
     ImGui::End();
     // Timeline: one bar per step on its time span, the playhead over it. With
     // the sidebar, pressing or dragging on it moves the playhead.
