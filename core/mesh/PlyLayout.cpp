@@ -1,6 +1,8 @@
 #include "core/mesh/PlyLayout.hpp"
 
+#include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <cstdlib>
 #include <memory>
 #include <sstream>
@@ -26,6 +28,7 @@ struct Property {
   int bytes = 0;       // a scalar's size, or a list's item size
   int countBytes = 0;  // a list's count size; 0 for a scalar
   bool countSigned = false;
+  bool indices = false;  // a face's vertex indices
 };
 
 struct Element {
@@ -88,14 +91,27 @@ PlyLayout checkPlyLayout(const std::string& path) {
   std::FILE* f = file.get();
   // The header: lines up to end_header, at most 64 KiB of them.
   std::string header;
-  for (int c; header.size() < (64u << 10) && (c = std::getc(f)) != EOF;) {
+  bool ended = false;
+  for (int c; !ended && header.size() < (64u << 10) && (c = std::getc(f)) != EOF;) {
     header += static_cast<char>(c);
-    if (c == '\n' && header.size() >= 11 && header.compare(header.size() - 11, 10, "end_header") == 0) break;
-    if (c == '\n' && header.size() >= 12 && header.compare(header.size() - 12, 11, "end_header\r") == 0) break;
+    const std::size_t n = header.size();
+    ended = c == '\n' && ((n >= 11 && header.compare(n - 11, 10, "end_header") == 0) ||
+                          (n >= 12 && header.compare(n - 12, 11, "end_header\r") == 0));
   }
-  if (header.compare(0, 3, "ply") != 0 || (header.size() > 3 && header[3] != '\n' && header[3] != '\r')) return out;
+  // The mesh reader takes a file for PLY by its extension.
+  std::string extension = std::filesystem::path(path).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (header.compare(0, 3, "ply") != 0 && extension != ".ply") return out;
   out.isPly = true;
-  if (header.back() != '\n' || header.find("end_header") == std::string::npos) return out;
+  const std::string invalid = "the PLY header is not valid: ";
+  if (header.compare(0, 4, "ply\n") != 0 && header.compare(0, 5, "ply\r\n") != 0) {
+    out.problem = invalid + "its first line is not \"ply\"";
+    return out;
+  }
+  if (!ended) {
+    out.problem = invalid + "it has no end_header line in its first 64 KiB";
+    return out;
+  }
   std::fseek(f, 0, SEEK_END);
   const long end = std::ftell(f);
   if (end < 0) return out;
@@ -105,45 +121,68 @@ PlyLayout checkPlyLayout(const std::string& path) {
   std::istringstream lines(header);
   std::string line, format;
   std::vector<Element> elements;
-  while (std::getline(lines, line)) {
+  for (int number = 1; std::getline(lines, line); ++number) {
     std::istringstream words(line);
     std::string word;
     words >> word;
-    if (word == "format") {
+    if (number == 1 || word.empty() || word == "comment" || word == "obj_info" || word == "end_header") {
+      continue;
+    } else if (word == "format") {
       words >> format;
     } else if (word == "element") {
       Element e;
       std::string count;
       words >> e.name >> count;
+      if (e.name.empty() || count.empty() || count.find_first_not_of("0123456789") != std::string::npos) {
+        out.problem = invalid + "line " + std::to_string(number) + " is not \"element NAME COUNT\"";
+        return out;
+      }
       e.count = std::strtoull(count.c_str(), nullptr, 10);  // saturates
       if (e.count > size)
         out.problem = "the PLY header declares " + plural(e.count, e.name) + " elements, more than a file of " +
                       byteSizeText(static_cast<double>(size)) + " can hold";
       if (e.name == "face") out.faces = e.count;
       elements.push_back(e);
-    } else if (word == "property" && !elements.empty()) {
+    } else if (word == "property") {
+      if (elements.empty()) {
+        out.problem = invalid + "line " + std::to_string(number) + " is a property before any element";
+        return out;
+      }
       std::string type, countType, itemType;
       words >> type;
       Property p;
       if (type == "list") {
-        words >> countType >> itemType;
+        std::string name;
+        words >> countType >> itemType >> name;
+        p.indices = elements.back().name == "face" && (name == "vertex_indices" || name == "vertex_index");
         p.countBytes = typeBytes(countType);
         p.countSigned = countType == "char" || countType == "int8" || countType == "short" || countType == "int16" ||
                         countType == "int" || countType == "int32";
         p.bytes = typeBytes(itemType);
-        if (p.countBytes == 0) return out;
       } else {
         p.bytes = typeBytes(type);
       }
-      if (p.bytes == 0) return out;
+      if (p.bytes == 0 || (type == "list" && p.countBytes == 0)) {
+        out.problem = invalid + "line " + std::to_string(number) + " has an unknown property type";
+        return out;
+      }
       elements.back().properties.push_back(p);
+    } else {
+      out.problem = invalid + "line " + std::to_string(number) + " starts with \"" + word.substr(0, 40) + "\"";
+      return out;
     }
   }
   if (!out.problem.empty()) return out;
   const bool binary = format == "binary_little_endian" || format == "binary_big_endian";
-  if (!binary && format != "ascii") return out;
+  if (!binary && format != "ascii") {
+    out.problem = invalid + "its format is not ascii, binary_little_endian or binary_big_endian";
+    return out;
+  }
   const bool bigEndian = format == "binary_big_endian";
 
+  // A face without vertices: assimp's triangulation aborts the process on
+  // one (found by fuzzing), so it is refused here.
+  auto emptyFace = [](std::uint64_t row) { return "the PLY face " + std::to_string(row + 1) + " lists no vertices"; };
   Walk walk(f, size, header.size());
   std::string tok;
   for (const Element& e : elements) {
@@ -171,13 +210,24 @@ PlyLayout checkPlyLayout(const std::string& path) {
             out.problem = ends;
             return out;
           }
-          if (n < 0) return out;  // the reader reports a negative length
+          if (n < 0) {
+            out.problem = "the PLY " + e.name + " " + std::to_string(row + 1) + "'s list length \"" +
+                          std::to_string(n) + "\" is not a count";
+            return out;
+          }
+          if (n == 0 && p.indices) {
+            out.problem = emptyFace(row);
+            return out;
+          }
           if (static_cast<std::uint64_t>(n) * static_cast<std::uint64_t>(p.bytes) > walk.left()) {
             out.problem = "the PLY " + e.name + " " + std::to_string(row + 1) + " lists " + std::to_string(n) +
                           " items, more than the rest of the file holds";
             return out;
           }
-          if (!walk.skip(static_cast<std::uint64_t>(n) * static_cast<std::uint64_t>(p.bytes))) return out;
+          if (!walk.skip(static_cast<std::uint64_t>(n) * static_cast<std::uint64_t>(p.bytes))) {
+            out.problem = ends;
+            return out;
+          }
           continue;
         }
         if (!walk.token(tok)) {
@@ -187,7 +237,15 @@ PlyLayout checkPlyLayout(const std::string& path) {
         if (p.countBytes == 0) continue;
         char* rest = nullptr;
         const long long length = std::strtoll(tok.c_str(), &rest, 10);
-        if (rest == tok.c_str() || length < 0) return out;  // not a length: the reader says so
+        if (rest == tok.c_str() || *rest != '\0' || length < 0) {
+          out.problem = "the PLY " + e.name + " " + std::to_string(row + 1) + "'s list length \"" + tok.substr(0, 40) +
+                        "\" is not a count";
+          return out;
+        }
+        if (length == 0 && p.indices) {
+          out.problem = emptyFace(row);
+          return out;
+        }
         // Each item is a token and a separator: at least two bytes.
         if (static_cast<std::uint64_t>(length) > (walk.left() + 1) / 2) {
           out.problem = "the PLY " + e.name + " " + std::to_string(row + 1) + " lists " + std::to_string(length) +

@@ -13,7 +13,7 @@
 namespace asmplan {
 
 struct PlyLayout {
-  bool isPly = false;            // the file starts with the PLY magic line
+  bool isPly = false;            // a .ply file, or one starting with "ply"
   std::uint64_t faces = 0;       // the face element's declared count
   std::string problem;           // a count the file cannot hold; "" when none
 };

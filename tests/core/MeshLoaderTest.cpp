@@ -161,6 +161,32 @@ TEST(MeshLoader, RefusesPlyCountsTheFileCannotHold) {
   std::string shortVertices = binary;
   shortVertices.replace(shortVertices.find("vertex 8"), 8, "vertex 90");
   refused(shortVertices, "the PLY file ends inside its 90 vertex elements");
+  // A header the walk cannot follow is refused too: assimp's reader crashed
+  // on a binary header cut before its end_header line (found by fuzzing).
+  refused(cube.substr(0, cube.find("end_header")), "the PLY header is not valid: it has no end_header line");
+  refused(std::string("ply\0\0-\n", 7) + cube.substr(4), "the PLY header is not valid: its first line is not \"ply\"");
+  refused("solid cube\n", "the PLY header is not valid: its first line is not \"ply\"");
+  std::string unknownType = cube;
+  unknownType.replace(unknownType.find("float x"), 5, "real");
+  refused(unknownType, "the PLY header is not valid: line 5 has an unknown property type");
+  std::string noCount = cube;
+  noCount.replace(noCount.find("vertex 8"), 8, "vertex");
+  refused(noCount, "the PLY header is not valid: line 4 is not \"element NAME COUNT\"");
+  std::string badFormat = cube;
+  badFormat.replace(badFormat.find("ascii"), 5, "text");
+  refused(badFormat, "the PLY header is not valid: its format is not ascii, binary_little_endian or binary_big_endian");
+  std::string stray = cube;
+  stray.replace(stray.find("comment"), 7, "remark");
+  refused(stray, "the PLY header is not valid: line 3 starts with \"remark\"");
+  std::string negative = cube;
+  negative.replace(negative.rfind('\n', negative.size() - 2) + 1, 1, "-4");
+  refused(negative, "the PLY face 6's list length \"-4\" is not a count");
+  // A face without vertices made assimp abort the process (found by fuzzing).
+  std::string emptyFace = cube;
+  emptyFace.replace(emptyFace.rfind('\n', emptyFace.size() - 2) + 1, std::string::npos, "0\n");
+  refused(emptyFace, "the PLY face 6 lists no vertices");
+  std::string emptyBinaryFace = binary.substr(0, binary.size() - 17) + '\0';
+  refused(emptyBinaryFace, "the PLY face 6 lists no vertices");
   test::writeFile(d / "cube.ply", cube);
   MeshLimits small;
   small.maxTriangles = 5;
