@@ -6,6 +6,7 @@
 add_library(asmplan_app STATIC
   AverageText.cpp
   BlockingCommand.cpp
+  BuildMessage.cpp
   ClusterCommand.cpp
   CommandLine.cpp
   CommandLineModel.cpp

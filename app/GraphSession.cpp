@@ -1,3 +1,4 @@
+#include "app/BuildMessage.hpp"
 #include "app/GraphSession.hpp"
 
 #include <algorithm>
@@ -133,7 +134,7 @@ int GraphSession::build() {
     if (!clustered && prod.hasGeometry) {
       const GreedyDisassembly greedy = greedyDisassembly(*analysis);
       if (greedy.outcome != GreedyDisassembly::Apart && greedy.stuck.any()) {
-        std::cerr << "asmplan: " << name << ": " << built.message << ". Before clustering, look at "
+        std::cerr << "asmplan: " << name << ": " << buildMessage(built) << ". Before clustering, look at "
                   << prod.partSetName(greedy.stuck) << ": "
                   << (greedy.outcome == GreedyDisassembly::Stuck
                           ? "every order of taking off what can leave, one part or group at a time, ends at a set "
@@ -150,16 +151,16 @@ int GraphSession::build() {
         return kBadInput;
       }
     }
-    std::cerr << "asmplan: " << name << ": " << built.message << clusterHint << "; --max-splits raises the limit\n";
+    std::cerr << "asmplan: " << name << ": " << buildMessage(built) << clusterHint << "; --max-splits raises the limit\n";
     return kBadInput;
   }
   if (built.status == BuildStatus::LimitReached && built.hyperarcsEstimated > 0) {
-    std::cerr << "asmplan: " << name << ": " << built.message << clusterHint
+    std::cerr << "asmplan: " << name << ": " << buildMessage(built) << clusterHint
               << "; or raise --max-hyperarcs or --max-memory\n";
     return kBadInput;
   }
   if (built.status == BuildStatus::LimitReached && built.nodesEstimated > 0) {
-    std::cerr << "asmplan: " << name << ": " << built.message << clusterHint
+    std::cerr << "asmplan: " << name << ": " << buildMessage(built) << clusterHint
               << "; or raise --max-nodes or --max-memory\n";
     return kBadInput;
   }
@@ -167,12 +168,12 @@ int GraphSession::build() {
                               std::to_string(built.nodesExpanded) + " of them expanded) and " +
                               std::to_string(built.hyperarcsMade) + " hyperarcs";
   if (built.status == BuildStatus::LimitReached) {
-    std::cerr << "asmplan: " << name << ": " << built.message << " (partial: " << reached
+    std::cerr << "asmplan: " << name << ": " << buildMessage(built) << " (partial: " << reached
               << "; raise --max-nodes, --max-hyperarcs or --max-memory if memory allows)\n";
     return kBadInput;
   }
   if (built.status == BuildStatus::TimeLimit) {
-    std::cerr << "asmplan: " << name << ": " << built.message << " while building the AND/OR graph (partial: "
+    std::cerr << "asmplan: " << name << ": " << buildMessage(built) << " while building the AND/OR graph (partial: "
               << reached << "; no count or plan comes from a part of the graph). Raise --time-limit"
               << (product.synthetic.empty() ? ", or plan it in subassemblies (asmplan cluster PRODUCT --write)" : "")
               << "\n";

@@ -8,6 +8,7 @@
 #include <map>
 #include <unistd.h>
 
+#include "app/BuildMessage.hpp"
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
 #include "app/NumberCheck.hpp"
@@ -96,7 +97,7 @@ int checkPlans(const ImportedProduct& imp, const fs::path& out) {
     // Too large to plan flat here: whether it comes apart at all says if
     // clusters can help.
     const GreedyDisassembly greedy = greedyDisassembly(analysis);
-    std::cout << "  check: not planned here: " << built.message
+    std::cout << "  check: not planned here: " << buildMessage(built)
               << (built.status == BuildStatus::TimeLimit ? " while building the AND/OR graph" : "");
     if (greedy.outcome == GreedyDisassembly::Apart)
       std::cout << "; it does come apart (a plan exists): asmplan cluster " << dir << " proposes subassemblies that plan\n";

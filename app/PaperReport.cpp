@@ -1,3 +1,4 @@
+#include "app/BuildMessage.hpp"
 #include "app/PaperReport.hpp"
 
 #include "app/AverageText.hpp"
@@ -197,7 +198,7 @@ class Report {
                        "is not the paper's simple product: it needs the four parts cap, stick, receptacle and handle "
                        "(this one has " + names + ")");
     BuildResult built = analysis_->buildGraph();
-    if (built.status != BuildStatus::Complete) throw InputError(simple(), "", built.message);
+    if (built.status != BuildStatus::Complete) throw InputError(simple(), "", buildMessage(built));
     g_ = std::move(built.graph);
     counts_ = countAll(g_, threadCount());
     if (counts_.trees.is_zero()) throw InputError(simple(), "", "no assembly plan: " + noPlanReason(p(), g_));
@@ -509,7 +510,7 @@ class Report {
     const ProductAnalysis analysis(std::move(product), threadCount());
     const BuildResult built = analysis.buildGraph();
     if (built.status != BuildStatus::Complete) {
-      row.noPlan = built.message;
+      row.noPlan = buildMessage(built);
       return row;
     }
     row.size = storageComparison(built.graph);

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "app/BuildMessage.hpp"
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
 #include "app/OutputTarget.hpp"
@@ -108,7 +109,7 @@ Command addRenderCommand(CLI::App& app) {
               std::cerr << "asmplan: " << p.name << ": " << reason << "\n";
               return kNoPlan;
             }
-            const std::string noPlan = unsplit ? s.built.message : noPlanReason(p, g);
+            const std::string noPlan = unsplit ? buildMessage(s.built) : noPlanReason(p, g);
             if (!noPlan.empty() && o.highlights.size() < render::kMaxHighlights) {
               render::DiagramHighlight h;
               h.marked = stuckNodes(g);

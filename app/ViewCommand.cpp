@@ -10,6 +10,7 @@
 #include <sstream>
 #include <thread>
 
+#include "app/BuildMessage.hpp"
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
 #include "app/NumberCheck.hpp"
@@ -314,7 +315,7 @@ Command addViewCommand(CLI::App& app) {
             const AndOrGraph& g = unsplit ? whole : s.built.graph;
             ViewerSession session(*s.analysis, g, scripted ? opts->script : std::string("the panels"), opts->maxStates);
             if (!session.hasPlan()) {
-              const std::string why = unsplit ? s.built.message : noPlanReason(p, g);
+              const std::string why = unsplit ? buildMessage(s.built) : noPlanReason(p, g);
               if (!unsplit) std::cerr << "asmplan: no assembly plan exists for " << p.name << ": " << why << "\n";
               session.showNoPlan(why, noPlanParts(*s.analysis, s.built));
             }

@@ -27,6 +27,7 @@ constexpr std::int32_t kCspNotNode = -3;
 struct LimitHit {
   std::string why;
   BuildStatus status = BuildStatus::LimitReached;
+  BuildLimit limit = BuildLimit::None;
 };
 
 // What the builder keeps per node and per hyperarc while building and in
@@ -132,8 +133,9 @@ class Builder {
       const std::string& name = hierarchy_.levels()[worst].name;
       m << (name.empty() ? "the whole product" : "the subassembly \"" + name + "\"") << " has about " << splits
         << (levels_.empty() ? " candidate splits along its liaisons" : " candidate splits of its units")
-        << " (estimated), more than the limit of " << opt_.maxRootSplits << " (--max-splits)";
+        << " (estimated), more than the limit of " << opt_.maxRootSplits;
       r.message = m.str();
+      r.limit = BuildLimit::Splits;
       r.splitsEstimated = splits;
       return r;
     }
@@ -148,8 +150,9 @@ class Builder {
       m.precision(3);
       m << "the graph may have up to about " << nodes << " nodes (its connected subassemblies, estimated before "
         << "geometry rules any out), " << byteSizeText(bytes) << " for the nodes alone: far more than ";
-      if (nodes > 2.0 * static_cast<double>(opt_.maxNodes)) m << "the limit of " << opt_.maxNodes << (opt_.maxNodes == 1 ? " node" : " nodes") << " (--max-nodes)";
-      else m << "the memory budget of " << byteSizeText(opt_.maxBytes) << " (--max-memory)";
+      r.limit = nodes > 2.0 * static_cast<double>(opt_.maxNodes) ? BuildLimit::Nodes : BuildLimit::Memory;
+      if (r.limit == BuildLimit::Nodes) m << "the limit of " << opt_.maxNodes << (opt_.maxNodes == 1 ? " node" : " nodes");
+      else m << "the memory budget of " << byteSizeText(opt_.maxBytes);
       r.message = m.str();
       r.nodesEstimated = nodes;
       return r;
@@ -168,8 +171,9 @@ class Builder {
         m.precision(3);
         m << "the graph would have about " << arcs << " hyperarcs (every split into two connected sides, estimated), "
           << byteSizeText(arcBytes) << " for them: far more than ";
-        if (arcs > 1.5 * static_cast<double>(opt_.maxHyperarcs)) m << "the limit of " << opt_.maxHyperarcs << " hyperarcs (--max-hyperarcs)";
-        else m << "the memory budget of " << byteSizeText(opt_.maxBytes) << " (--max-memory)";
+        r.limit = arcs > 1.5 * static_cast<double>(opt_.maxHyperarcs) ? BuildLimit::Hyperarcs : BuildLimit::Memory;
+        if (r.limit == BuildLimit::Hyperarcs) m << "the limit of " << opt_.maxHyperarcs << " hyperarcs";
+        else m << "the memory budget of " << byteSizeText(opt_.maxBytes);
         r.message = m.str();
         r.hyperarcsEstimated = arcs;
         return r;
@@ -199,6 +203,7 @@ class Builder {
     } catch (const LimitHit& e) {
       r.status = e.status;
       r.message = e.why;
+      r.limit = e.limit;
       r.nodesFound = masks_.size();
       r.nodesExpanded = order_.size();
       r.hyperarcsMade = weight_.size();
@@ -235,7 +240,8 @@ class Builder {
     std::int32_t& st = table_.state(slot);
     if (st >= 0) return static_cast<std::uint32_t>(st);
     if (masks_.size() >= opt_.maxNodes)
-      throw LimitHit{"the graph has more than " + std::to_string(opt_.maxNodes) + " nodes"};
+      throw LimitHit{"the graph has more than " + std::to_string(opt_.maxNodes) + " nodes", BuildStatus::LimitReached,
+                     BuildLimit::Nodes};
     checkMemory();
     const auto id = static_cast<std::uint32_t>(masks_.size());
     st = static_cast<std::int32_t>(id);
@@ -270,7 +276,8 @@ class Builder {
 
   void checkArcLimit() const {
     if (weight_.size() >= opt_.maxHyperarcs)
-      throw LimitHit{"the graph has more than " + std::to_string(opt_.maxHyperarcs) + " hyperarcs"};
+      throw LimitHit{"the graph has more than " + std::to_string(opt_.maxHyperarcs) + " hyperarcs",
+                     BuildStatus::LimitReached, BuildLimit::Hyperarcs};
     if ((weight_.size() & 1023) == 0) checkMemory();
   }
 
@@ -287,7 +294,8 @@ class Builder {
   }
   void checkMemory() const {
     if (opt_.maxBytes > 0 && bytesInUse() > opt_.maxBytes)
-      throw LimitHit{"the graph outgrew the memory budget of " + byteSizeText(opt_.maxBytes) + " (--max-memory)"};
+      throw LimitHit{"the graph outgrew the memory budget of " + byteSizeText(opt_.maxBytes), BuildStatus::LimitReached,
+                     BuildLimit::Memory};
   }
 
   // Binary splits of s: every connected C holding s's lowest part whose

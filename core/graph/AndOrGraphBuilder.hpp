@@ -74,10 +74,16 @@ enum class BuildStatus {
   TimeLimit,       // the deadline expired: no graph, the sizes reached are in the result
 };
 
+// Which of the options' limits a LimitReached build met (None for other
+// outcomes and for the limits no option sets, such as a subassembly beyond
+// the enumerable): a caller names its own way of raising it.
+enum class BuildLimit { None, Splits, Nodes, Hyperarcs, Memory };
+
 struct BuildResult {
   AndOrGraph graph;
   BuildStatus status = BuildStatus::Complete;
   std::string message;  // why, when not Complete
+  BuildLimit limit = BuildLimit::None;
   double splitsEstimated = 0;  // set when refused up front for maxRootSplits
   double nodesEstimated = 0;   // the estimate of the nodes, when refused up front for it
   double hyperarcsEstimated = 0;  // the estimate of the hyperarcs, when refused up front for it
