@@ -154,6 +154,7 @@ Command addImportCommand(CLI::App& app, const FullModuleServices& full) {
             o.name = opts->name;
             o.tolerance = opts->tolerance;
             o.units = opts->units;
+            o.unitsName = "--units";
             o.flatten = opts->flatten;
             o.stability = !opts->noStability;
             o.analyse = !opts->noCheck;

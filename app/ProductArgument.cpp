@@ -20,7 +20,7 @@ Product ProductArgument::loadProductOnly() const {
     throw InputError("", "PRODUCT", "give either a product or --synthetic, not both");
   if (path.empty() && synthetic.empty())
     throw InputError("", "PRODUCT", "missing: give a product folder, a product.json or --synthetic FAMILY:N");
-  Product p = synthetic.empty() ? loadProduct(path) : syntheticProduct(synthetic);
+  Product p = synthetic.empty() ? loadProduct(path) : syntheticProduct(synthetic, "--synthetic");
   printWarnings(p);
   return p;
 }

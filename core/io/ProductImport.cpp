@@ -335,9 +335,10 @@ ImportedProduct importProduct(const std::string& sourcePath, const ImportOptions
   p.units = src.units;
   if (!o.units.empty()) {
     if (o.units != "mm" && o.units != "cm" && o.units != "m" && o.units != "in")
-      throw InputError(src.file, "--units", "the units are \"mm\", \"cm\", \"m\" or \"in\"");
+      throw InputError(src.file, o.unitsName, "the units are \"mm\", \"cm\", \"m\" or \"in\"");
     if (src.unitGiven)
-      throw InputError(src.file, "--units", "a STEP or IGES file names its unit (read in mm): --units is for meshes");
+      throw InputError(src.file, o.unitsName,
+                       "a STEP or IGES file names its unit (read in mm): " + o.unitsName + " is for meshes");
     p.units = o.units;
   }
   p.sourceFile = src.file;
@@ -380,7 +381,7 @@ ImportedProduct importProduct(const std::string& sourcePath, const ImportOptions
     std::ostringstream w;
     w << src.file << ": the product is " << std::setprecision(3) << size << " " << p.units << " across, "
       << (inMm < 20 ? "small" : "large") << " for an assembly: if its unit is not " << p.units
-      << ", give --units (mm, cm, m or in)";
+      << ", give " << o.unitsName << " (mm, cm, m or in)";
     p.warnings.push_back(w.str());
   }
   std::vector<Contact> contacts = detectContacts(meshes, p.contactTolerance);

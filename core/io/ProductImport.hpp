@@ -36,6 +36,7 @@ struct ImportOptions {
   // 0: 0.1 mm, at most 1e-3 and at least 1e-4 of the product's diagonal
   double tolerance = 0;
   std::string units;       // the meshes' unit: mm, cm, m or in ("": the manifest's, else mm)
+  std::string unitsName = "units";  // how messages name `units` (the command line: its option)
   // Reads a STEP or IGES file (readCadAssembly of the asmplan_cad library,
   // which core does not link); unset: such files are refused.
   std::function<CadAssembly(const std::string&)> readCad;

@@ -95,8 +95,9 @@ PlyLayout checkPlyLayout(const std::string& path) {
   for (int c; !ended && header.size() < (64u << 10) && (c = std::getc(f)) != EOF;) {
     header += static_cast<char>(c);
     const std::size_t n = header.size();
-    ended = c == '\n' && ((n >= 11 && header.compare(n - 11, 10, "end_header") == 0) ||
-                          (n >= 12 && header.compare(n - 12, 11, "end_header\r") == 0));
+    // "end_header" alone on its line.
+    ended = c == '\n' && ((n >= 12 && header.compare(n - 12, 11, "\nend_header") == 0) ||
+                          (n >= 13 && header.compare(n - 13, 12, "\nend_header\r") == 0));
   }
   // The mesh reader takes a file for PLY by its extension.
   std::string extension = std::filesystem::path(path).extension().string();
@@ -111,6 +112,16 @@ PlyLayout checkPlyLayout(const std::string& path) {
   if (!ended) {
     out.problem = invalid + "it has no end_header line in its first 64 KiB";
     return out;
+  }
+  // Text only: assimp's reader looped for ever on a control character
+  // before end_header (found by fuzzing).
+  for (std::size_t k = 0, line = 1; k < header.size(); ++k) {
+    const auto c = static_cast<unsigned char>(header[k]);
+    if (c == '\n') ++line;
+    if (c < 0x20 && c != '\n' && c != '\r' && c != '\t') {
+      out.problem = invalid + "line " + std::to_string(line) + " holds a control character";
+      return out;
+    }
   }
   std::fseek(f, 0, SEEK_END);
   const long end = std::ftell(f);

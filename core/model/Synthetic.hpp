@@ -10,7 +10,8 @@
 
 namespace asmplan {
 
-// Throws InputError("--synthetic", spec, reason) for a malformed spec.
-Product syntheticProduct(const std::string& spec);
+// Throws InputError(source, spec, reason) for a malformed spec: `source`
+// names where the spec came from (the command line passes its option).
+Product syntheticProduct(const std::string& spec, const std::string& source = "synthetic");
 
 }  // namespace asmplan

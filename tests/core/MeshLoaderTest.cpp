@@ -166,6 +166,13 @@ TEST(MeshLoader, RefusesPlyCountsTheFileCannotHold) {
   refused(cube.substr(0, cube.find("end_header")), "the PLY header is not valid: it has no end_header line");
   refused(std::string("ply\0\0-\n", 7) + cube.substr(4), "the PLY header is not valid: its first line is not \"ply\"");
   refused("solid cube\n", "the PLY header is not valid: its first line is not \"ply\"");
+  // assimp's reader looped for ever on this one (found by fuzzing).
+  std::string control = cube;
+  control.replace(control.find("vertex_indices") + 14, 0, "\2");
+  refused(control, "the PLY header is not valid: line 9 holds a control character");
+  std::string glued = cube;
+  glued.replace(glued.find("\nend_header"), 1, " ");
+  refused(glued, "the PLY header is not valid: it has no end_header line");
   std::string unknownType = cube;
   unknownType.replace(unknownType.find("float x"), 5, "real");
   refused(unknownType, "the PLY header is not valid: line 5 has an unknown property type");

@@ -49,7 +49,15 @@ TEST(Synthetic, MalformedSpecsAreNamed) {
   EXPECT_NE(errorOf("ring:5").find("unknown family \"ring\""), std::string::npos);
   EXPECT_NE(errorOf("random:10:30:1").find("average degree"), std::string::npos);
   EXPECT_NE(errorOf("random:10:3").find("expected random:N:DEGREE:SEED"), std::string::npos);
-  EXPECT_EQ(errorOf("complete:x").rfind("--synthetic: \"complete:x\": ", 0), 0u) << errorOf("complete:x");
+  // The message names the spec's source: "synthetic" unless the caller says
+  // (the command line names its option).
+  EXPECT_EQ(errorOf("complete:x").rfind("synthetic: \"complete:x\": ", 0), 0u) << errorOf("complete:x");
+  try {
+    syntheticProduct("complete:x", "--synthetic");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("--synthetic: \"complete:x\": ", 0), 0u) << e.what();
+  }
 }
 
 }  // namespace
