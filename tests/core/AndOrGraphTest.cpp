@@ -184,6 +184,7 @@ TEST(AndOrGraph, LimitsStopTheBuildWithAStatus) {
   const auto r = a.buildGraph(o);
   EXPECT_EQ(r.status, BuildStatus::LimitReached);
   EXPECT_NE(r.message.find("1000 hyperarcs"), std::string::npos);
+  EXPECT_EQ(r.limit, BuildLimit::Hyperarcs);
 }
 
 TEST(AndOrGraph, KConnectorsJoinThreeOrMoreChildren) {
@@ -230,6 +231,7 @@ TEST(BuildLimits, SplitEstimateFollowsTheClosedForms) {
     ASSERT_EQ(refused.status, BuildStatus::LimitReached) << n;
     EXPECT_NEAR(refused.splitsEstimated / exact, 1.0, 0.25) << n;
     EXPECT_NE(refused.message.find("candidate splits"), std::string::npos);
+    EXPECT_EQ(refused.limit, BuildLimit::Splits);
     if (n <= 16) {
       EXPECT_EQ(estimate("complete:" + std::to_string(n), exact * 2).status, BuildStatus::Complete) << n;
     }
@@ -261,6 +263,7 @@ TEST(BuildLimits, NodeEstimateFollowsTheConnectedSubassemblies) {
   EXPECT_DOUBLE_EQ(chain.nodesEstimated, 40.0 * 41 / 2);
   EXPECT_EQ(chain.nodesFound, 0u);  // refused before building
   EXPECT_NE(chain.message.find("up to about 820 nodes"), std::string::npos) << chain.message;
+  EXPECT_EQ(chain.limit, BuildLimit::Nodes);
   // complete:N: 2^N - 1. star:N: the 2^(N-1) sets with the hub and N-1 leaves.
   for (int n : {10, 14, 18}) {
     const BuildResult c = refusedWith("complete:" + std::to_string(n), 10);
@@ -303,6 +306,7 @@ TEST(BuildLimits, MemoryBudgetRefusesUpFrontOrStopsTheBuild) {
   ASSERT_EQ(early.status, BuildStatus::LimitReached);
   EXPECT_GT(early.nodesEstimated, 10000);
   EXPECT_NE(early.message.find("memory budget"), std::string::npos) << early.message;
+  EXPECT_EQ(early.limit, BuildLimit::Memory);
   // The nodes fit, the 2.4 million hyperarcs of 36 bytes do not: refused
   // up front for them (below); with k-connectors, whose hyperarcs are not
   // estimated, stopped on the way, with the sizes it reached.
@@ -318,6 +322,7 @@ TEST(BuildLimits, MemoryBudgetRefusesUpFrontOrStopsTheBuild) {
   EXPECT_GT(late.hyperarcsMade, 100000u);
   EXPECT_LT(late.hyperarcsMade * 36, 8'000'000u);
   EXPECT_NE(late.message.find("outgrew the memory budget of 7.6 MiB"), std::string::npos) << late.message;
+  EXPECT_EQ(late.limit, BuildLimit::Memory);
   o.maxArity = 2;
   o.maxBytes = 0;
   EXPECT_EQ(a.buildGraph(o).status, BuildStatus::Complete);
@@ -334,13 +339,16 @@ TEST(BuildLimits, DenseGraphIsRefusedUpFrontForItsHyperarcs) {
   EXPECT_EQ(r.nodesFound, 0u) << "refused before building";
   const double exact = (std::pow(3.0, 20) - std::pow(2.0, 21) + 1) / 2;  // 1 742 343 625
   EXPECT_NEAR(r.hyperarcsEstimated / exact, 1.0, 0.15);
-  EXPECT_NE(r.message.find("--max-hyperarcs"), std::string::npos) << r.message;
+  EXPECT_EQ(r.limit, BuildLimit::Hyperarcs);
+  EXPECT_NE(r.message.find("the limit of 400000000 hyperarcs"), std::string::npos) << r.message;
+  EXPECT_EQ(r.message.find("--"), std::string::npos) << "the caller names its options: " << r.message;
   BuildOptions o;
   o.maxBytes = 1e9;
   o.maxHyperarcs = 4000000000u;
   const BuildResult budget = ProductAnalysis(syntheticProduct("complete:18")).buildGraph(o);  // 193 million, 7 GB
   ASSERT_EQ(budget.status, BuildStatus::LimitReached);
   EXPECT_NE(budget.message.find("memory budget"), std::string::npos) << budget.message;
+  EXPECT_EQ(budget.limit, BuildLimit::Memory);
   for (const char* spec : {"complete:12", "chain:20", "star:12", "random:14:3:1", "random:16:5:2"}) {
     ProductAnalysis a(syntheticProduct(spec));
     o = BuildOptions{};
