@@ -146,54 +146,40 @@ TEST(MeshLoader, RefusesPlyCountsTheFileCannotHold) {
     const std::string why = loadError(d / "bad.ply");
     EXPECT_NE(why.find("bad.ply: " + expected), std::string::npos) << expected << " / " << why;
   };
-  std::string cube = cubePly("ascii");
-  std::string many = cube;
-  many.replace(many.find("vertex 8"), 8, "vertex 400000000");
-  refused(many, "the PLY header declares 400000000 vertex elements, more than a file of");
-  std::string longFace = cube;
-  longFace.replace(longFace.rfind('\n', longFace.size() - 2) + 1, 1, "2000000000");  // the last face's count
-  refused(longFace, "the PLY face 6 lists 2000000000 items, more than the rest of the file holds");
+  // The file with the first `what` replaced by `with`, or its last face's
+  // line (ASCII) replaced by `line`.
+  auto edit = [](std::string text, const std::string& what, const std::string& with) {
+    return text.replace(text.find(what), what.size(), with);
+  };
+  auto lastFace = [](std::string text, const std::string& line) {
+    return text.replace(text.rfind('\n', text.size() - 2) + 1, std::string::npos, line + "\n");
+  };
+  const std::string cube = cubePly("ascii"), binary = cubePly("binary_little_endian");
+  refused(edit(cube, "vertex 8", "vertex 400000000"),
+          "the PLY header declares 400000000 vertex elements, more than a file of");
+  refused(lastFace(cube, "2000000000 3 0 4 7"), "the PLY face 6 lists 2000000000 items, more than the rest of the file holds");
   refused(cube.substr(0, cube.size() - 10), "the PLY file ends inside its 6 face elements");
-  std::string binary = cubePly("binary_little_endian");
   std::string longBinaryFace = binary;
   longBinaryFace[binary.size() - 17] = '\xff';  // the last face's count: 255 indices, 16 bytes left
   refused(longBinaryFace, "the PLY face 6 lists 255 items, more than the rest of the file holds");
-  std::string shortVertices = binary;
-  shortVertices.replace(shortVertices.find("vertex 8"), 8, "vertex 90");
-  refused(shortVertices, "the PLY file ends inside its 90 vertex elements");
+  refused(edit(binary, "vertex 8", "vertex 90"), "the PLY file ends inside its 90 vertex elements");
   // A header the walk cannot follow is refused too: assimp's reader crashed
-  // on a binary header cut before its end_header line (found by fuzzing).
-  refused(cube.substr(0, cube.find("end_header")), "the PLY header is not valid: it has no end_header line");
-  refused(std::string("ply\0\0-\n", 7) + cube.substr(4), "the PLY header is not valid: its first line is not \"ply\"");
-  refused("solid cube\n", "the PLY header is not valid: its first line is not \"ply\"");
-  // assimp's reader looped for ever on this one (found by fuzzing).
-  std::string control = cube;
-  control.replace(control.find("vertex_indices") + 14, 0, "\2");
-  refused(control, "the PLY header is not valid: line 9 holds a control character");
-  std::string glued = cube;
-  glued.replace(glued.find("\nend_header"), 1, " ");
-  refused(glued, "the PLY header is not valid: it has no end_header line");
-  std::string unknownType = cube;
-  unknownType.replace(unknownType.find("float x"), 5, "real");
-  refused(unknownType, "the PLY header is not valid: line 5 has an unknown property type");
-  std::string noCount = cube;
-  noCount.replace(noCount.find("vertex 8"), 8, "vertex");
-  refused(noCount, "the PLY header is not valid: line 4 is not \"element NAME COUNT\"");
-  std::string badFormat = cube;
-  badFormat.replace(badFormat.find("ascii"), 5, "text");
-  refused(badFormat, "the PLY header is not valid: its format is not ascii, binary_little_endian or binary_big_endian");
-  std::string stray = cube;
-  stray.replace(stray.find("comment"), 7, "remark");
-  refused(stray, "the PLY header is not valid: line 3 starts with \"remark\"");
-  std::string negative = cube;
-  negative.replace(negative.rfind('\n', negative.size() - 2) + 1, 1, "-4");
-  refused(negative, "the PLY face 6's list length \"-4\" is not a count");
+  // on a binary header cut before its end_header line, and looped for ever
+  // on a control character (found by fuzzing).
+  const std::string invalid = "the PLY header is not valid: ";
+  refused(cube.substr(0, cube.find("end_header")), invalid + "it has no end_header line");
+  refused(edit(cube, "\nend_header", " end_header"), invalid + "it has no end_header line");
+  refused(std::string("ply\0\0-\n", 7) + cube.substr(4), invalid + "its first line is not \"ply\"");
+  refused("solid cube\n", invalid + "its first line is not \"ply\"");
+  refused(edit(cube, "vertex_indices", "vertex_indices\2"), invalid + "line 9 holds a control character");
+  refused(edit(cube, "float x", "real x"), invalid + "line 5 has an unknown property type");
+  refused(edit(cube, "vertex 8", "vertex"), invalid + "line 4 is not \"element NAME COUNT\"");
+  refused(edit(cube, "ascii", "text"), invalid + "its format is not ascii, binary_little_endian or binary_big_endian");
+  refused(edit(cube, "comment", "remark"), invalid + "line 3 starts with \"remark\"");
+  refused(lastFace(cube, "-4 3 0 4 7"), "the PLY face 6's list length \"-4\" is not a count");
   // A face without vertices made assimp abort the process (found by fuzzing).
-  std::string emptyFace = cube;
-  emptyFace.replace(emptyFace.rfind('\n', emptyFace.size() - 2) + 1, std::string::npos, "0\n");
-  refused(emptyFace, "the PLY face 6 lists no vertices");
-  std::string emptyBinaryFace = binary.substr(0, binary.size() - 17) + '\0';
-  refused(emptyBinaryFace, "the PLY face 6 lists no vertices");
+  refused(lastFace(cube, "0"), "the PLY face 6 lists no vertices");
+  refused(binary.substr(0, binary.size() - 17) + '\0', "the PLY face 6 lists no vertices");
   test::writeFile(d / "cube.ply", cube);
   MeshLimits small;
   small.maxTriangles = 5;
