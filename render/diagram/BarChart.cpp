@@ -11,14 +11,17 @@
 #include "render/diagram/Diagram.hpp"
 #include "render/picture/Picture.hpp"
 #include "render/picture/PictureOsg.hpp"
+#include "render/picture/Style.hpp"
 
 namespace asmplan::render {
 
 namespace {
 
-// The AND/OR diagram's sizes and colours (render/diagram/Diagram.cpp).
-constexpr double kScale = 1.5, kMargin = 20, kTick = 8.5, kText = 9, kLine = 11;
-const Colour kInk{40, 40, 40}, kGrey{150, 150, 150}, kGrid{226, 226, 226}, kNote{90, 90, 90};
+// The diagrams' margin and colours (render/picture/Style.hpp); a chart's
+// own text sizes.
+using style::kGrey, style::kInk, style::kMargin, style::kNote, style::kWhite;
+constexpr double kScale = 1.5, kTick = 8.5, kText = 9, kLine = 11;
+const Colour kGrid{226, 226, 226};
 
 // A round step near `raw`: 1, 2, 2.5 or 5 times a power of ten, and the
 // decimals its multiples need.
@@ -155,7 +158,7 @@ Image renderBarChart(const BarChart& c, int width, int height, int antialias) {
     if (!c.valueLabels.empty()) {
       // On a white patch, which keeps the grid lines out of the text.
       const double w = textWidth(c.valueLabels[i], kText, true) + 4;
-      pic.items.push_back(Picture::Rect{cx - w / 2, y + 2, w, kText + 3, Colour{255, 255, 255}, kInk, 0});
+      pic.items.push_back(Picture::Rect{cx - w / 2, y + 2, w, kText + 3, kWhite, kInk, 0});
       pic.items.push_back(Picture::Text{cx, y + 5, c.valueLabels[i], kText, kInk, Picture::Align::Centre, true});
     }
     double ny = bottom - 4 - kText;

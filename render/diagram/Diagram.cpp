@@ -15,6 +15,7 @@
 #include "render/picture/PictureSvg.hpp"
 #include "render/gl/RenderError.hpp"
 #include "render/picture/Thumbnails.hpp"
+#include "render/picture/Style.hpp"
 
 namespace asmplan::render {
 
@@ -27,11 +28,11 @@ const std::vector<HighlightColour>& highlightColours() {
 
 namespace {
 
-constexpr double kMargin = 20, kThumb = 84, kCardW = 112, kLabel = 8.5, kLine = 10.5, kArcLabel = 8;
+using namespace style;
+constexpr double kThumb = 84, kCardW = 112;
 // A card's part names wrap over up to this many lines (the card grows),
 // the last cut with an ellipsis only beyond them.
 constexpr int kNameLines = 5;
-const Colour kInk{40, 40, 40}, kGrey{150, 150, 150}, kCardFill{252, 252, 252}, kBorder{140, 140, 140};
 
 Colour colourOf(std::size_t highlight, std::uint8_t alpha = 255) {
   const auto& c = highlightColours()[highlight % highlightColours().size()];
@@ -328,7 +329,7 @@ DiagramPicture DiagramPainter::paint(const DiagramOptions& options) {
       }
       pic.items.push_back(Picture::Line{arc, hl.empty() ? kInk : colourOf(hl[0]), hl.empty() ? 1.2 : 2.2});
     }
-    pic.items.push_back(Picture::Rect{c.x - w / 2, c.y - jh / 2, w, jh, Colour{255, 255, 255},
+    pic.items.push_back(Picture::Rect{c.x - w / 2, c.y - jh / 2, w, jh, kWhite,
                                       hl.empty() ? kBorder : colourOf(hl[0]), hl.empty() ? 0.8 : 1.6});
     pic.items.push_back(Picture::Text{c.x, c.y - kArcLabel / 2 + 1.2, costText(h), kArcLabel, kInk,
                                       Picture::Align::Centre, !hl.empty()});
@@ -392,7 +393,7 @@ DiagramPicture DiagramPainter::paint(const DiagramOptions& options) {
 
   // Title and legend.
   pic.items.push_back(Picture::Text{kMargin, pic.height - kMargin - 12, title, 15, kInk, Picture::Align::Left, true});
-  pic.items.push_back(Picture::Text{kMargin, pic.height - kMargin - 28, subtitle, 9, Colour{90, 90, 90},
+  pic.items.push_back(Picture::Text{kMargin, pic.height - kMargin - 28, subtitle, 9, kNote,
                                     Picture::Align::Left, false});
   double ly = kMargin + legendH - 16;
   for (std::size_t k = 0; k < legend.size(); ++k, ly -= 16) {

@@ -10,17 +10,18 @@
 #include "render/picture/PictureOsg.hpp"
 #include "render/gl/RenderError.hpp"
 #include "render/diagram/StateGraphPicture.hpp"
+#include "render/picture/Style.hpp"
 
 namespace asmplan::render {
 
 namespace {
 
-// The AND/OR diagram's sizes and colours (render/diagram/Diagram.cpp).
-constexpr double kMargin = 20, kLabel = 8.5, kLine = 10.5, kArcLabel = 8, kPad = 6;
+// The diagrams' sizes and colours (render/picture/Style.hpp), and its own.
+using namespace style;
+constexpr double kPad = 6;
 constexpr double kMaxTextW = 150, kMinTextW = 60, kIndent = 8, kArrowLen = 7, kArrowHalf = 2.9;
 constexpr int kMaxLinesPerBlock = 3;
-const Colour kInk{40, 40, 40}, kGrey{150, 150, 150}, kCardFill{252, 252, 252}, kBorder{140, 140, 140},
-    kArrow{105, 105, 105}, kNote{90, 90, 90}, kTag{125, 125, 125};
+const Colour kArrow{105, 105, 105}, kTag{125, 125, 125};
 
 // A block's part names joined by '+', broken after a '+' into lines of at
 // most `width` points (continuation lines indented), at most
@@ -293,7 +294,7 @@ StateGraphPicture paintStateGraph(const AndOrGraph& g, const StateGraph& s, cons
   }
   for (std::size_t k = 0; k < s.edges.size(); ++k) {
     const Box& b = out.labels[k];
-    pic.items.push_back(Picture::Rect{b.x, b.y, b.w, b.h, Colour{255, 255, 255}, kBorder, 0.8});
+    pic.items.push_back(Picture::Rect{b.x, b.y, b.w, b.h, kWhite, kBorder, 0.8});
     pic.items.push_back(Picture::Text{b.x + b.w / 2, b.y + b.h / 2 - kArcLabel / 2 + 1.2, labelText(s.edges[k]),
                                       kArcLabel, kInk, Picture::Align::Centre, false});
   }
