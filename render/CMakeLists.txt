@@ -26,6 +26,7 @@ add_library(asmplan_render STATIC
   diagram/DiagramLayout.cpp
   diagram/LayoutCrossings.cpp
   diagram/StateGraphDiagram.cpp
+  viewer/PanelLayer.cpp
   viewer/ScreenWindow.cpp
   viewer/Viewer.cpp
   video/Animation.cpp

@@ -7,11 +7,8 @@
 #include <utility>
 
 #include <imgui.h>
-#include <backends/imgui_impl_opengl2.h>
 #include <osg/BlendFunc>
 #include <osg/Depth>
-#include <osg/Drawable>
-#include <osg/GLExtensions>
 #include <osg/Geode>
 #include <osg/Geometry>
 #include <osg/Light>
@@ -25,9 +22,9 @@
 #include "core/animation/StoryCaption.hpp"
 #include "render/diagram/DiagramPainter.hpp"
 #include "render/gl/OffscreenRenderer.hpp"
-#include "render/picture/Fonts.hpp"
 #include "render/picture/PictureOsg.hpp"
 #include "render/picture/ProductScene.hpp"
+#include "render/viewer/PanelLayer.hpp"
 
 namespace asmplan::render {
 
@@ -41,50 +38,6 @@ osg::Matrixd toOsg(const Eigen::Isometry3d& m) {
     for (int j = 0; j < 4; ++j) r(j, i) = m.matrix()(i, j);  // OSG is row-vector: transposed
   return r;
 }
-
-// Draws the ImGui frame last laid out in `context`, inside OSG's draw
-// traversal (so that it lands in the read-back).
-class ImGuiDrawable : public osg::Drawable {
- public:
-  explicit ImGuiDrawable(ImGuiContext* context) : context_(context) {
-    setUseDisplayList(false);
-    setSupportsDisplayList(false);
-    setCullingActive(false);
-  }
-  ImGuiDrawable(const ImGuiDrawable& o, const osg::CopyOp& op) : osg::Drawable(o, op), context_(o.context_) {}
-  ImGuiDrawable() = default;
-  META_Object(asmplan, ImGuiDrawable)
-
-  void drawImplementation(osg::RenderInfo& info) const override {
-    ImGui::SetCurrentContext(context_);
-    ImDrawData* data = ImGui::GetDrawData();
-    if (!data) return;
-    osg::State* state = info.getState();
-    state->setActiveTextureUnit(0);  // OSG leaves another unit active; the OpenGL2 backend needs 0
-    state->setClientActiveTextureUnit(0);
-    state->disableAllVertexArrays();
-    state->unbindVertexBufferObject();  // client-side arrays must not read from OSG's buffers
-    state->unbindElementBufferObject();
-    if (osg::GLExtensions* ext = state->get<osg::GLExtensions>()) {
-      if (ext->isGlslSupported) ext->glUseProgram(0);
-      if (ext->isVBOSupported) {
-        ext->glBindBuffer(GL_ARRAY_BUFFER_ARB, 0);
-        ext->glBindBuffer(GL_ELEMENT_ARRAY_BUFFER_ARB, 0);
-      }
-      if (ext->isVAOSupported) ext->glBindVertexArray(0);
-      // OSG's record of the active units can differ from GL's: set them in GL.
-      if (ext->glActiveTexture) ext->glActiveTexture(GL_TEXTURE0);
-      if (ext->glClientActiveTexture) ext->glClientActiveTexture(GL_TEXTURE0);
-    }
-    ImGui_ImplOpenGL2_RenderDrawData(data);
-    state->dirtyAllModes();
-    state->dirtyAllAttributes();
-    state->dirtyAllVertexArrays();
-  }
-
- private:
-  ImGuiContext* context_ = nullptr;
-};
 
 enum class Region { None, Sidebar, View3d, Diagram };
 
@@ -103,7 +56,7 @@ struct Viewer::Impl {
   ProductScene scene;
   DiagramPainter painter;
   osg::ref_ptr<osg::Group> root;
-  osg::ref_ptr<osg::Camera> cam3d, camDiagram, hud;
+  osg::ref_ptr<osg::Camera> cam3d, camDiagram;
   std::vector<osg::ref_ptr<osg::MatrixTransform>> transforms;
   osg::ref_ptr<osg::Node> diagramNode;
   // The diagram is drawn into a texture only when it changes (a repaint, a
@@ -116,7 +69,7 @@ struct Viewer::Impl {
   osg::ref_ptr<osg::Node> overlayNode;  // the running step over it
   int diagramStep = -2;        // the step the overlay shows; -2: none yet
   double diagramZoomBuilt = 1;  // the zoom its text was sized for
-  ImGuiContext* imgui = nullptr;
+  std::unique_ptr<PanelLayer> panelLayer;  // after the renderer: destroyed before it
   bool laidOut = false;
 
   double now = 0;
@@ -197,16 +150,9 @@ struct Viewer::Impl {
     if (p.partCount() >= 2)
       std::snprintf(split.data(), split.size(), "%s|%s", p.parts[0].name.c_str(),
                     p.partSetName(p.allParts().minus(PartSet::single(0))).c_str());
-    setupImGui();
+    panelLayer = std::make_unique<PanelLayer>(renderer, o.height, s);
+    root->addChild(panelLayer->camera());
     renderer.camera()->setClearColor(osg::Vec4(0.86f, 0.87f, 0.90f, 1.0f));
-  }
-
-  ~Impl() {
-    if (imgui) {
-      ImGui::SetCurrentContext(imgui);
-      if (renderer.makeCurrent()) ImGui_ImplOpenGL2_Shutdown();
-      ImGui::DestroyContext(imgui);
-    }
   }
 
   void setupDiagramTexture() {
@@ -269,61 +215,6 @@ struct Viewer::Impl {
     if (x < sidebarWidth()) return Region::Sidebar;
     if (x < sidebarWidth() + viewWidth()) return Region::View3d;
     return Region::Diagram;
-  }
-
-  void setupImGui() {
-    IMGUI_CHECKVERSION();
-    imgui = ImGui::CreateContext();
-    ImGui::SetCurrentContext(imgui);
-    ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;
-    io.LogFilename = nullptr;
-    io.ConfigInputTextCursorBlink = false;  // frames depend on the input alone
-    for (int k = 0; k < static_cast<int>(ViewerKey::Count); ++k) io.KeyMap[keyOf(static_cast<ViewerKey>(k))] = k;
-    // The text follows the frame height: 17 px at 720 lines.
-    const float px = std::clamp(static_cast<float>(o.height) / 42.0f, 11.0f, 30.0f);
-    io.Fonts->AddFontFromFileTTF(fontPath(FontFace::Regular).c_str(), px * static_cast<float>(s));
-    io.MousePos = ImVec2(-1e6f, -1e6f);
-    ImGui::StyleColorsLight();
-    ImGuiStyle& style = ImGui::GetStyle();
-    style.WindowRounding = 6.0f;
-    style.FrameRounding = 3.0f;
-    style.ScaleAllSizes(static_cast<float>(s) * px / 17.0f);
-    hud = new osg::Camera;
-    hud->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
-    hud->setRenderOrder(osg::Camera::POST_RENDER, 2);
-    hud->setClearMask(0);
-    hud->setAllowEventFocus(false);
-    hud->setViewMatrix(osg::Matrixd::identity());
-    auto geode = osg::ref_ptr<osg::Geode>(new osg::Geode);
-    auto drawable = osg::ref_ptr<ImGuiDrawable>(new ImGuiDrawable(imgui));
-    drawable->setInitialBound(osg::BoundingBox(0, 0, -1, 1e5f, 1e5f, 1));
-    geode->addDrawable(drawable.get());
-    geode->getOrCreateStateSet()->setRenderBinDetails(1000, "RenderBin");
-    hud->addChild(geode.get());
-    root->addChild(hud.get());
-    // The font texture now, so that the first frame's text has it.
-    if (!renderer.makeCurrent()) throw RenderError("cannot make the GL context current for the panels");
-    ImGui_ImplOpenGL2_Init();
-    ImGui_ImplOpenGL2_CreateDeviceObjects();
-  }
-
-  static ImGuiKey_ keyOf(ViewerKey k) {
-    switch (k) {
-      case ViewerKey::Tab: return ImGuiKey_Tab;
-      case ViewerKey::Left: return ImGuiKey_LeftArrow;
-      case ViewerKey::Right: return ImGuiKey_RightArrow;
-      case ViewerKey::Up: return ImGuiKey_UpArrow;
-      case ViewerKey::Down: return ImGuiKey_DownArrow;
-      case ViewerKey::Home: return ImGuiKey_Home;
-      case ViewerKey::End: return ImGuiKey_End;
-      case ViewerKey::Delete: return ImGuiKey_Delete;
-      case ViewerKey::Backspace: return ImGuiKey_Backspace;
-      case ViewerKey::Enter: return ImGuiKey_Enter;
-      case ViewerKey::Escape: return ImGuiKey_Escape;
-      case ViewerKey::Count: break;
-    }
-    return ImGuiKey_Escape;
   }
 
   void setContent(ViewerContent content) {
@@ -800,7 +691,7 @@ struct Viewer::Impl {
   }
 
   void update(const ViewerInput& in, double dt) {
-    ImGui::SetCurrentContext(imgui);
+    panelLayer->makeCurrent();
     ImGuiIO& io = ImGui::GetIO();
     io.DisplaySize = ImVec2(static_cast<float>(o.width * s), static_cast<float>(o.height * s));
     io.DeltaTime = static_cast<float>(dt > 0 ? dt : 1.0 / o.fps);
@@ -1215,7 +1106,7 @@ struct Viewer::Impl {
   }
 
   Image render() {
-    ImGui::SetCurrentContext(imgui);
+    panelLayer->makeCurrent();
     if (!laidOut) update(ViewerInput{}, 0);
     const Storyboard& sb = c.storyboard;
     for (int i = 0; i < p.partCount(); ++i)
@@ -1224,8 +1115,7 @@ struct Viewer::Impl {
     if (o.followSteps) ghostHiders();
     placeCamera();
     placeDiagram();
-    hud->setProjectionMatrixAsOrtho2D(0, o.width * s, 0, o.height * s);
-    hud->setViewport(0, 0, o.width * s, o.height * s);
+    panelLayer->fit(o.width * s, o.height * s);
     return renderer.render(root.get());
   }
 };
