@@ -102,6 +102,13 @@ void checkPly(const std::string& path, const MeshLimits& limits) {
   checkTriangleCount(path, layout.faces, limits);
 }
 
+// Everything checked before assimp opens the file.
+void checkBeforeReading(const std::string& path, const MeshLimits& limits) {
+  checkFile(path, limits);
+  checkOffHeader(path, limits);
+  checkPly(path, limits);
+}
+
 // Why assimp gave no scene, in our words where we know its wording: a file
 // whose only primitives are points or lines ends with no mesh at all.
 InputError readError(const std::string& path, const Assimp::Importer& importer) {
@@ -116,9 +123,7 @@ InputError readError(const std::string& path, const Assimp::Importer& importer) 
 }  // namespace
 
 TriangleMesh loadMesh(const std::string& path, const MeshLimits& limits) {
-  checkFile(path, limits);
-  checkOffHeader(path, limits);
-  checkPly(path, limits);
+  checkBeforeReading(path, limits);
 
   Assimp::Importer importer;
   // Points and lines are dropped; node transforms are applied so that a
@@ -152,9 +157,7 @@ TriangleMesh loadMesh(const std::string& path, const MeshLimits& limits) {
 }
 
 std::vector<std::pair<std::string, TriangleMesh>> loadMeshParts(const std::string& path, const MeshLimits& limits) {
-  checkFile(path, limits);
-  checkOffHeader(path, limits);
-  checkPly(path, limits);
+  checkBeforeReading(path, limits);
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const aiScene* scene =

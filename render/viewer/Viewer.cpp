@@ -770,10 +770,10 @@ struct Viewer::Impl {
     // a caption still too long wraps, the box growing upwards to hold it.
     const ImGuiStyle& style = ImGui::GetStyle();
     const float boxW = x1 - x0 - 32 * u, textW = boxW - 2 * style.WindowPadding.x;
-    std::string first = storyCaption(sb, g, p, this->weight, now), weight;
+    std::string first = storyCaption(sb, g, p, weight, now), weightText;
     const std::size_t cut = first.rfind("  (weight ");
     if (cut != std::string::npos && ImGui::CalcTextSize(first.c_str()).x > textW) {
-      weight = first.substr(cut + 3, first.size() - cut - 4) + "   ";
+      weightText = first.substr(cut + 3, first.size() - cut - 4) + "   ";
       first.resize(cut);
     }
     const float extra = std::max(0.0f, ImGui::CalcTextSize(first.c_str(), nullptr, false, textW).y -
@@ -785,7 +785,7 @@ struct Viewer::Impl {
     ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + textW);
     ImGui::TextUnformatted(first.c_str());
     ImGui::PopTextWrapPos();
-    ImGui::TextDisabled("%scost so far %lld   t = %.1f s of %.1f s", weight.c_str(), costSoFar(sb, this->weight, now), now, sb.duration);
+    ImGui::TextDisabled("%scost so far %lld   t = %.1f s of %.1f s", weightText.c_str(), costSoFar(sb, weight, now), now, sb.duration);
     ImGui::End();
     // Timeline: one bar per step on its time span, the playhead over it. With
     // the sidebar, pressing or dragging on it moves the playhead.
