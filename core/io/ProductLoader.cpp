@@ -4,6 +4,8 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <memory>
+#include <string>
 
 #include "core/support/FileKinds.hpp"
 #include "core/model/Hierarchy.hpp"
@@ -215,6 +217,11 @@ Product loadProduct(const std::string& path, const LoadOptions& options) {
     parts.fail("a product has at most " + std::to_string(kMaxParts) + " parts, this one has " + std::to_string(n));
   const fs::path base = file.parent_path();
   std::map<std::string, int> index;
+  struct LoadedMesh {
+    std::shared_ptr<const TriangleMesh> mesh;
+    std::string note;  // orientAndCheck's
+  };
+  std::map<std::string, LoadedMesh> meshes;  // by path
   for (std::size_t i = 0; i < n; ++i) {
     const auto pr = parts.at(i);
     pr.onlyKeys({"name", "mesh", "pose", "colour"});
@@ -233,14 +240,22 @@ Product loadProduct(const std::string& path, const LoadOptions& options) {
     if (auto pose = pr.optionalField("pose")) part.pose = parsePose(*pose);
     if (auto c = pr.optionalField("colour")) part.colour = parseColour(*c);
     if (options.loadMeshes) {
-      try {
-        TriangleMesh mesh = loadMesh(part.meshPath);
-        if (const std::string note = orientAndCheck(mesh); !note.empty())
-          p.warnings.push_back(fname + ": parts[" + std::to_string(i) + "].mesh: mesh \"" + part.meshFile + "\": " + note);
-        part.mesh = std::make_shared<const TriangleMesh>(std::move(mesh));
-      } catch (const InputError& e) {
-        mf.fail("mesh \"" + part.meshFile + "\": " + e.reason());
+      // Parts that name the same file (a product's screws, say) share one
+      // loaded mesh; each part still gets its own warning.
+      auto [loaded, fresh] = meshes.try_emplace(part.meshPath);
+      if (fresh) {
+        try {
+          TriangleMesh mesh = loadMesh(part.meshPath);
+          loaded->second.note = orientAndCheck(mesh);
+          loaded->second.mesh = std::make_shared<const TriangleMesh>(std::move(mesh));
+        } catch (const InputError& e) {
+          mf.fail("mesh \"" + part.meshFile + "\": " + e.reason());
+        }
       }
+      if (!loaded->second.note.empty())
+        p.warnings.push_back(fname + ": parts[" + std::to_string(i) + "].mesh: mesh \"" + part.meshFile + "\": " +
+                             loaded->second.note);
+      part.mesh = loaded->second.mesh;
     }
     p.parts.push_back(std::move(part));
   }

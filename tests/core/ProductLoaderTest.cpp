@@ -59,6 +59,21 @@ TEST(ProductLoader, LoadsTheSimpleProduct) {
   }
 }
 
+TEST(ProductLoader, PartsNamingOneMeshFileShareItsMeshAndEachHasItsWarning) {
+  // An open surface (one triangle): each part that names it is warned.
+  auto d = productWith(R"({"name": "t", "parts": [{"name": "a", "mesh": "a.obj"}, {"name": "b", "mesh": "./pin.obj"},
+                                                 {"name": "c", "mesh": "pin.obj"}]})");
+  writeFile(d / "pin.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  const Product p = loadProduct(d.string());
+  ASSERT_EQ(p.partCount(), 3);
+  EXPECT_EQ(p.parts[1].mesh, p.parts[2].mesh);  // loaded once
+  EXPECT_NE(p.parts[0].mesh, p.parts[1].mesh);
+  EXPECT_EQ(p.parts[1].mesh->triangles.size(), 1u);
+  ASSERT_EQ(p.warnings.size(), 2u);
+  EXPECT_NE(p.warnings[0].find("parts[1].mesh: mesh \"./pin.obj\": not a closed surface"), std::string::npos) << p.warnings[0];
+  EXPECT_NE(p.warnings[1].find("parts[2].mesh: mesh \"pin.obj\": not a closed surface"), std::string::npos) << p.warnings[1];
+}
+
 TEST(ProductLoader, AcceptsTheFileOrItsFolder) {
   const auto d = productWith(twoParts());
   EXPECT_EQ(loadProduct(d.string()).partCount(), 2);
