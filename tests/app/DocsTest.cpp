@@ -77,9 +77,10 @@ TEST(Docs, ReadmeCommandsRun) {
       // it writes with docs/paper: the longest command is not run twice.
       if (command.find("build/bin/asmplan reproduce ") != std::string::npos) continue;
       command.replace(at, std::string("build/bin/asmplan").size(), ASMPLAN_BINARY);
-      const std::string full = "cd '" + work.string() + "' && " + command + " > /dev/null 2>&1";
+      const std::string full = "cd '" + work.string() + "' && " + command + " > /dev/null 2> '" + (work / "stderr").string() + "'";
       const int status = std::system(full.c_str());
-      EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << line;
+      EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+          << line << "\nexit status " << status << ", standard error:\n" << test::readFile(work / "stderr");
       ++ran;
     }
   }
