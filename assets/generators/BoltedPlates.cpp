@@ -16,6 +16,7 @@
 
 #include "assets/generators/Lathe.hpp"
 #include "assets/generators/ObjFile.hpp"
+#include "assets/generators/OutDirArgument.hpp"
 
 namespace {
 
@@ -81,11 +82,10 @@ constexpr int kSegments = 48;
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::cerr << "usage: asmplan-make-bolted OUTDIR\n";
-    return 2;
-  }
-  const std::filesystem::path dir = argv[1];
+  int exitCode = 0;
+  const auto outDir = asmplan::generators::outDirArgument(argc, argv, "asmplan-make-bolted", exitCode);
+  if (!outDir) return exitCode;
+  const std::filesystem::path dir = *outDir;
   std::filesystem::create_directories(dir);
   using asmplan::generators::lathe;
   auto write = [&](const std::string& name, const TriangleMesh& m) {

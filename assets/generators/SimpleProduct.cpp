@@ -15,6 +15,7 @@
 #include "assets/generators/Lathe.hpp"
 #include "assets/generators/ObjFile.hpp"
 #include "assets/generators/SimpleProfiles.hpp"
+#include "assets/generators/OutDirArgument.hpp"
 
 namespace {
 
@@ -40,11 +41,10 @@ bool writeObj(const std::filesystem::path& file, const std::string& name, const 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::cerr << "usage: asmplan-make-simple OUTDIR\n";
-    return 2;
-  }
-  const std::filesystem::path dir = argv[1];
+  int exitCode = 0;
+  const auto outDir = asmplan::generators::outDirArgument(argc, argv, "asmplan-make-simple", exitCode);
+  if (!outDir) return exitCode;
+  const std::filesystem::path dir = *outDir;
   std::filesystem::create_directories(dir);
   // All sizes in mm; the axis is z. See concepts §7.
   using namespace asmplan::generators;

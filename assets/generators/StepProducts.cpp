@@ -59,6 +59,7 @@
 #include <gp_Trsf.hxx>
 
 #include "assets/generators/SimpleProfiles.hpp"
+#include "assets/generators/OutDirArgument.hpp"
 
 namespace {
 
@@ -290,17 +291,16 @@ void nestedProduct(Assembly& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::cerr << "usage: asmplan-make-step OUTDIR\n";
-    return 2;
-  }
+  int exitCode = 0;
+  const auto outDir = asmplan::generators::outDirArgument(argc, argv, "asmplan-make-step", exitCode);
+  if (!outDir) return exitCode;
   // Open CASCADE's translators report on standard output; only errors matter here.
   Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
   // The translators' settings (write.step.unit, ...) exist once their
   // controllers are initialised; setting one before is silently ignored.
   STEPCAFControl_Controller::Init();
   IGESControl_Controller::Init();
-  const std::filesystem::path dir = argv[1];
+  const std::filesystem::path dir = *outDir;
   std::filesystem::create_directories(dir);
   try {
     bool ok = true;

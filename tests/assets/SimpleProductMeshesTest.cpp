@@ -1,5 +1,6 @@
 // The committed meshes of the simple product are exactly what the generator writes.
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 
 #include <gtest/gtest.h>
@@ -18,6 +19,20 @@ TEST(SimpleProductMeshes, GeneratorReproducesTheCommittedFiles) {
     const auto committed = test::simpleProductDir() / "meshes" / (std::string(part) + ".obj");
     EXPECT_EQ(test::readFile(out / (std::string(part) + ".obj")), test::readFile(committed)) << part;
   }
+}
+
+TEST(SimpleProductMeshes, GeneratorTakesNoOptionForAFolder) {
+  // --help prints the usage and writes nothing (it once wrote the meshes
+  // into a folder named "--help"); another option is refused.
+  const auto dir = test::tempDir();
+  const std::string in = "cd '" + dir.string() + "' && " + ASMPLAN_MAKE_SIMPLE;
+  EXPECT_EQ(test::shell(in + " --help > out 2> err"), 0);
+  EXPECT_EQ(test::readFile(dir / "out"), "usage: asmplan-make-simple OUTDIR\n");
+  EXPECT_EQ(test::shell(in + " -o x > out 2> err"), 2);
+  EXPECT_EQ(test::readFile(dir / "err"), "usage: asmplan-make-simple OUTDIR\n");
+  EXPECT_EQ(test::shell(in + " --out > out 2> err"), 2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "--help"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "--out"));
 }
 
 TEST(SimpleProductMeshes, MeshesAreClosedAndShapedAsTheReferenceSays) {
