@@ -20,6 +20,17 @@ option(ASMPLAN_APP "Build the asmplan command (needs ASMPLAN_RENDER)" ON)
 option(ASMPLAN_TESTS "Build the tests (needs ASMPLAN_APP)" ON)
 option(ASMPLAN_BENCHMARKS "Build the Google Benchmark binaries under bench/ (needs ASMPLAN_APP)" ON)
 option(ASMPLAN_FUZZ "Build only the core and the libFuzzer targets (clang)" OFF)
+# Unity build: each target's sources compiled eight to a translation unit, so
+# that the heavy headers (Eigen, CLI11, nlohmann-json, Boost.Multiprecision,
+# GoogleTest) are parsed, and their inline functions compiled, once per eight
+# files instead of once per file: a clean build takes half the time. The
+# names a source file keeps to itself (anonymous namespace, static) must then
+# differ from those of the other files of its target. Turn it off
+# (-DASMPLAN_UNITY_BUILD=OFF) when editing one file again and again: a change
+# then recompiles that file alone.
+option(ASMPLAN_UNITY_BUILD "Compile each target's sources in batches of eight" ON)
+set(CMAKE_UNITY_BUILD ${ASMPLAN_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 
 add_compile_options(-Wall -Wextra -fno-semantic-interposition)
 # GCC 12 reports false -Wrestrict errors inside std::string concatenation at

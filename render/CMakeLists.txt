@@ -36,6 +36,9 @@ add_library(asmplan_render STATIC
 add_library(asmplan::render ALIAS asmplan_render)
 target_include_directories(asmplan_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 set_target_properties(asmplan_render PROPERTIES EXPORT_NAME render)
+# Xlib's headers define macros (None, Bool, Status, ...) that would leak into
+# the files compiled with it in a unity batch.
+set_source_files_properties(viewer/ScreenWindow.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # libOSMesa first: GL symbols must resolve to Mesa, not to glvnd's libGL stubs.
 target_link_libraries(asmplan_render
   PUBLIC asmplan::core

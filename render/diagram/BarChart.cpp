@@ -20,7 +20,7 @@ namespace {
 // The diagrams' margin and colours (render/picture/Style.hpp); a chart's
 // own text sizes.
 using style::kGrey, style::kInk, style::kMargin, style::kNote, style::kWhite;
-constexpr double kScale = 1.5, kTick = 8.5, kText = 9, kLine = 11;
+constexpr double kScale = 1.5, kTick = 8.5, kText = 9, kNameLine = 11;
 const Colour kGrid{226, 226, 226};
 
 // A round step near `raw`: 1, 2, 2.5 or 5 times a power of ten, and the
@@ -133,7 +133,7 @@ Image renderBarChart(const BarChart& c, int width, int height, int antialias) {
     names.push_back(wrapWords(cat, slot - 8, kText));
     nameLines = std::max(nameLines, names.back().size());
   }
-  const double bottom = kMargin + kLine * static_cast<double>(nameLines) + 4;
+  const double bottom = kMargin + kNameLine * static_cast<double>(nameLines) + 4;
   if (plotTop - bottom < 40 || slot < 16)
     throw std::invalid_argument("a bar chart of " + std::to_string(n) + " bars does not fit in " +
                                 std::to_string(width) + "x" + std::to_string(height) + " pixels");
@@ -164,7 +164,7 @@ Image renderBarChart(const BarChart& c, int width, int height, int antialias) {
     double ny = bottom - 4 - kText;
     for (const auto& l : names[i]) {
       pic.items.push_back(Picture::Text{cx, ny, l, kText, kInk, Picture::Align::Centre, false});
-      ny -= kLine;
+      ny -= kNameLine;
     }
   }
   pic.items.push_back(Picture::Line{{{left, plotTop}, {left, bottom}, {right, bottom}}, kGrey, 1.0});

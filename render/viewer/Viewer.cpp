@@ -39,11 +39,11 @@ osg::Matrixd toOsg(const Eigen::Isometry3d& m) {
   return r;
 }
 
-enum class Region { None, Sidebar, View3d, Diagram };
-
 }  // namespace
 
 struct Viewer::Impl {
+  enum class Region { None, Sidebar, View3d, Diagram };  // of the window, under the mouse
+
   const Product& p;
   const AndOrGraph& g;
   ViewerOptions o;

@@ -20,7 +20,7 @@ namespace {
 using test::Outcome;
 using test::run;
 
-std::string simple() { return "'" + test::simpleProductDir().string() + "'"; }
+std::string quotedSimple() { return "'" + test::simpleProductDir().string() + "'"; }
 // The build folder: the binary is its bin/asmplan.
 std::filesystem::path buildDir() { return std::filesystem::path(ASMPLAN_BINARY).parent_path().parent_path(); }
 
@@ -40,19 +40,19 @@ TEST(CliConventions, VersionFlags) {
 
 TEST(CliConventions, ShortOutAndStandardOutput) {
   const auto dir = test::tempDir();
-  const Outcome o = run("render " + simple() + " --tree best -o '" + (dir / "t.svg").string() + "'");
+  const Outcome o = run("render " + quotedSimple() + " --tree best -o '" + (dir / "t.svg").string() + "'");
   EXPECT_EQ(o.code, 0) << o.err;
   EXPECT_TRUE(std::filesystem::exists(dir / "t.svg"));
   // PNG (the default without an extension), SVG and DOT to standard output:
   // the bytes alone, nothing else on it.
-  const Outcome png = run("render " + simple() + " --tree best --out -");
+  const Outcome png = run("render " + quotedSimple() + " --tree best --out -");
   EXPECT_EQ(png.code, 0) << png.err;
   EXPECT_EQ(png.out.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
-  const Outcome svg = run("render " + simple() + " --tree best --format svg -o -");
+  const Outcome svg = run("render " + quotedSimple() + " --tree best --format svg -o -");
   EXPECT_EQ(svg.out.rfind("<?xml", 0), 0u) << svg.out.substr(0, 80);
-  const Outcome dot = run("render " + simple() + " --format dot -o -");
+  const Outcome dot = run("render " + quotedSimple() + " --format dot -o -");
   EXPECT_NE(dot.out.find("digraph"), std::string::npos) << dot.out.substr(0, 80);
-  const Outcome json = run("graph " + simple() + " --out -");
+  const Outcome json = run("graph " + quotedSimple() + " --out -");
   EXPECT_EQ(json.code, 0) << json.err;
   EXPECT_EQ(nlohmann::json::parse(json.out)["counts"]["nodes"], 12) << json.out.substr(0, 200);
   EXPECT_FALSE(std::filesystem::exists("-"));
@@ -60,21 +60,21 @@ TEST(CliConventions, ShortOutAndStandardOutput) {
 
 TEST(CliConventions, MissingOutputFoldersAreCreatedAndRemovedOnFailure) {
   const auto dir = test::tempDir();
-  const Outcome made = run("render " + simple() + " --tree best --out '" + (dir / "a/b/tree.png").string() + "'");
+  const Outcome made = run("render " + quotedSimple() + " --tree best --out '" + (dir / "a/b/tree.png").string() + "'");
   EXPECT_EQ(made.code, 0) << made.err;
   EXPECT_TRUE(std::filesystem::exists(dir / "a/b/tree.png"));
-  const Outcome graph = run("graph " + simple() + " --out '" + (dir / "c/graph.json").string() + "'");
+  const Outcome graph = run("graph " + quotedSimple() + " --out '" + (dir / "c/graph.json").string() + "'");
   EXPECT_EQ(graph.code, 0) << graph.err;
   EXPECT_TRUE(std::filesystem::exists(dir / "c/graph.json"));
   // A file where a folder should be: refused before anything is computed.
   test::writeFile(dir / "file", "x");
-  const Outcome blocked = run("graph " + simple() + " --out '" + (dir / "file/sub/graph.json").string() + "'");
+  const Outcome blocked = run("graph " + quotedSimple() + " --out '" + (dir / "file/sub/graph.json").string() + "'");
   EXPECT_EQ(blocked.code, 2);
   EXPECT_NE(blocked.err.find("file is a file, not a folder"), std::string::npos) << blocked.err;
   // A run that fails while it writes leaves no folder it created: a file
   // size limit of 1 KiB stops the write.
   const std::string limited = "bash -c \"trap '' XFSZ; ulimit -f 1; " + std::string(ASMPLAN_BINARY) + " graph " +
-                              simple() + " --out '" + (dir / "new/deeper/graph.json").string() + "'\" 2> '" +
+                              quotedSimple() + " --out '" + (dir / "new/deeper/graph.json").string() + "'\" 2> '" +
                               (dir / "err").string() + "'";
   EXPECT_NE(std::system(limited.c_str()), 0);
   EXPECT_NE(test::readFile(dir / "err").find("writing failed (disk full?)"), std::string::npos)
@@ -83,18 +83,18 @@ TEST(CliConventions, MissingOutputFoldersAreCreatedAndRemovedOnFailure) {
 }
 
 TEST(CliConventions, DidYouMean) {
-  const Outcome command = run("grpah " + simple());
+  const Outcome command = run("grpah " + quotedSimple());
   EXPECT_EQ(command.code, 2);
   EXPECT_NE(command.err.find("unknown command \"grpah\": did you mean \"graph\"?"), std::string::npos) << command.err;
-  const Outcome option = run("render " + simple() + " --hilight best --out x.png");
+  const Outcome option = run("render " + quotedSimple() + " --hilight best --out x.png");
   EXPECT_EQ(option.code, 2);
   EXPECT_EQ(option.err, "asmplan: render has no option --hilight: did you mean --highlight? (see asmplan render --help)\n");
-  const Outcome far = run("plan " + simple() + " --fast");
+  const Outcome far = run("plan " + quotedSimple() + " --fast");
   EXPECT_EQ(far.err, "asmplan: plan has no option --fast (see asmplan plan --help)\n");
-  const Outcome part = run("explain " + simple() + " --split 'stik|cap'");
+  const Outcome part = run("explain " + quotedSimple() + " --split 'stik|cap'");
   EXPECT_EQ(part.code, 2);
   EXPECT_NE(part.err.find("unknown part \"stik\" in \"stik\" (did you mean \"stick\"?)"), std::string::npos) << part.err;
-  const Outcome unknown = run("plan " + simple() + " --release lid");
+  const Outcome unknown = run("plan " + quotedSimple() + " --release lid");
   EXPECT_NE(unknown.err.find("(the parts: cap, stick, receptacle, handle)"), std::string::npos) << unknown.err;
 }
 
@@ -111,13 +111,13 @@ TEST(CliConventions, ClosestNameIsNearAndNeverFar) {
 }
 
 TEST(CliConventions, PartsListsNamesAsOtherCommandsTakeThem) {
-  const Outcome text = run("parts " + simple());
+  const Outcome text = run("parts " + quotedSimple());
   EXPECT_EQ(text.code, 0) << text.err;
   EXPECT_NE(text.out.find("simple: 4 parts"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("  stick  meshes/stick.obj"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("liaisons: receptacle (cylindrical, insert), cap (spherical, place)"), std::string::npos)
       << text.out;
-  const Outcome json = run("parts " + simple() + " --json");
+  const Outcome json = run("parts " + quotedSimple() + " --json");
   const auto j = nlohmann::json::parse(json.out);
   ASSERT_EQ(j["parts"].size(), 4u);
   EXPECT_EQ(j["parts"][2]["name"], "receptacle");
@@ -126,7 +126,7 @@ TEST(CliConventions, PartsListsNamesAsOtherCommandsTakeThem) {
 
 TEST(CliConventions, HyperarcIdsAsPrinted) {
   // The ids as plan prints them (h...) and bare give the same tree.
-  const Outcome plan = run("plan " + simple() + " --json");
+  const Outcome plan = run("plan " + quotedSimple() + " --json");
   ASSERT_EQ(plan.code, 0) << plan.err;
   std::string ids, bare;
   const nlohmann::json j = nlohmann::json::parse(plan.out);
@@ -135,11 +135,11 @@ TEST(CliConventions, HyperarcIdsAsPrinted) {
     bare += (bare.empty() ? "" : ",") + std::to_string(h.get<int>());
   }
   const auto dir = test::tempDir();
-  const Outcome withH = run("render " + simple() + " --tree tree:" + ids + " --format dot -o -");
-  const Outcome without = run("render " + simple() + " --tree tree:" + bare + " --format dot -o -");
+  const Outcome withH = run("render " + quotedSimple() + " --tree tree:" + ids + " --format dot -o -");
+  const Outcome without = run("render " + quotedSimple() + " --tree tree:" + bare + " --format dot -o -");
   EXPECT_EQ(withH.code, 0) << withH.err;
   EXPECT_EQ(withH.out, without.out);
-  const Outcome bad = run("render " + simple() + " --tree tree:h0,hx --format dot -o -");
+  const Outcome bad = run("render " + quotedSimple() + " --tree tree:h0,hx --format dot -o -");
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("hyperarc ids are h7 or 7, separated by ',', got \"hx\""), std::string::npos) << bad.err;
 }
@@ -178,14 +178,14 @@ TEST(CliConventions, OneBestPlanInEveryCommand) {
 }
 
 TEST(CliConventions, PlanJsonCarriesEachStepsMotion) {
-  const Outcome o = run("plan " + simple() + " --json");
+  const Outcome o = run("plan " + quotedSimple() + " --json");
   const nlohmann::json step = nlohmann::json::parse(o.out)["plans"][0]["steps"][0];
   EXPECT_EQ(step["moving"], nlohmann::json::array({"handle"}));
   EXPECT_EQ(step["travel"], nlohmann::json::array({0.0, 0.0, 1.0}));
   EXPECT_TRUE(step.contains("screw"));
   EXPECT_EQ(step["poses"][0]["after"]["translation"], nlohmann::json::array({0.0, 0.0, 0.0}));
   EXPECT_LT(step["poses"][0]["before"]["translation"][2].get<double>(), -10);
-  const Outcome release = run("plan " + simple() + " --release stick --json");
+  const Outcome release = run("plan " + quotedSimple() + " --release stick --json");
   bool aside = false;
   const nlohmann::json released = nlohmann::json::parse(release.out);
   for (const auto& s : released["plans"][0]["steps"]) aside = aside || s.contains("aside");
@@ -193,17 +193,17 @@ TEST(CliConventions, PlanJsonCarriesEachStepsMotion) {
 }
 
 TEST(CliConventions, NumberErrorsInTheUsersWords) {
-  const std::string a = "animate " + simple() + " --out x.mp4 ";
+  const std::string a = "animate " + quotedSimple() + " --out x.mp4 ";
   EXPECT_EQ(run(a + "--width abc").err, "asmplan: --width: not a number: abc (see asmplan animate --help)\n");
   EXPECT_EQ(run(a + "--width 2.5").err, "asmplan: --width: not a whole number: 2.5 (see asmplan animate --help)\n");
   EXPECT_EQ(run(a + "--fps 0").err, "asmplan: --fps: must be from 1 to 120, got 0 (see asmplan animate --help)\n");
   EXPECT_EQ(run(a + "--duration-scale 20").err,
             "asmplan: --duration-scale: must be from 0.1 to 10, got 20 (see asmplan animate --help)\n");
-  EXPECT_EQ(run("plan " + simple() + " --max-memory lots").err,
+  EXPECT_EQ(run("plan " + quotedSimple() + " --max-memory lots").err,
             "asmplan: --max-memory: not a size: lots (write 8G, 512M, or a number of bytes) (see asmplan plan --help)\n");
-  EXPECT_EQ(run("plan " + simple() + " --max-splits 0").err,
+  EXPECT_EQ(run("plan " + quotedSimple() + " --max-splits 0").err,
             "asmplan: --max-splits: must be at least 1, got 0 (see asmplan plan --help)\n");
-  EXPECT_EQ(run("plan " + simple() + " --max-memory 1.5G").code, 0);
+  EXPECT_EQ(run("plan " + quotedSimple() + " --max-memory 1.5G").code, 0);
 }
 
 TEST(CliConventions, HelpShowsTheCommandsOwnOptionsFirstAndTheLimitsInOneGroup) {

@@ -19,7 +19,7 @@ using test::boxStl;
 using test::Outcome;
 using test::run;
 
-std::string simple() { return test::simpleProductDir().string(); }
+using test::simple;
 
 // A copy of the simple product in a fresh folder, with these splits forbidden.
 std::string simpleForbidding(const std::vector<std::string>& splits) {

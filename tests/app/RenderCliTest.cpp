@@ -4,7 +4,6 @@
 #include <filesystem>
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include "render/gl/Image.hpp"
 #include "tests/support/TestProducts.hpp"
@@ -12,10 +11,7 @@
 namespace asmplan {
 namespace {
 
-int shell(const std::string& cmd) {
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using test::shell;
 
 struct Outcome {
   int code;
@@ -28,7 +24,7 @@ Outcome render(const std::string& args) {
   return {code, test::readFile(dir / "err")};
 }
 
-std::string simple() { return test::simpleProductDir().string(); }
+using test::simple;
 
 TEST(CliRender, PngSvgAndDotOfTheSameDiagram) {
   const auto dir = test::tempDir();

@@ -16,8 +16,8 @@
 namespace asmplan {
 namespace {
 
-const AndOrGraph& g() { return test::simpleGraph(); }
-const Product& p() { return test::simpleAnalysis().product(); }
+using test::simple_product::g;
+using test::simple_product::p;
 
 nlohmann::json written(const PlanResult& r, const PlanJsonOptions& o) {
   std::ostringstream out;

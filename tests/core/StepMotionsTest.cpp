@@ -14,8 +14,8 @@
 namespace asmplan {
 namespace {
 
-const AndOrGraph& g() { return test::simpleGraph(); }
-const Product& p() { return test::simpleAnalysis().product(); }
+using test::simple_product::g;
+using test::simple_product::p;
 
 void expectSound(const Plan& plan, MotionKind kind, const std::string& what) {
   SCOPED_TRACE(what);

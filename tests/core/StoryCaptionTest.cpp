@@ -13,8 +13,8 @@
 namespace asmplan {
 namespace {
 
-const AndOrGraph& g() { return test::simpleGraph(); }
-const Product& p() { return test::simpleAnalysis().product(); }
+using test::simple_product::g;
+using test::simple_product::p;
 
 std::vector<long long> weightsOf(const Storyboard& sb) {
   return storyWeights(sb, g(), hyperarcCosts(g(), p(), CostKind::Disassembly));

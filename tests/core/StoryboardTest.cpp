@@ -17,8 +17,8 @@ namespace {
 
 using Model = fcl::BVHModel<fcl::OBBRSSd>;
 
-const AndOrGraph& g() { return test::simpleGraph(); }
-const Product& p() { return test::simpleAnalysis().product(); }
+using test::simple_product::g;
+using test::simple_product::p;
 
 Plan planOf(std::vector<std::uint32_t> arcs, PlanDirection dir = PlanDirection::Assembly) {
   return makePlan(g(), hyperarcCosts(g(), p(), dir == PlanDirection::Assembly ? CostKind::Assembly : CostKind::Disassembly),

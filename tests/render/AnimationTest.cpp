@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
 
 extern "C" {
 #include <libavcodec/avcodec.h>
@@ -20,8 +19,8 @@ extern "C" {
 namespace asmplan {
 namespace {
 
-const AndOrGraph& g() { return test::simpleGraph(); }
-const Product& p() { return test::simpleAnalysis().product(); }
+using test::simple_product::g;
+using test::simple_product::p;
 
 render::AnimationOptions small() {
   render::AnimationOptions o;
@@ -143,10 +142,7 @@ Probe decode(const std::string& path) {
   return r;
 }
 
-int shell(const std::string& cmd) {
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using test::shell;
 
 TEST(AnimationExport, Mp4GifAndFrames) {
   const auto scene = app::animationScene(g(), p(), "best");

@@ -5,7 +5,6 @@
 #include <filesystem>
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include "app/ViewerScript.hpp"
 #include "app/ViewerSession.hpp"
@@ -21,10 +20,7 @@
 namespace asmplan {
 namespace {
 
-int shell(const std::string& cmd) {
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using test::shell;
 
 std::string view(const std::string& script, const std::filesystem::path& out, const std::filesystem::path& err) {
   return std::string(ASMPLAN_BINARY) + " view " + test::simpleProductDir().string() + " --script " + script +

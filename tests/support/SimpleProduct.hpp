@@ -19,4 +19,10 @@ inline const AndOrGraph& simpleGraph() {
   return r.graph;
 }
 
+// Short names for tests that use nothing else: `using test::simple_product::g;`.
+namespace simple_product {
+inline const AndOrGraph& g() { return simpleGraph(); }
+inline const Product& p() { return simpleAnalysis().product(); }
+}  // namespace simple_product
+
 }  // namespace asmplan::test

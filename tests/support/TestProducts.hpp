@@ -41,6 +41,11 @@ inline const char* gluedChainSplits() {
              {"split": "b|c", "feasible": false, "reason": "glued"}])";
 }
 
+// The simple product's folder, as a command-line argument (unquoted).
+inline std::string simple() { return simpleProductDir().string(); }
+// Runs a shell command; its exit code, or -1 when it did not exit.
+int shell(const std::string& cmd);
+
 // A fresh temporary folder, removed at the end of the test process.
 std::filesystem::path tempDir();
 void writeFile(const std::filesystem::path& path, const std::string& text);
