@@ -43,13 +43,18 @@ bool isPrime(u64 n) {
   return true;
 }
 
-// The largest primes below 2^62, as many as asked; found once, shared by
-// every thread.
+// The primes are below 2^62: a residue product is below 2^124, and fifteen
+// of them can be summed in 128 bits before one reduction.
+constexpr int kPrimeBits = 62;
+constexpr int kSumsPerReduction = 15;
+
+// The largest primes below 2^kPrimeBits, as many as asked; found once,
+// shared by every thread.
 std::vector<u64> primes(std::size_t count) {
   static std::mutex mutex;
   static std::vector<u64> found;
   std::lock_guard<std::mutex> lock(mutex);
-  for (u64 c = found.empty() ? (u64{1} << 62) - 1 : found.back() - 2; found.size() < count; c -= 2)
+  for (u64 c = found.empty() ? (u64{1} << kPrimeBits) - 1 : found.back() - 2; found.size() < count; c -= 2)
     if (isPrime(c)) found.push_back(c);
   return {found.begin(), found.begin() + static_cast<std::ptrdiff_t>(count)};
 }
@@ -108,8 +113,8 @@ std::optional<TreeSequenceCounts> countTreesAndSequencesModular(const AndOrGraph
   for (int i = 2; i < parts; ++i) fact *= i;
   const long double treeBound = bt[0], seqBound = be[0] * fact;
   if (!std::isfinite(treeBound) || !std::isfinite(seqBound)) return std::nullopt;
-  const std::size_t pt = trees ? (boundBits(treeBound) + 61) / 62 : 0;
-  const std::size_t pe = sequences ? (boundBits(seqBound) + 61) / 62 : 0;
+  const std::size_t pt = trees ? (boundBits(treeBound) + kPrimeBits - 1) / kPrimeBits : 0;
+  const std::size_t pe = sequences ? (boundBits(seqBound) + kPrimeBits - 1) / kPrimeBits : 0;
   const std::size_t total = std::max(pt, pe);
   const std::vector<u64> ps = primes(total);
 
@@ -117,6 +122,8 @@ std::optional<TreeSequenceCounts> countTreesAndSequencesModular(const AndOrGraph
   // The groups are independent: they share the workers, each with its own
   // residue arrays (16 words a node), as many at once as 1 GiB allows.
   constexpr std::size_t G = 8;
+  constexpr std::uint32_t kAhead = 4;
+  const std::size_t arcs = g.hyperarcCount();
   std::vector<u64> treeRes(total), seqRes(total);
   const std::size_t groups = (total + G - 1) / G;
   const std::size_t arrayBytes = n * G * 2 * sizeof(u64);
@@ -143,6 +150,13 @@ std::optional<TreeSequenceCounts> countTreesAndSequencesModular(const AndOrGraph
         u128 at[G] = {}, ae[G] = {};
         int pending = 0;
         for (std::uint32_t h = g.firstArc(v); h < g.lastArc(v); ++h) {
+          // The children's residues are scattered over the node array: ask
+          // for those of a hyperarc a few ahead while this one is summed.
+          if (h + kAhead < arcs) {
+            const auto ahead = g.arcChildren(h + kAhead);
+            if (doT) __builtin_prefetch(&t[ahead[0] * G]), __builtin_prefetch(&t[ahead[1] * G]);
+            if (doE) __builtin_prefetch(&e[ahead[0] * G]), __builtin_prefetch(&e[ahead[1] * G]);
+          }
           const auto k = g.arcChildren(h);
           const u64* ta = &t[k[0] * G];
           const u64* tb = &t[k[1] * G];
@@ -152,8 +166,7 @@ std::optional<TreeSequenceCounts> countTreesAndSequencesModular(const AndOrGraph
             for (std::size_t j = 0; j < G; ++j) at[j] += static_cast<u128>(ta[j]) * tb[j];
           if (doE)
             for (std::size_t j = 0; j < G; ++j) ae[j] += static_cast<u128>(ea[j]) * eb[j];
-          // Products are below 2^124: fifteen of them fit in 128 bits.
-          if (++pending == 15) {
+          if (++pending == kSumsPerReduction) {
             for (std::size_t j = 0; j < gn; ++j) {
               if (doT) at[j] %= ps[g0 + j];
               if (doE) ae[j] %= ps[g0 + j];

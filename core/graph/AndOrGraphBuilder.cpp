@@ -64,6 +64,7 @@ struct RandomPath {
       return false;
     }
     weight *= std::ldexp(1.0, m) - 1;
+    branched = branched || m > 1;
     std::uint64_t pick = 0;
     while (pick == 0) pick = random.next() & ((std::uint64_t{1} << m) - 1);
     Set t, tadj;
@@ -81,6 +82,7 @@ struct RandomPath {
   std::vector<int>& idx;
   Set c, excluded, nbrs;
   double weight = 1;
+  bool branched = false;  // a step had a choice: the path was random
 };
 
 template <int W, bool Direct>
@@ -645,6 +647,9 @@ class Builder {
       }
       if (wide) return 1e300;
       total += size;
+      // Without a choice on the way (a chain, say), every probe walks this
+      // same path: its size is exact, and the mean of the probes.
+      if (!path.branched) return size;
     }
     return total / probes;
   }

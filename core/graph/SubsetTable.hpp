@@ -29,38 +29,41 @@ class SubsetTable {
       return static_cast<std::size_t>(s.w[0]);
     } else {
       const std::size_t mask = index_.size() - 1;
-      for (std::size_t h = mix(z) & mask;; h = (h + 1) & mask) {
+      const std::size_t h0 = mix(z);
+      const auto tag = static_cast<std::uint32_t>(h0 >> 32);
+      for (std::size_t h = h0 & mask;; h = (h + 1) & mask) {
         Probe& p = index_[h];
         if (p.entry == kEmpty) {
-          const auto id = static_cast<std::uint32_t>(entries_.size());
-          entries_.push_back({s, kUnknown});
-          p = {z, id};
-          if (entries_.size() * 2 > index_.size()) rehash(index_.size() * 2);
+          const auto id = static_cast<std::uint32_t>(keys_.size());
+          keys_.push_back(s);
+          states_.push_back(kUnknown);
+          hashes_.push_back(z);
+          p = {tag, id};
+          if (keys_.size() * 2 > index_.size()) rehash(index_.size() * 2);
           return id;
         }
-        if (p.hash == z && same(entries_[p.entry].key, s)) return p.entry;
+        if (p.tag == tag && same(keys_[p.entry], s)) return p.entry;
       }
     }
   }
   // The memory it holds.
   std::size_t bytes() const {
-    return state_.capacity() * sizeof(std::int32_t) + entries_.capacity() * sizeof(Entry) +
-           index_.capacity() * sizeof(Probe);
+    return (state_.capacity() + states_.capacity()) * sizeof(std::int32_t) + hashes_.capacity() * sizeof(std::uint64_t) +
+           keys_.capacity() * sizeof(BasicPartSet<W>) + index_.capacity() * sizeof(Probe);
   }
   std::int32_t& state(std::size_t slot) {
     if constexpr (Direct) return state_[slot];
-    else return entries_[slot].state;
+    else return states_[slot];
   }
 
  private:
   static constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
+  // Eight bytes, so that the index of a large graph stays in cache: the
+  // upper half of the mixed hash as a tag (the lower half picked the slot),
+  // and the entry, whose key is compared only when the tags agree.
   struct Probe {
-    std::uint64_t hash = 0;
+    std::uint32_t tag = 0;
     std::uint32_t entry = kEmpty;
-  };
-  struct Entry {
-    BasicPartSet<W> key;
-    std::int32_t state;
   };
   // Word by word: the defaulted comparison calls memcmp, which is slower for 1-8 words.
   static bool same(const BasicPartSet<W>& a, const BasicPartSet<W>& b) {
@@ -75,19 +78,21 @@ class SubsetTable {
     return static_cast<std::size_t>(z);
   }
   void rehash(std::size_t capacity) {
-    std::vector<Probe> old = std::move(index_);
     index_.assign(capacity, Probe{});
     const std::size_t mask = capacity - 1;
-    for (const Probe& p : old) {
-      if (p.entry == kEmpty) continue;
-      std::size_t h = mix(p.hash) & mask;
+    for (std::size_t id = 0; id < keys_.size(); ++id) {
+      const std::size_t h0 = mix(hashes_[id]);
+      std::size_t h = h0 & mask;
       while (index_[h].entry != kEmpty) h = (h + 1) & mask;
-      index_[h] = p;
+      index_[h] = {static_cast<std::uint32_t>(h0 >> 32), static_cast<std::uint32_t>(id)};
     }
   }
 
   std::vector<std::int32_t> state_;  // direct
-  std::vector<Entry> entries_;       // hashed
+  // hashed: by entry
+  std::vector<BasicPartSet<W>> keys_;
+  std::vector<std::int32_t> states_;
+  std::vector<std::uint64_t> hashes_;  // the callers' Zobrist hashes, to rehash
   std::vector<Probe> index_;
 };
 

@@ -381,6 +381,21 @@ TEST(BuildLimits, StartedReceivesTheEstimateOfTheBuild) {
   EXPECT_EQ(seen.size(), 1u) << "not called when refused";
 }
 
+TEST(BuildLimits, EstimatesAreExactWhereNoStepHasAChoice) {
+  // A chain's connected sets are its intervals: every random path of the
+  // estimator is the same, so the estimate is exact (and one path long),
+  // for one-word and eight-word part sets alike.
+  for (int n : {5, 64, 300}) {
+    const SplitEstimate e = estimateCandidateSplits(syntheticProduct("chain:" + std::to_string(n)));
+    EXPECT_EQ(e.nodes, n * (n + 1) / 2.0) << n;
+    EXPECT_EQ(e.splits, static_cast<double>(n)) << n;  // the prefixes, the whole chain included
+  }
+  // Where paths branch (a star's centre has every leaf next to it), it
+  // stays an estimate of the 2^(n-1) + n - 1 connected sets.
+  const SplitEstimate star = estimateCandidateSplits(syntheticProduct("star:12"));
+  EXPECT_NEAR(star.nodes, 2048 + 11, 0.3 * (2048 + 11));
+}
+
 TEST(BuildLimits, DeadlineStopsTheBuildWithHowFarItGot) {
   ProductAnalysis a(syntheticProduct("complete:16"));
   BuildOptions o;
