@@ -7,13 +7,17 @@
 #include <dlfcn.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <string>
 #include <system_error>
 
 #include "app/CommandModules.hpp"
 #include "app/ExitCodes.hpp"
+#include "app/HugePages.hpp"
 
 namespace {
 
@@ -54,9 +58,32 @@ int runModule(const fs::path& folder, const char* name, int argc, char** argv) {
   return entry(argc, argv);  // the module stays loaded: its static objects live until exit
 }
 
+// A command (not --help or --version, which allocate little) runs itself
+// again once with malloc on huge pages (app/HugePages.hpp). Not in a
+// sanitizer build: its allocator is not glibc's, and each start costs a
+// tenth of a second there. If exec fails, the command runs as it is.
+void runOnHugePages(int argc, char** argv) {
+#if !defined(ASMPLAN_SANITIZED)
+  if (argc < 2 || argv[1][0] == '-') return;
+  std::ifstream mode(kTransparentHugePages);
+  const std::string setting{std::istreambuf_iterator<char>(mode), std::istreambuf_iterator<char>()};
+  const char* current = std::getenv("GLIBC_TUNABLES");
+  const auto tunables = hugePageTunables(current, setting);
+  if (!tunables) return;
+  const std::string before = current ? current : "";
+  if (setenv("GLIBC_TUNABLES", tunables->c_str(), 1) != 0) return;
+  execv("/proc/self/exe", argv);
+  if (current) setenv("GLIBC_TUNABLES", before.c_str(), 1);
+  else unsetenv("GLIBC_TUNABLES");
+#else
+  (void)argc, (void)argv;
+#endif
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  runOnHugePages(argc, argv);
   const fs::path folder = moduleFolder(argv[0]);
   const bool drawing = argc > 1 && fullModuleCommand(argv[1]) != nullptr;
   const int code = runModule(folder, drawing ? kFullModule : kPlanningModule, argc, argv);

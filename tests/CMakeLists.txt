@@ -57,7 +57,7 @@ add_test(NAME ConsumerOfTheInstalledPackage
 set_tests_properties(ConsumerOfTheInstalledPackage PROPERTIES LABELS app)
 
 # Tests of the executables and the committed assets.
-add_executable(asmplan_app_tests app/CliTest.cpp app/CliConventionsTest.cpp app/PaperReportTest.cpp app/ClusterCliTest.cpp app/ErrorCatalogueTest.cpp app/ReproducibleOutputTest.cpp app/InterruptTest.cpp app/DocsTest.cpp app/RenderCliTest.cpp assets/SimpleProductMeshesTest.cpp assets/StepProductsTest.cpp assets/BoltedPlatesTest.cpp)
+add_executable(asmplan_app_tests app/CliTest.cpp app/HugePagesTest.cpp app/CliConventionsTest.cpp app/PaperReportTest.cpp app/ClusterCliTest.cpp app/ErrorCatalogueTest.cpp app/ReproducibleOutputTest.cpp app/InterruptTest.cpp app/DocsTest.cpp app/RenderCliTest.cpp assets/SimpleProductMeshesTest.cpp assets/StepProductsTest.cpp assets/BoltedPlatesTest.cpp)
 target_link_libraries(asmplan_app_tests PRIVATE asmplan_test_support asmplan::render asmplan::cad GTest::gtest_main)
 target_compile_definitions(asmplan_app_tests PRIVATE
   ASMPLAN_BINARY="$<TARGET_FILE:asmplan>" ASMPLAN_MAKE_SIMPLE="$<TARGET_FILE:asmplan-make-simple>"
