@@ -15,10 +15,13 @@
 
 namespace asmplan {
 
+// fitter: how each node's bounding volume is fitted (FCL's own when null).
 template <typename BV>
 std::shared_ptr<fcl::BVHModel<BV>> fclModel(const std::vector<Eigen::Vector3d>& vertices,
-                                            const std::vector<std::array<std::uint32_t, 3>>& triangles) {
+                                            const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                                            std::shared_ptr<fcl::detail::BVFitterBase<BV>> fitter = nullptr) {
   auto model = std::make_shared<fcl::BVHModel<BV>>();
+  if (fitter) model->bv_fitter = std::move(fitter);
   std::vector<fcl::Vector3d> v(vertices.begin(), vertices.end());
   std::vector<fcl::Triangle> t;
   t.reserve(triangles.size());

@@ -1,11 +1,78 @@
 #include "core/mesh/SilhouetteSweep.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <utility>
+
+#include <fcl/geometry/bvh/detail/BV_fitter_base.h>
 
 #include "core/mesh/FclMesh.hpp"
 
 namespace asmplan {
+
+namespace {
+
+// Fits each node of a sweep's tree with a box whose axes are a fixed frame:
+// the direction of motion and two axes across it (the coordinate axes when
+// the motion is along one), longest side first (FCL's splitter halves a node
+// across its box's first axis). A sweep is a band of long quadrilaterals
+// along the motion, which such a box fits about as well as FCL's own fit, an
+// eigen-decomposition of each node's covariance that took two thirds of a
+// sweep's build. The boxes only prune: whether two trees collide is decided
+// by their triangles, the same whichever boxes hold them.
+class FrameBoxFitter : public fcl::detail::BVFitterBase<fcl::OBBd> {
+ public:
+  explicit FrameBoxFitter(const Eigen::Matrix3d& frame) : frame_(frame) {}
+  void set(fcl::Vector3d* vertices, fcl::Triangle* triangles, fcl::BVHModelType) override {
+    vertices_ = vertices;
+    triangles_ = triangles;
+  }
+  void set(fcl::Vector3d* vertices, fcl::Vector3d*, fcl::Triangle* triangles, fcl::BVHModelType type) override {
+    set(vertices, triangles, type);
+  }
+  fcl::OBBd fit(unsigned int* primitives, int count) override {
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (int k = 0; k < count; ++k)
+      for (int c = 0; c < 3; ++c) {
+        const Eigen::Vector3d p = frame_.transpose() * vertices_[triangles_[primitives[k]][static_cast<std::size_t>(c)]];
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+    const Eigen::Vector3d half = (hi - lo) / 2;
+    std::array<int, 3> order{0, 1, 2};
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return half[a] > half[b]; });
+    fcl::OBBd box;
+    box.To = frame_ * ((hi + lo) / 2);
+    for (int i = 0; i < 3; ++i) {
+      box.axis.col(i) = frame_.col(order[static_cast<std::size_t>(i)]);
+      box.extent[i] = half[order[static_cast<std::size_t>(i)]];
+    }
+    if (box.axis.determinant() < 0) box.axis.col(2) = -box.axis.col(2);  // right-handed
+    return box;
+  }
+  void clear() override {}
+
+ private:
+  Eigen::Matrix3d frame_;
+  fcl::Vector3d* vertices_ = nullptr;
+  fcl::Triangle* triangles_ = nullptr;
+};
+
+// An orthonormal frame whose first axis is the unit vector d: the identity
+// (reordered) when d is a coordinate axis, else d with the coordinate axis
+// furthest from it made perpendicular, and their cross product.
+Eigen::Matrix3d frameAlong(const Eigen::Vector3d& d) {
+  int across = 0;
+  d.cwiseAbs().minCoeff(&across);
+  const Eigen::Vector3d u = (Eigen::Vector3d::Unit(across) - d * d[across]).normalized();
+  Eigen::Matrix3d f;
+  f.col(0) = d;
+  f.col(1) = u;
+  f.col(2) = d.cross(u);
+  return f;
+}
+
+}  // namespace
 
 std::shared_ptr<SweepModel> makeSweepModel(const std::vector<Eigen::Vector3d>& vs,
                                            const std::vector<std::array<std::uint32_t, 3>>& ts) {
@@ -64,7 +131,7 @@ std::shared_ptr<SweepModel> silhouetteSweep(const TriangleMesh& m, const EdgeTab
     ts.push_back({base, base + 2, base + 3});
   }
   if (ts.empty()) return nullptr;
-  return makeSweepModel(vs, ts);
+  return fclModel<fcl::OBBd>(vs, ts, std::make_shared<FrameBoxFitter>(frameAlong(d)));
 }
 
 }  // namespace asmplan
