@@ -312,10 +312,26 @@ class Builder {
     const int v0 = s.lowest();
     Set c0 = Set::single(v0);
     Set n0 = (adj_[v0] & s).minus(c0);
-    enumerateConnected(s, c0, zob_[v0], n0, c0, 0, adj_, zob_,
-                       [&](const Set& c, std::uint64_t zc) { trySplit(s, zs, c, zc, true); });
+    // The candidates are tried in the order they come, a batch behind: the
+    // table lookups of a batch are prefetched (probes, then entries) while
+    // the enumeration goes on.
+    auto& batch = pending_;
+    batch.clear();
+    auto flush = [&] {
+      for (const auto& [c, zc] : batch) table_.prefetchEntry(zc), table_.prefetchEntry(zs ^ zc);
+      for (const auto& [c, zc] : batch) trySplit(s, zs, c, zc, true);
+      batch.clear();
+    };
+    enumerateConnected(s, c0, zob_[v0], n0, c0, 0, adj_, zob_, [&](const Set& c, std::uint64_t zc) {
+      table_.prefetchProbe(zc);
+      table_.prefetchProbe(zs ^ zc);
+      batch.emplace_back(c, zc);
+      if (batch.size() == kBatch) flush();
+    });
+    flush();
     if (opt_.maxArity > 2) expandMulti(s);
   }
+  static constexpr std::size_t kBatch = 16;
 
   // The binary splits of s that geometry allows, found per direction d as
   // the connected sets M that can leave the rest along d: M holds every part
@@ -844,6 +860,7 @@ class Builder {
   LargeArray<std::uint8_t> moving_;
   std::vector<Scratch> scratch_;
   std::uint64_t candidates_ = 0;  // splits tried
+  std::vector<std::pair<Set, std::uint64_t>> pending_;  // expand()'s batch of candidates and their keys
 };
 
 template <int W, bool Direct>

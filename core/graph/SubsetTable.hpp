@@ -46,6 +46,24 @@ class SubsetTable {
       }
     }
   }
+  // Hints for a slot() call to come, in two stages a few calls apart: the
+  // index probe for z, then (once it has arrived) the key and state it
+  // names. A large graph's table is far bigger than the cache, and a lookup
+  // otherwise waits for both in turn.
+  void prefetchProbe(std::uint64_t z) const {
+    if constexpr (Direct) (void)z;
+    else __builtin_prefetch(&index_[mix(z) & (index_.size() - 1)]);
+  }
+  void prefetchEntry(std::uint64_t z) const {
+    if constexpr (Direct) {
+      (void)z;
+    } else {
+      const Probe& p = index_[mix(z) & (index_.size() - 1)];
+      if (p.entry == kEmpty) return;
+      __builtin_prefetch(&keys_[p.entry]);
+      __builtin_prefetch(&states_[p.entry]);
+    }
+  }
   // The memory it holds.
   std::size_t bytes() const {
     return (state_.capacity() + states_.capacity()) * sizeof(std::int32_t) + hashes_.capacity() * sizeof(std::uint64_t) +
