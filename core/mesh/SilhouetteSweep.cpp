@@ -22,27 +22,33 @@ namespace {
 // by their triangles, the same whichever boxes hold them.
 class FrameBoxFitter : public fcl::detail::BVFitterBase<fcl::OBBd> {
  public:
-  explicit FrameBoxFitter(const Eigen::Matrix3d& frame) : frame_(frame) {}
-  void set(fcl::Vector3d* vertices, fcl::Triangle* triangles, fcl::BVHModelType) override {
-    vertices_ = vertices;
-    triangles_ = triangles;
+  // The model's vertices, given here in the frame's coordinates once (FCL's
+  // set() passes them without their count).
+  FrameBoxFitter(const Eigen::Matrix3d& frame, const std::vector<Eigen::Vector3d>& vertices) : frame_(frame) {
+    local_.reserve(vertices.size());
+    for (const auto& v : vertices) {
+      const Eigen::Vector3d l = frame.transpose() * v;
+      local_.push_back({l.x(), l.y(), l.z()});
+    }
   }
-  void set(fcl::Vector3d* vertices, fcl::Vector3d*, fcl::Triangle* triangles, fcl::BVHModelType type) override {
-    set(vertices, triangles, type);
-  }
+  void set(fcl::Vector3d*, fcl::Triangle* triangles, fcl::BVHModelType) override { triangles_ = triangles; }
+  void set(fcl::Vector3d*, fcl::Vector3d*, fcl::Triangle* triangles, fcl::BVHModelType) override { triangles_ = triangles; }
   fcl::OBBd fit(unsigned int* primitives, int count) override {
-    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-    for (int k = 0; k < count; ++k)
-      for (int c = 0; c < 3; ++c) {
-        const Eigen::Vector3d p = frame_.transpose() * vertices_[triangles_[primitives[k]][static_cast<std::size_t>(c)]];
-        lo = lo.cwiseMin(p);
-        hi = hi.cwiseMax(p);
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    double lo[3] = {inf, inf, inf}, hi[3] = {-inf, -inf, -inf};
+    for (int k = 0; k < count; ++k) {
+      const fcl::Triangle& t = triangles_[primitives[k]];
+      for (std::size_t c = 0; c < 3; ++c) {
+        const auto& p = local_[t[c]];
+        for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
       }
-    const Eigen::Vector3d half = (hi - lo) / 2;
+    }
+    double half[3], mid[3];
+    for (int a = 0; a < 3; ++a) half[a] = (hi[a] - lo[a]) / 2, mid[a] = (hi[a] + lo[a]) / 2;
     std::array<int, 3> order{0, 1, 2};
     std::sort(order.begin(), order.end(), [&](int a, int b) { return half[a] > half[b]; });
     fcl::OBBd box;
-    box.To = frame_ * ((hi + lo) / 2);
+    box.To = frame_ * Eigen::Vector3d(mid[0], mid[1], mid[2]);
     for (int i = 0; i < 3; ++i) {
       box.axis.col(i) = frame_.col(order[static_cast<std::size_t>(i)]);
       box.extent[i] = half[order[static_cast<std::size_t>(i)]];
@@ -54,7 +60,7 @@ class FrameBoxFitter : public fcl::detail::BVFitterBase<fcl::OBBd> {
 
  private:
   Eigen::Matrix3d frame_;
-  fcl::Vector3d* vertices_ = nullptr;
+  std::vector<std::array<double, 3>> local_;
   fcl::Triangle* triangles_ = nullptr;
 };
 
@@ -131,7 +137,7 @@ std::shared_ptr<SweepModel> silhouetteSweep(const TriangleMesh& m, const EdgeTab
     ts.push_back({base, base + 2, base + 3});
   }
   if (ts.empty()) return nullptr;
-  return fclModel<fcl::OBBd>(vs, ts, std::make_shared<FrameBoxFitter>(frameAlong(d)));
+  return fclModel<fcl::OBBd>(vs, ts, std::make_shared<FrameBoxFitter>(frameAlong(d), vs));
 }
 
 }  // namespace asmplan
