@@ -10,6 +10,7 @@ add_library(asmplan_core STATIC
   mesh/FastenerDetection.cpp
   mesh/MeshErosion.cpp
   mesh/MeshLoader.cpp
+  mesh/PlainObj.cpp
   mesh/PlyLayout.cpp
   mesh/MeshQuality.cpp
   mesh/MeshShape.cpp

@@ -19,6 +19,7 @@ add_executable(asmplan_core_tests
   core/ImportTest.cpp
   core/LargeArrayTest.cpp
   core/MeshLoaderTest.cpp
+  core/PlainObjTest.cpp
   core/MobilityTest.cpp
   core/PaperTablesTest.cpp
   core/PartSetTest.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
@@ -14,6 +15,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include "core/mesh/PlainObj.hpp"
 #include "core/mesh/PlyLayout.hpp"
 #include "core/support/ByteSize.hpp"
 #include "core/support/InputError.hpp"
@@ -124,7 +126,15 @@ InputError readError(const std::string& path, const Assimp::Importer& importer) 
 
 TriangleMesh loadMesh(const std::string& path, const MeshLimits& limits) {
   checkBeforeReading(path, limits);
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (extension == ".obj")
+    if (auto plain = readPlainObj(path, limits)) return std::move(*plain);  // as assimp would read it, faster
+  return loadMeshWithAssimp(path, limits);
+}
 
+TriangleMesh loadMeshWithAssimp(const std::string& path, const MeshLimits& limits) {
+  checkBeforeReading(path, limits);
   Assimp::Importer importer;
   // Points and lines are dropped; node transforms are applied so that a
   // multi-mesh file arrives in its own frame.

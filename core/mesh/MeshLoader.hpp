@@ -25,6 +25,9 @@ struct MeshLimits {
 // not a mesh, has no triangles, has non-finite or huge coordinates, or is
 // beyond the limits.
 TriangleMesh loadMesh(const std::string& path, const MeshLimits& limits = {});
+// The same, always through assimp: loadMesh reads plain OBJ files itself
+// (core/mesh/PlainObj.hpp), and this is what its tests compare with.
+TriangleMesh loadMeshWithAssimp(const std::string& path, const MeshLimits& limits = {});
 
 // The parts of a multi-mesh file (glTF, OBJ groups, ...): one per node of
 // the file's scene that holds triangles, named after the node (or FILE_k
