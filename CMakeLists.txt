@@ -48,6 +48,15 @@ endif()
 if(ASMPLAN_SANITIZE)
   add_compile_definitions(ASMPLAN_SANITIZED=1)  # tests/support/TestProducts.hpp: test::sanitized()
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # No redzones around global variables: GCC gives every one of UBSan's
+  # check descriptors (source locations, type names; hundreds of thousands)
+  # one, and registers each at start. A module's data was 24 MB, and every
+  # process of the suite took 170 ms to start (--version), where it now takes
+  # 90: half a minute of the CI run. Overflows of our global arrays are still
+  # caught by UBSan's bounds check, and heap and stack ones by ASan.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(--param=asan-globals=0)
+  endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
 
