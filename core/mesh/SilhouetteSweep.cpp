@@ -112,7 +112,7 @@ EdgeTable edgeTable(const TriangleMesh& m) {
 // other part exactly when the translation collides (a first contact is a
 // vertex of one part on a face of the other, or an edge on an edge).
 std::shared_ptr<SweepModel> silhouetteSweep(const TriangleMesh& m, const EdgeTable& table, const Eigen::Vector3d& d,
-                                            double length) {
+                                            double length, SweepBoxes boxes) {
   auto sign = [&](std::int64_t f) {
     const Eigen::Vector3d& n = table.faceNormal[static_cast<std::size_t>(f)];
     const double s = n.dot(d);
@@ -137,6 +137,7 @@ std::shared_ptr<SweepModel> silhouetteSweep(const TriangleMesh& m, const EdgeTab
     ts.push_back({base, base + 2, base + 3});
   }
   if (ts.empty()) return nullptr;
+  if (boxes == SweepBoxes::Covariance) return makeSweepModel(vs, ts);
   return fclModel<fcl::OBBd>(vs, ts, std::make_shared<FrameBoxFitter>(frameAlong(d), vs));
 }
 
