@@ -20,7 +20,7 @@ namespace {
 // eigen-decomposition of each node's covariance that took two thirds of a
 // sweep's build. The boxes only prune: whether two trees collide is decided
 // by their triangles, the same whichever boxes hold them.
-class FrameBoxFitter : public fcl::detail::BVFitterBase<fcl::OBBd> {
+class FrameBoxFitter final : public fcl::detail::BVFitterBase<fcl::OBBd> {
  public:
   // The model's vertices, given here in the frame's coordinates once (FCL's
   // set() passes them without their count).
