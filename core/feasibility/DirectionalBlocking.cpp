@@ -1,6 +1,7 @@
 #include "core/feasibility/DirectionalBlocking.hpp"
 
 #include <atomic>
+#include <mutex>
 #include <thread>
 
 #include "core/mesh/FclMesh.hpp"
@@ -198,66 +199,96 @@ DirectionalBlocking DirectionalBlocking::compute(const Product& p, const Directi
   std::vector<EdgeTable> tables;
   for (const auto& m : meshes) tables.push_back(edgeTable(m));
 
-  // Each direction with its opposite is one task: i moving along d against
-  // j is the same relative motion as j moving along -d against i. The tasks
-  // share nothing but the read-only models and run on every core; each
-  // builds its sweeps lazily (many pairs are culled by their boxes) and
-  // drops them when done.
-  std::vector<int> tasks;
-  for (int d = 0; d < b.dirs_; ++d)
-    if (directions.opposite[d] < 0 || d < directions.opposite[d]) tasks.push_back(d);
+  // Each direction with its opposite is one pair: i moving along d against
+  // j is the same relative motion as j moving along -d against i. A pair's
+  // two passes (i along d, and i along -d) are two work items on the cores,
+  // which share the pair's sweeps: each is built once, by the first item to
+  // need it (many pairs of parts are culled by their boxes, so sweeps are
+  // built lazily), and dropped when both items are done. Each item keeps the
+  // blockers it finds to itself; they are merged at the end.
+  struct Pair {
+    int d = 0, od = -1;
+    std::vector<std::shared_ptr<Model>> sweeps;  // [which * n + part]; which 0: along d, 1: along od
+    std::unique_ptr<std::once_flag[]> built;
+    std::mutex shrunkMutex;
+    std::map<std::pair<const Shrunk*, const Eigen::Vector3d*>, std::shared_ptr<Model>> shrunkSweeps;
+    std::atomic<int> passesLeft{0};
+  };
+  std::vector<std::unique_ptr<Pair>> pairs;
+  struct Item {
+    Pair* pair;
+    int pass;
+  };
+  std::vector<Item> items;
+  for (int d = 0; d < b.dirs_; ++d) {
+    const int od = directions.opposite[d];
+    if (od >= 0 && od < d) continue;
+    auto pair = std::make_unique<Pair>();
+    pair->d = d;
+    pair->od = od;
+    pair->sweeps.resize(static_cast<std::size_t>(2 * n));
+    pair->built = std::make_unique<std::once_flag[]>(static_cast<std::size_t>(2 * n));
+    const int passes = od >= 0 && od != d ? 2 : 1;
+    pair->passesLeft = passes;
+    for (int pass = 0; pass < passes; ++pass) items.push_back({pair.get(), pass});
+    pairs.push_back(std::move(pair));
+  }
   std::atomic<std::size_t> next{0};
   std::atomic<long long> swept{0};
+  std::vector<std::vector<std::pair<std::size_t, int>>> found(items.size());  // per item: (row, blocking part)
   auto work = [&] {
-    for (std::size_t t; (t = next++) < tasks.size();) {
-      const int d = tasks[t], od = directions.opposite[d];
-      std::vector<std::shared_ptr<Model>> sweeps(static_cast<std::size_t>(2 * n));
-      std::vector<char> built(sweeps.size(), 0);
-      std::map<std::pair<const Shrunk*, const Eigen::Vector3d*>, std::shared_ptr<Model>> shrunkSweeps;
-      auto sweep = [&](int part, int which) -> const std::shared_ptr<Model>& {  // which 0: along d, 1: along od
+    for (std::size_t t; (t = next++) < items.size();) {
+      Pair& pr = *items[t].pair;
+      const int pass = items[t].pass;
+      const int d = pr.d, od = pr.od;
+      auto sweep = [&](int part, int which) -> const std::shared_ptr<Model>& {
         const std::size_t k = static_cast<std::size_t>(which) * n + part;
-        if (!built[k]) {
-          sweeps[k] = silhouetteSweep(meshes[part], tables[part], directions.vectors[which ? od : d], length);
-          built[k] = 1;
-        }
-        return sweeps[k];
+        std::call_once(pr.built[k], [&] {
+          pr.sweeps[k] = silhouetteSweep(meshes[part], tables[part], directions.vectors[which ? od : d], length);
+        });
+        return pr.sweeps[k];
       };
-      for (int pass = 0; pass < (od >= 0 && od != d ? 2 : 1); ++pass) {
-        const int dd = pass ? od : d;
-        const Eigen::Vector3d& dv = directions.vectors[dd];
-        for (int i = 0; i < n; ++i) {
-          for (int j = i + 1; j < n; ++j) {
-            if (ignored(i, j)) continue;
-            bool blocked = overlapping(i, j);
-            if (auto it = shallow.find({i, j}); it != shallow.end()) {
-              const PairMeshes& pm = it->second;
-              const Eigen::Vector3d& back = directions.vectors[pass ? d : (od >= 0 ? od : d)];
-              auto sweepShrunk = [&](const std::shared_ptr<const Shrunk>& m, const Eigen::Vector3d& v) {
-                auto& slot = shrunkSweeps[{m.get(), &v}];
-                if (!slot) slot = silhouetteSweep(m->mesh, m->table, v, length);
-                return slot;
-              };
-              blocked = collides(sweepShrunk(pm.a, dv), pm.b->model) ||
-                        (od >= 0 && collides(sweepShrunk(pm.b, back), pm.a->model));
-              ++swept;
-            } else if (!blocked && mayBlock(boxes[i], boxes[j], dv)) {
-              ++swept;
-              blocked = collides(sweep(i, pass), models[j]) || collides(sweep(j, 1 - pass), models[i]);
-            }
-            if (blocked) {
-              b.blockers_[static_cast<std::size_t>(dd) * n + i].set(j);
-              if (od >= 0) b.blockers_[static_cast<std::size_t>(pass ? d : od) * n + j].set(i);
-            }
+      const int dd = pass ? od : d;
+      const Eigen::Vector3d& dv = directions.vectors[dd];
+      for (int i = 0; i < n; ++i) {
+        for (int j = i + 1; j < n; ++j) {
+          if (ignored(i, j)) continue;
+          bool blocked = overlapping(i, j);
+          if (auto it = shallow.find({i, j}); it != shallow.end()) {
+            const PairMeshes& pm = it->second;
+            const Eigen::Vector3d& back = directions.vectors[pass ? d : (od >= 0 ? od : d)];
+            auto sweepShrunk = [&](const std::shared_ptr<const Shrunk>& m, const Eigen::Vector3d& v) {
+              std::lock_guard<std::mutex> lock(pr.shrunkMutex);  // rare: pairs of parts in shallow overlap
+              auto& slot = pr.shrunkSweeps[{m.get(), &v}];
+              if (!slot) slot = silhouetteSweep(m->mesh, m->table, v, length);
+              return slot;
+            };
+            blocked = collides(sweepShrunk(pm.a, dv), pm.b->model) ||
+                      (od >= 0 && collides(sweepShrunk(pm.b, back), pm.a->model));
+            ++swept;
+          } else if (!blocked && mayBlock(boxes[i], boxes[j], dv)) {
+            ++swept;
+            blocked = collides(sweep(i, pass), models[j]) || collides(sweep(j, 1 - pass), models[i]);
+          }
+          if (blocked) {
+            found[t].push_back({static_cast<std::size_t>(dd) * n + i, j});
+            if (od >= 0) found[t].push_back({static_cast<std::size_t>(pass ? d : od) * n + j, i});
           }
         }
       }
+      if (--pr.passesLeft == 0) {  // the pair's last item: its sweeps go
+        pr.sweeps.clear();
+        pr.shrunkSweeps.clear();
+      }
     }
   };
-  const unsigned threads = std::max(1u, std::min(threadCount, static_cast<unsigned>(tasks.size())));
+  const unsigned threads = std::max(1u, std::min(threadCount, static_cast<unsigned>(items.size())));
   std::vector<std::thread> pool;
   for (unsigned k = 1; k < threads; ++k) pool.emplace_back(work);
   work();
   for (auto& th : pool) th.join();
+  for (const auto& list : found)
+    for (const auto& [row, part] : list) b.blockers_[row].set(part);
   b.sweeps_ = swept;
   // A declared path: the part leaves its partner along it, and the partner
   // leaves the part the opposite way, whatever the straight sweeps found.
