@@ -53,6 +53,7 @@
 #include <gp_Trsf.hxx>
 
 #include "core/support/ByteSize.hpp"
+#include "core/support/FileKinds.hpp"
 #include "core/support/InputError.hpp"
 
 namespace asmplan {
@@ -60,12 +61,6 @@ namespace asmplan {
 namespace {
 
 enum class CadFormat { None, Step, Iges };
-
-std::string lowerExtension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
 
 CadFormat formatOf(const std::string& path) {
   const std::string ext = lowerExtension(path);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <climits>
-#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
@@ -18,6 +17,7 @@
 #include "core/mesh/PlainObj.hpp"
 #include "core/mesh/PlyLayout.hpp"
 #include "core/support/ByteSize.hpp"
+#include "core/support/FileKinds.hpp"
 #include "core/support/InputError.hpp"
 
 namespace asmplan {
@@ -126,9 +126,7 @@ InputError readError(const std::string& path, const Assimp::Importer& importer) 
 
 TriangleMesh loadMesh(const std::string& path, const MeshLimits& limits) {
   checkBeforeReading(path, limits);
-  std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (extension == ".obj")
+  if (lowerExtension(path) == ".obj")
     if (auto plain = readPlainObj(path, limits)) return std::move(*plain);  // as assimp would read it, faster
   return loadMeshWithAssimp(path, limits);
 }

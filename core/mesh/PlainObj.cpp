@@ -25,17 +25,26 @@ struct NotANumber {
 
 bool isBlank(char c) { return c == ' ' || c == '\t'; }
 
-// The words of a line after its keyword, split at blanks as assimp splits them.
-std::vector<std::string_view> words(std::string_view line) {
-  std::vector<std::string_view> out;
-  std::size_t at = 0;
+// The words of a line after its keyword, split at blanks as assimp splits
+// them: the first three, and whether there were exactly three (a plain
+// line never has more). No allocation: a file has millions of lines.
+struct ThreeWords {
+  std::array<std::string_view, 3> word;
+  bool exactlyThree = false;
+};
+ThreeWords threeWords(std::string_view line) {
+  ThreeWords out;
+  std::size_t at = 0, count = 0;
   while (true) {
     while (at < line.size() && isBlank(line[at])) ++at;
-    if (at == line.size()) return out;
+    if (at == line.size()) break;
     const std::size_t end = std::min(line.size(), line.find_first_of(" \t", at));
-    out.push_back(line.substr(at, end - at));
+    if (count < 3) out.word[count] = line.substr(at, end - at);
+    ++count;
     at = end;
   }
+  out.exactlyThree = count == 3;
+  return out;
 }
 
 // A coordinate as assimp's OBJ reader parses it, when the whole word is a
@@ -125,17 +134,17 @@ std::optional<TriangleMesh> readPlainObj(const std::string& path, const MeshLimi
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (line.empty() || line[0] == '#') continue;
     if (line.size() < 2 || !isBlank(line[1])) return std::nullopt;
-    const auto w = words(line.substr(2));
+    const ThreeWords w = threeWords(line.substr(2));
     switch (line[0]) {
       case 'o':  // one object, named before its faces
         if (object || !raw.triangles.empty()) return std::nullopt;
         object = true;
         break;
       case 'v': {
-        if (w.size() != 3) return std::nullopt;
+        if (!w.exactlyThree) return std::nullopt;
         std::array<float, 3> p{};
         for (std::size_t k = 0; k < 3; ++k) {
-          const auto c = coordinate(w[k]);
+          const auto c = coordinate(w.word[k]);
           if (!c || !std::isfinite(*c) || std::abs(*c) > limits.maxCoordinate) return std::nullopt;
           p[k] = *c;
         }
@@ -143,10 +152,10 @@ std::optional<TriangleMesh> readPlainObj(const std::string& path, const MeshLimi
         break;
       }
       case 'f': {
-        if (w.size() != 3) return std::nullopt;
+        if (!w.exactlyThree) return std::nullopt;
         std::array<std::uint32_t, 3> t{};
         for (std::size_t k = 0; k < 3; ++k) {
-          const auto n = vertexNumber(w[k], positions.size());
+          const auto n = vertexNumber(w.word[k], positions.size());
           if (!n) return std::nullopt;
           const auto& p = positions[*n];
           t[k] = static_cast<std::uint32_t>(raw.vertices.size());

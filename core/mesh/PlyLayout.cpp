@@ -1,6 +1,5 @@
 #include "core/mesh/PlyLayout.hpp"
 
-#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <cstdlib>
@@ -9,6 +8,7 @@
 #include <vector>
 
 #include "core/support/ByteSize.hpp"
+#include "core/support/FileKinds.hpp"
 
 namespace asmplan {
 
@@ -100,9 +100,7 @@ PlyLayout checkPlyLayout(const std::string& path) {
                           (n >= 13 && header.compare(n - 13, 12, "\nend_header\r") == 0));
   }
   // The mesh reader takes a file for PLY by its extension.
-  std::string extension = std::filesystem::path(path).extension().string();
-  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (header.compare(0, 3, "ply") != 0 && extension != ".ply") return out;
+  if (header.compare(0, 3, "ply") != 0 && lowerExtension(path) != ".ply") return out;
   out.isPly = true;
   const std::string invalid = "the PLY header is not valid: ";
   if (header.compare(0, 4, "ply\n") != 0 && header.compare(0, 5, "ply\r\n") != 0) {

@@ -14,12 +14,17 @@ constexpr std::array<const char*, 4> kCadExtensions{".step", ".stp", ".iges", ".
 
 template <std::size_t N>
 bool hasExtension(const std::filesystem::path& path, const std::array<const char*, N>& extensions) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string ext = lowerExtension(path);
   return std::any_of(extensions.begin(), extensions.end(), [&](const char* e) { return ext == e; });
 }
 
 }  // namespace
+
+std::string lowerExtension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
 
 bool isMeshFileName(const std::filesystem::path& path) { return hasExtension(path, kMeshExtensions); }
 bool isCadFileName(const std::filesystem::path& path) { return hasExtension(path, kCadExtensions); }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 namespace asmplan {
 
@@ -11,6 +12,8 @@ namespace asmplan {
 bool isMeshFileName(const std::filesystem::path& path);
 // .step .stp .iges .igs
 bool isCadFileName(const std::filesystem::path& path);
+// A file's extension in lower case, with its dot: ".obj" ("" when none).
+std::string lowerExtension(const std::filesystem::path& path);
 // How many mesh formats, for messages.
 int meshFormatCount();
 
