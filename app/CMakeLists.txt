@@ -23,6 +23,7 @@ add_library(asmplan_app STATIC
   PartsCommand.cpp
   PlanSelection.cpp
   ProductArgument.cpp
+  RemedyWording.cpp
   ScheduleCommand.cpp
   StopSignal.cpp
   ThreadCount.cpp

@@ -7,6 +7,7 @@
 
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
+#include "app/RemedyWording.hpp"
 #include "app/StopSignal.hpp"
 #include "app/UnknownOption.hpp"
 #include "core/support/ClosestName.hpp"
@@ -18,11 +19,12 @@ namespace asmplan::app {
 
 int runCommandLine(int argc, char** argv, const std::function<std::vector<Command>(CLI::App&)>& addCommands) {
   // assimp's OBJ reader allocates and fills a 16 MiB buffer for every mesh
-  // file. Served from the heap and kept there once freed, the memory is
+  // file it reads (the files core/mesh/PlainObj leaves to it). Served from the heap and kept there once freed, the memory is
   // mapped once per run rather than once per mesh: a quarter of the time of
   // `count` on the example product goes otherwise to the page faults.
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 64 << 20);
+  setRemedyWording(commandLineRemedy);  // core's messages name the commands that help
   CLI::App cli{"asmplan: the AND/OR graph of a product's assembly plans and its exact counts and searches"};
   cli.name("asmplan");
   cli.require_subcommand(1);

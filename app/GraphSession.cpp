@@ -14,6 +14,7 @@
 #include "core/support/ByteSize.hpp"
 #include "core/search/GreedyDisassembly.hpp"
 #include "core/search/NoPlanReason.hpp"
+#include "core/support/Remedy.hpp"
 
 namespace asmplan::app {
 
@@ -142,7 +143,7 @@ int GraphSession::build() {
                           : "taking off what can leave, one part or group at a time, first stops at these ")
                   << greedy.stuck.count() << " parts: " << greedy.why
                   << (greedy.outcome == GreedyDisassembly::Stuck ? "" : " (other orders were not all tried)")
-                  << " (asmplan explain --split A|B shows why a split is blocked)"
+                  << " (" << remedyMeans(Remedy::ExplainSplit) << " shows why a split is blocked)"
                   << (greedy.outcome == GreedyDisassembly::Stuck
                           ? ". Clusters only remove splits: they cannot separate it either; --max-splits raises the "
                             "limit, to build the whole graph and be sure"

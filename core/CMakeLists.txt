@@ -3,6 +3,7 @@ add_library(asmplan_core STATIC
   support/ClosestName.cpp
   support/FileKinds.cpp
   support/JsonReader.cpp
+  support/Remedy.cpp
   support/TemporaryOutput.cpp
   support/WorkerThreads.cpp
   mesh/ComponentGaps.cpp

@@ -23,6 +23,7 @@ add_executable(asmplan_core_tests
   core/MobilityTest.cpp
   core/PaperTablesTest.cpp
   core/PartSetTest.cpp
+  core/RemedyTest.cpp
   core/PlanJsonTest.cpp
   core/PlanSearchTest.cpp
   core/ScheduleTest.cpp

@@ -9,6 +9,7 @@
 #include <fcl/narrowphase/collision.h>
 
 #include "core/support/FixedText.hpp"
+#include "core/support/Remedy.hpp"
 #include "core/feasibility/Interference.hpp"
 #include "core/mesh/MeshErosion.hpp"
 #include "core/mesh/SilhouetteSweep.hpp"
@@ -173,7 +174,7 @@ std::string inseparableReason(const Product& p, const DirectionalBlocking& block
   work();
   for (auto& th : pool) th.join();
   for (const std::string& a : advice) s += "\n  - " + a;
-  if (pairs.size() > 4) s += "\n  - and " + std::to_string(pairs.size() - 4) + " more (asmplan blocking lists them)";
+  if (pairs.size() > 4) s += "\n  - and " + std::to_string(pairs.size() - 4) + " more" + remedyClause(Remedy::ListBlocking, " (", " lists them)");
   return s;
 }
 

@@ -11,6 +11,7 @@
 #include "core/model/Hierarchy.hpp"
 #include "core/support/InputError.hpp"
 #include "core/support/JsonReader.hpp"
+#include "core/support/Remedy.hpp"
 #include "core/io/PoseJson.hpp"
 #include "core/mesh/MeshLoader.hpp"
 #include "core/mesh/MeshQuality.hpp"
@@ -164,7 +165,8 @@ std::string meshFolderHint(const std::string& folder) {
   bool meshes = fs::exists(fs::path(folder) / "manifest.json", ec);
   for (auto it = fs::directory_iterator(folder, ec); !ec && !meshes && it != fs::directory_iterator(); it.increment(ec))
     meshes = notAProduct(it->path()) == "a mesh file";
-  return meshes ? ": it holds meshes, of which asmplan import " + folder + " --out DIR makes a product" : "";
+  if (!meshes) return "";
+  return ": it holds meshes" + remedyClause(Remedy::ImportMeshes, ", of which ", " makes a product", folder);
 }
 
 }  // namespace
@@ -182,7 +184,7 @@ Product loadProduct(const std::string& path, const LoadOptions& options) {
   }
   if (const std::string kind = notAProduct(file); !kind.empty())
     throw InputError(fname, "",
-                     "is " + kind + ", not a product: asmplan import " + fname + " --out DIR makes a product of it");
+                     "is " + kind + ", not a product" + remedyClause(Remedy::ImportMeshes, ": ", " makes a product of it", fname));
   const nlohmann::json doc = parseJsonFile(fname);
   const JsonReader root(doc, fname);
   root.onlyKeys({"name", "units", "contact_tolerance", "parts", "liaisons", "operations", "disassembly",

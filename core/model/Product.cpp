@@ -2,6 +2,7 @@
 
 #include "core/support/ClosestName.hpp"
 #include "core/model/Connectivity.hpp"
+#include "core/support/Remedy.hpp"
 
 namespace asmplan {
 
@@ -20,7 +21,7 @@ std::string Product::partNameHint(const std::string& name) const {
   for (std::size_t k = 0; k < names.size() && k < kListed; ++k) list += (k ? ", " : "") + names[k];
   if (names.size() > kListed)
     return " (the parts: " + list + " and " + std::to_string(names.size() - kListed) +
-           " more; asmplan parts PRODUCT lists them)";
+           " more" + remedyClause(Remedy::ListParts, "; ", " lists them") + ")";
   return " (the parts: " + list + ")";
 }
 

@@ -4,6 +4,7 @@
 
 #include "core/support/InputError.hpp"
 #include "core/model/PartSetSyntax.hpp"
+#include "core/support/Remedy.hpp"
 
 namespace asmplan {
 
@@ -50,7 +51,7 @@ FixedSequence parseFixedSequence(const Product& p, const JoinIndex& joins, const
                                   ? p.partSetName(all) +
                                         " is not a node of the AND/OR graph (not connected, unstable, or never "
                                         "reached by feasible splits)"
-                                  : "no feasible operation makes this join (asmplan explain --split shows why)";
+                                  : "no feasible operation makes this join" + remedyClause(Remedy::ExplainSplit, " (", " shows why)");
       throw InputError(source, place, "not a hyperarc of the AND/OR graph: " + why);
     }
     for (std::uint32_t c : children) blocks.erase(std::find(blocks.begin(), blocks.end(), g.nodeParts(c)));

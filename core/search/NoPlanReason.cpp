@@ -2,7 +2,15 @@
 
 #include <algorithm>
 
+#include "core/support/Remedy.hpp"
+
 namespace asmplan {
+
+namespace {
+
+std::string blockedSplitRemedy() { return remedyClause(Remedy::ExplainSplit, " (", " shows what blocks a split)"); }
+
+}  // namespace
 
 std::vector<bool> completableNodes(const AndOrGraph& g) {
   std::vector<bool> ok(g.nodeCount(), false);
@@ -52,7 +60,7 @@ std::string noPlanReason(const Product& p, const AndOrGraph& g) {
   const auto ok = completableNodes(g);
   if (ok[0]) return "";
   if (g.firstArc(0) == g.lastArc(0))
-    return "no split of the whole product is feasible (asmplan explain --split A|B shows what blocks a split)";
+    return "no split of the whole product is feasible" + blockedSplitRemedy();
   std::string m = "every split of the whole product leads to a subassembly that cannot be taken apart:";
   int listed = 0;
   for (std::uint32_t v : stuckNodes(g)) {
@@ -61,7 +69,7 @@ std::string noPlanReason(const Product& p, const AndOrGraph& g) {
     ++listed;
   }
   if (listed)
-    m += std::string(listed == 1 ? " has" : " have") + " no feasible split (asmplan explain --split A|B shows what blocks a split)";
+    m += std::string(listed == 1 ? " has" : " have") + " no feasible split" + blockedSplitRemedy();
   if (!p.subassemblies.empty() || !p.interchangeable.empty())
     m += "; only splits that keep the declared subassemblies and groups of interchangeable parts whole are "
          "considered: review them in product.json";
