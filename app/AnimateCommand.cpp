@@ -1,5 +1,5 @@
-// asmplan animate PRODUCT --plan best|N|release:PART|recover:CONFIG|tree:IDS --out FILE.mp4|FILE.gif|DIR/
-//                 [--fps N] [--width W] [--height H] [--duration-scale X] [--orbit] [--no-overlay] [--antialias N]
+// asmplan animate PRODUCT --plan best|N|release:PART|recover:CONFIG|tree:IDS --out FILE.mp4|FILE.gif|DIR/|FILE.png
+//                 [--at SECONDS] [--fps N] [--width W] [--height H] [--duration-scale X] [--orbit] [--no-overlay] [--antialias N]
 //                 [--layout 3d|split] [--camera iso|front|top|side|AZIMUTH,ELEVATION]
 #include <cctype>
 #include <chrono>
@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,8 +20,11 @@
 #include "app/ProgressLine.hpp"
 #include "app/StopSignal.hpp"
 #include "app/WrapText.hpp"
+#include "core/support/AtomicFile.hpp"
+#include "core/support/FileKinds.hpp"
 #include "core/support/InputError.hpp"
 #include "core/search/NoPlanReason.hpp"
+#include "render/gl/Image.hpp"
 #include "render/video/AnimationExport.hpp"
 
 namespace asmplan::app {
@@ -31,6 +35,7 @@ struct AnimateOptions {
   GraphSession session;
   std::string plan = "best", out, broken;
   double fps = 30, durationScale = 1;
+  std::optional<double> at;  // FILE.png: the time of its one frame (default: the end)
   int width = 1280, height = 720, antialias = 2;
   bool orbit = false, noOverlay = false;
   std::string layout = "3d", camera = "iso";
@@ -69,14 +74,15 @@ Eigen::Vector3d cameraDirection(const std::string& text) {
 // temporary output is then removed, so nothing half-written remains.
 struct Interrupted {};
 
+// FILE.png: one frame, a still of the animation.
+bool isStill(const std::string& out) { return lowerExtension(out) == ".png"; }
+
 render::AnimationOutput outputOf(const std::string& out) {
-  const std::filesystem::path p(out);
-  std::string ext = p.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));  // .MP4 too
+  const std::string ext = lowerExtension(out);  // .MP4 too
   if (ext == ".mp4") return render::AnimationOutput::Mp4;
   if (ext == ".gif") return render::AnimationOutput::Gif;
   if (!out.empty() && (out.back() == '/' || ext.empty())) return render::AnimationOutput::Frames;
-  throw InputError("--out", out, "write FILE.mp4, FILE.gif, or a folder DIR/ for PNG frames");
+  throw InputError("--out", out, "write FILE.mp4, FILE.gif, a folder DIR/ for PNG frames, or FILE.png for one frame");
 }
 
 }  // namespace
@@ -88,7 +94,10 @@ Command addAnimateCommand(CLI::App& app) {
   sub->add_option("--plan", opts->plan, "best, N (the N-th cheapest), release:PART[+PART], recover:CONFIG, tree:IDS, or none (the product as it is; with no plan, the parts at fault marked)")->capture_default_str();
   sub->add_option("--broken", opts->broken,
                   "recover: the block that fell apart into the configuration's blocks (default: the whole product)");
-  sub->add_option("-o,--out", opts->out, "FILE.mp4, FILE.gif or DIR/ (PNG frames)")->required();
+  sub->add_option("-o,--out", opts->out, "FILE.mp4, FILE.gif, DIR/ (PNG frames) or FILE.png (one frame, see --at)")
+      ->required();
+  checkNumber(sub->add_option("--at", opts->at, "with --out FILE.png: the time of the frame (default: the end)"), 0,
+              1e6, false, "SECONDS");
   checkNumber(sub->add_option("--fps", opts->fps, "frames per second")->capture_default_str(), 1, 120, false, "FPS");
   checkNumber(sub->add_option("--width", opts->width, "frame width in pixels")->capture_default_str(), 64, 4096, true, "PIXELS");
   checkNumber(sub->add_option("--height", opts->height, "frame height in pixels")->capture_default_str(), 64, 4096, true, "PIXELS");
@@ -107,7 +116,11 @@ Command addAnimateCommand(CLI::App& app) {
       ->capture_default_str();
   return {sub, [opts]() -> int {
             catchStopSignals();
-            const render::AnimationOutput kind = outputOf(opts->out);
+            const bool still = isStill(opts->out);
+            if (opts->at && !still)
+              throw InputError("--at", numberText(*opts->at), "one frame is a still: write it to --out FILE.png");
+            const render::AnimationOutput kind = still ? render::AnimationOutput::Frames : outputOf(opts->out);
+            if (still) checkOutputFile(opts->out);
             const Eigen::Vector3d view = cameraDirection(opts->camera);
             if (kind == render::AnimationOutput::Mp4 && (opts->width % 2 || opts->height % 2))
               throw InputError("--width/--height", std::to_string(opts->width) + "x" + std::to_string(opts->height),
@@ -154,9 +167,19 @@ Command addAnimateCommand(CLI::App& app) {
             ao.split = opts->layout == "split";
             ao.title = scene.title;
             ao.viewDirection = view;
+            if (still && opts->at && *opts->at > sb.duration)
+              throw InputError("--at", numberText(*opts->at),
+                               "after the end: the animation lasts " + numberText(sb.duration) + " s");
             try {
               if (stopRequested()) throw Interrupted{};
               render::AnimationRenderer animation(p, g, sb, ao);
+              if (still) {
+                const double t = opts->at.value_or(sb.duration);
+                render::writePng(animation.frame(t), opts->out);
+                std::cout << "wrote " << opts->out << ": the frame at " << numberText(t) << " s of "
+                          << numberText(sb.duration) << " s\n";
+                return kOk;
+              }
               const auto started = std::chrono::steady_clock::now();
               auto elapsed = [&] {
                 return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
