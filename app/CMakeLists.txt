@@ -44,6 +44,7 @@ add_library(asmplan_app_full STATIC
   PaperReport.cpp
   RenderCommand.cpp
   ReproduceCommand.cpp
+  Scenes.cpp
   ScheduleChart.cpp
   ViewCommand.cpp
   ViewerScript.cpp

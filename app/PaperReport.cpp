@@ -14,6 +14,7 @@
 #include "app/DiagramRequest.hpp"
 #include "app/PlanSelection.hpp"
 #include "app/ProductArgument.hpp"
+#include "app/Scenes.hpp"
 #include "app/ThreadCount.hpp"
 #include "app/ScheduleChart.hpp"
 #include "core/graph/AndOrGraphBuilder.hpp"
@@ -28,6 +29,7 @@
 #include "core/search/PlanSearch.hpp"
 #include "core/scheduling/PrecedenceDiagram.hpp"
 #include "core/graph/ProductAnalysis.hpp"
+#include "core/io/ImportedPlanning.hpp"
 #include "core/io/ProductImport.hpp"
 #include "core/scheduling/RepresentationComparison.hpp"
 #include "core/counting/StateGraph.hpp"
@@ -235,11 +237,7 @@ class Report {
   }
 
   std::string renderCommand(const std::string& file, const DiagramRequest& r, const std::string& title) const {
-    std::string c = "asmplan render " + simple();
-    for (const auto& h : r.highlights) c += " --highlight " + quoted(h);
-    if (!r.tree.empty()) c += " --tree " + quoted(r.tree);
-    if (!title.empty()) c += " --title " + quoted(title);
-    return c + " --out " + file;
+    return renderScene(file, {simple()}, r, title).commandLine(file);
   }
 
   void figureFour() {
@@ -261,7 +259,7 @@ class Report {
         << " nodes and " << states->edges.size() << " edges against the AND/OR graph's " << counts_.nodes
         << " nodes and " << counts_.hyperarcs << " hyperarcs; its paths from the single parts to the whole "
         << "product are the " << states->countPaths().str() << " assembly sequences.\n\n"
-        << shellBlock({"asmplan render " + simple() + " --states --out fig04-state-graph.png",
+        << shellBlock({Scene{"", {"render", simple(), "--states"}, "", {}}.commandLine("fig04-state-graph.png"),
                        "asmplan graph " + simple() + " --json --states    # the same, as JSON"})
         << "![The graph of assembly states of the simple product](fig04-state-graph.png)\n\n";
   }
@@ -489,32 +487,28 @@ class Report {
       return row;
     }
     row.parts = imported.product.partCount();
-    if (imported.components.size() > 1) {
+    ImportedPlanningOptions po;
+    po.flatSplits = kFlatSplits;
+    po.threads = threadCount();
+    const ImportedPlanning planned = planImported(imported, po);
+    if (planned.components > 1) {
       row.how = "imported";
-      row.noPlan = "its contact graph has " + std::to_string(imported.components.size()) + " components";
+      row.noPlan = "its contact graph has " + std::to_string(planned.components) + " components";
       return row;
     }
-    Product product = imported.product;
-    row.how = "imported, planned flat";
-    if (estimateCandidateSplits(product).splits > kFlatSplits) {
-      const ProductAnalysis flat(product, threadCount());
-      const ClusterProposal c = proposeClusters(flat);
-      for (const auto& s : c.subassemblies) product.subassemblies.push_back(s.set);
-      for (const auto& s : c.interchangeable) product.interchangeable.push_back(s.set);
-      auto count = [](std::size_t n, const char* one, const char* many) {
-        return std::to_string(n) + " " + (n == 1 ? one : many);
-      };
-      row.how = "imported, clustered (" + count(c.subassemblies.size(), "subassembly", "subassemblies") + ", " +
-                count(c.interchangeable.size(), "group", "groups") + ")";
-    }
-    const ProductAnalysis analysis(std::move(product), threadCount());
-    const BuildResult built = analysis.buildGraph();
+    auto count = [](std::size_t n, const char* one, const char* many) {
+      return std::to_string(n) + " " + (n == 1 ? one : many);
+    };
+    row.how = planned.clustered ? "imported, clustered (" + count(planned.subassemblies, "subassembly", "subassemblies") +
+                                      ", " + count(planned.groups, "group", "groups") + ")"
+                                : "imported, planned flat";
+    const BuildResult& built = planned.built;
     if (built.status != BuildStatus::Complete) {
       row.noPlan = buildMessage(built);
       return row;
     }
     row.size = storageComparison(built.graph);
-    if (row.size.precedence.items.is_zero()) row.noPlan = noPlanReason(analysis.product(), built.graph);
+    if (row.size.precedence.items.is_zero()) row.noPlan = noPlanReason(planned.analysis->product(), built.graph);
     return row;
   }
 
@@ -609,19 +603,19 @@ class Report {
 
   void animations() {
     say("the animations");
-    const std::string size = " --width " + std::to_string(kGifWidth) + " --height " + std::to_string(kGifHeight) +
-                             " --fps " + std::to_string(static_cast<int>(kGifFps));
+    const std::vector<std::string> size{"--width", std::to_string(kGifWidth), "--height", std::to_string(kGifHeight),
+                                        "--fps", std::to_string(static_cast<int>(kGifFps))};
     animation("best-plan.gif", "best");
     animation("recovery.gif", std::string("recover:") + kBrokenState, kBrokenBlock);
     md_ << "## Animations\n\n"
         << "The best plan, played on the 3D product:\n\n"
-        << shellBlock({"asmplan animate " + simple() + " --plan best" + size + " --out best-plan.gif"})
+        << shellBlock({animateScene("", {simple()}, "best", "", size).commandLine("best-plan.gif")})
         << "![The best plan](best-plan.gif)\n\n"
         << "The recovery of Fig. 14: the animation starts with " << kBrokenBlock
         << " assembled and the handle beside it; it falls apart, leaving the configuration {" << kBrokenState
         << "}; then the joins finish the product:\n\n"
-        << shellBlock({"asmplan animate " + simple() + " --plan " + quoted(std::string("recover:") + kBrokenState) +
-                       " --broken " + kBrokenBlock + size + " --out recovery.gif"})
+        << shellBlock({animateScene("", {simple()}, std::string("recover:") + kBrokenState, kBrokenBlock, size)
+                           .commandLine("recovery.gif")})
         << "![The recovery](recovery.gif)\n";
   }
 

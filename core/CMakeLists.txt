@@ -63,6 +63,7 @@ add_library(asmplan_core STATIC
   animation/StoryCaption.cpp
   animation/Storyboard.cpp
   io/GraphJson.cpp
+  io/ImportedPlanning.cpp
   io/PlanJson.cpp
   io/PoseJson.cpp
   io/ProductImport.cpp

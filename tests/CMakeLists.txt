@@ -11,6 +11,7 @@ add_executable(asmplan_core_tests
   core/CadAssemblyTest.cpp
   core/ClusterProposalTest.cpp
   core/HierarchyTest.cpp
+  core/ImportedPlanningTest.cpp
   core/InterferenceTest.cpp
   core/InterlockTest.cpp
   core/GreedyDisassemblyTest.cpp
@@ -69,7 +70,7 @@ gtest_discover_tests(asmplan_app_tests PROPERTIES LABELS app DISCOVERY_TIMEOUT 6
 
 # Renderer tests: headless GL on OSMesa (label gl), golden images in tests/golden.
 pkg_check_modules(LIBAV_TESTS REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
-add_executable(asmplan_render_tests render/GoldenTest.cpp render/LayoutCrossingsTest.cpp render/AnimationTest.cpp render/ViewerTest.cpp render/PaperFiguresTest.cpp support/GoldenImage.cpp)
+add_executable(asmplan_render_tests render/GoldenTest.cpp render/SceneGoldenTest.cpp render/LayoutCrossingsTest.cpp render/AnimationTest.cpp render/ViewerTest.cpp render/PaperFiguresTest.cpp support/GoldenImage.cpp)
 target_link_libraries(asmplan_render_tests PRIVATE asmplan_test_support asmplan_app_full PkgConfig::LIBAV_TESTS GTest::gtest_main)
 target_compile_definitions(asmplan_render_tests PRIVATE ASMPLAN_BINARY="$<TARGET_FILE:asmplan>")
 add_dependencies(asmplan_render_tests asmplan)

@@ -30,22 +30,6 @@ render::AnimationOptions small() {
   return o;
 }
 
-render::Image frameAt(const std::string& spec, double share) {
-  const auto scene = app::animationScene(g(), p(), spec);
-  EXPECT_EQ(scene.reason, "");
-  auto o = small();
-  o.title = scene.title;
-  render::AnimationRenderer a(p(), g(), scene.storyboard, o);
-  return a.frame(scene.storyboard.duration * share);
-}
-
-TEST(AnimationGolden, BestPlanMidway) { EXPECT_TRUE(test::matchesGolden(frameAt("best", 0.45), "animate-best")); }
-TEST(AnimationGolden, ReleaseTheStick) {
-  EXPECT_TRUE(test::matchesGolden(frameAt("release:stick", 0.9), "animate-release-stick"));
-}
-TEST(AnimationGolden, RecoveryAfterTheFall) {
-  EXPECT_TRUE(test::matchesGolden(frameAt("recover:cap+stick,receptacle,handle", 0.3), "animate-recover"));
-}
 
 // The rows of a frame in which something other than the background is drawn.
 double drawnHeightShare(const render::Image& img) {
@@ -85,19 +69,6 @@ TEST(AnimationCamera, FollowsTheStepsSoThatThePartsFillHalfTheFrame) {
   }
 }
 
-TEST(AnimationGolden, SplitLayoutWithTheDiagram) {
-  const auto scene = app::animationScene(g(), p(), "best");
-  render::AnimationOptions o;
-  o.width = 960;
-  o.height = 540;
-  o.split = true;
-  o.title = scene.title;
-  render::AnimationRenderer a(p(), g(), scene.storyboard, o);
-  const auto img = a.frame(scene.storyboard.duration * 0.45);
-  EXPECT_EQ(img.width, 960);
-  EXPECT_EQ(img.height, 540);
-  EXPECT_TRUE(test::matchesGolden(img, "animate-split"));
-}
 
 struct Probe {
   std::string codec;

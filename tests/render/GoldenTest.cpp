@@ -1,5 +1,7 @@
-// The renderer's golden images: each scene is drawn, compared with its
-// golden under tests/golden, and drawn twice to show that the pixels repeat.
+// The renderer's golden images drawn from code: a thumbnail, and the fonts
+// every golden is drawn with. The scenes a command draws are compared with
+// their goldens in SceneGoldenTest.cpp; here a diagram is drawn twice to show
+// that its pixels repeat.
 #include <filesystem>
 #include <fstream>
 
@@ -54,30 +56,8 @@ TEST(Golden, DrawnWithTheRecordedFonts) {
   std::filesystem::remove(cut);
 }
 
-TEST(Golden, SimpleDiagramWithTheBestTrees) {
-  const auto img = simpleDiagram({"best"});
-  EXPECT_TRUE(test::matchesGolden(img, "simple-best"));
-  EXPECT_EQ(img.rgba, simpleDiagram({"best"}).rgba) << "pixels differ from one run to the next";
-}
-
-TEST(Golden, SimpleDiagramReleasingTheStick) { EXPECT_TRUE(test::matchesGolden(simpleDiagram({"release:stick"}), "simple-release-stick")); }
-
-TEST(Golden, SimpleDiagramRecovering) {
-  EXPECT_TRUE(test::matchesGolden(simpleDiagram({"recover:cap+stick,receptacle,handle"}), "simple-recover"));
-}
-
-TEST(Golden, OneTreeAlone) {
-  const auto& g = test::simpleGraph();
-  const auto& p = test::simpleAnalysis().product();
-  EXPECT_TRUE(test::matchesGolden(render::renderDiagramImage(p, g, scene(g, p, {{}, "best"})), "simple-best-tree"));
-}
-
-TEST(Golden, SyntheticGraph) {
-  ProductAnalysis a(syntheticProduct("chain:5"));
-  const auto built = a.buildGraph();
-  EXPECT_TRUE(test::matchesGolden(
-      render::renderDiagramImage(a.product(), built.graph, scene(built.graph, a.product(), {{"tree:3,4,13,17"}, ""})),
-      "chain5-tree"));
+TEST(Golden, DiagramPixelsRepeat) {
+  EXPECT_EQ(simpleDiagram({"best"}).rgba, simpleDiagram({"best"}).rgba) << "pixels differ from one run to the next";
 }
 
 TEST(Golden, Thumbnail) {

@@ -1,7 +1,7 @@
 // The two figures besides the AND/OR diagram: the graph of assembly states of
-// the example product and the bar chart of workstation actions, each
-// compared with its golden under tests/golden, with checks of their
-// geometry (layers, labels clear of boxes and of each other, edges clear of
+// the example product (its golden is a scene's, SceneGoldenTest.cpp) and the
+// bar chart of workstation actions (compared with its golden here), with
+// checks of their geometry (layers, labels clear of boxes and of each other, edges clear of
 // boxes) that do not depend on pixels.
 #include <gtest/gtest.h>
 
@@ -104,7 +104,6 @@ TEST(PaperFigures, SimpleStateGraphImage) {
   EXPECT_LT(img.width, 2400);
   EXPECT_GT(img.height, 500);
   EXPECT_LT(img.height, 2000);
-  EXPECT_TRUE(test::matchesGolden(img, "simple-state-graph"));
   EXPECT_EQ(img.rgba, render::renderStateGraphImage(g, simpleStates(), {}).rgba) << "pixels differ between runs";
 }
 

@@ -1,5 +1,5 @@
-// The viewer: the tour and mouse scripts' screenshots against their goldens,
-// the windowed mode under Xvfb showing exactly what the headless one draws,
+// The viewer (the tour and mouse scripts' screenshots are scenes, compared
+// with their goldens in SceneGoldenTest.cpp): its keys and clicks, the windowed mode under Xvfb showing exactly what the headless one draws,
 // and script errors that exit 2 naming the line.
 #include <cstdlib>
 #include <filesystem>
@@ -113,26 +113,6 @@ TEST(Viewer, PanelsFollowScriptedActions) {
   EXPECT_EQ(click(45, 390), Lines{"schedule " + drawn});  // Schedule: the order drawn
   act("break cap+stick+receptacle+handle into cap+stick,receptacle,handle");
   EXPECT_EQ(click(253, 309), Lines{"break cap+stick+receptacle+handle into cap+stick,receptacle,handle"});  // Break
-}
-
-TEST(Viewer, TourScreenshotsMatchTheirGoldens) {
-  const auto dir = test::tempDir();
-  const std::string script = (test::sourceRoot() / "tests/scripts/simple-tour.view").string();
-  ASSERT_EQ(shell(view(script, dir / "shots", dir / "err")), 0) << test::readFile(dir / "err");
-  for (const std::string name : {"best-plan", "third-plan", "release-stick", "recover", "node-3", "explain-stick", "schedule"}) {
-    const auto img = render::readPng((dir / "shots" / (name + ".png")).string());
-    EXPECT_EQ(img.width, 1280);
-    EXPECT_TRUE(test::matchesGolden(img, "view-" + name));
-  }
-}
-
-// The widgets, orbit, zoom, pan and node clicks, by the mouse alone.
-TEST(Viewer, MouseScriptScreenshotsMatchTheirGoldens) {
-  const auto dir = test::tempDir();
-  const std::string script = (test::sourceRoot() / "tests/scripts/simple-mouse.view").string();
-  ASSERT_EQ(shell(view(script, dir / "shots", dir / "err")), 0) << test::readFile(dir / "err");
-  for (const std::string name : {"mouse-plan-2", "mouse-orbit", "mouse-diagram", "mouse-node", "mouse-schedule", "keyboard-schedule", "keyboard-bad-break"})
-    EXPECT_TRUE(test::matchesGolden(render::readPng((dir / "shots" / (name + ".png")).string()), "view-" + name));
 }
 
 // The window, on a virtual X server: the script's mouse actions travel
