@@ -26,9 +26,13 @@ add_library(asmplan_render STATIC
   diagram/DiagramLayout.cpp
   diagram/LayoutCrossings.cpp
   diagram/StateGraphDiagram.cpp
+  viewer/ColumnCamera.cpp
+  viewer/DiagramView.cpp
   viewer/PanelLayer.cpp
+  viewer/ProductView.cpp
   viewer/ScreenWindow.cpp
   viewer/Viewer.cpp
+  viewer/ViewerPanels.cpp
   video/Animation.cpp
   video/AnimationExport.cpp
   video/VideoWriter.cpp
