@@ -11,6 +11,7 @@
 #include <osg/LightSource>
 #include <osg/Material>
 
+#include "render/picture/Style.hpp"
 #include "render/viewer/ColumnCamera.hpp"
 
 namespace asmplan::render {
@@ -92,7 +93,7 @@ void ProductView::show(const ViewerContent& c) {
       m->setEmission(osg::Material::FRONT_AND_BACK, osg::Vec4(col[0] * glow, col[1] * glow, col[2] * glow, 1.0f));
       t->getOrCreateStateSet()->setAttributeAndModes(m.get(), osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE);
     };
-    if (sb.highlighted.test(i)) paint({1.0f, 0.55f, 0.1f}, 0.35f);  // the released part glows
+    if (sb.highlighted.test(i)) paint(style::kReleased, 0.35f);  // the released part glows
     std::array<float, 3> colour = p_.parts[static_cast<std::size_t>(i)].colour;
     for (const auto& [parts, tint] : c.tints)
       if (parts.test(i)) paint(tint, 0.2f), colour = tint;
@@ -240,7 +241,8 @@ void ProductView::placeCamera(const Storyboard& sb, double t, double top, double
   camera_->setViewMatrixAsLookAt(osg::Vec3d(eye.x(), eye.y(), eye.z()), osg::Vec3d(look.x(), look.y(), look.z()),
                                  osg::Vec3d(up.x(), up.y(), up.z()));
   camera_->setProjectionMatrixAsOrtho(-hw, hw, -hh, hh, radius_ * 1.0, radius_ * 7.0);
-  camera_->setClearColor(osg::Vec4(0.93f, 0.94f, 0.96f, 1.0f));
+  const auto& bg = style::kViewBackground;
+  camera_->setClearColor(osg::Vec4(bg[0], bg[1], bg[2], 1.0f));
 }
 
 // The parts between the camera and a part that the running step moves,

@@ -8,6 +8,7 @@
 #include <osg/Group>
 
 #include "render/gl/OffscreenRenderer.hpp"
+#include "render/picture/Style.hpp"
 #include "render/viewer/DiagramView.hpp"
 #include "render/viewer/PanelLayer.hpp"
 #include "render/viewer/ProductView.hpp"
@@ -70,7 +71,8 @@ struct Viewer::Impl {
     root->addChild(diagram.camera());
     panelLayer = std::make_unique<PanelLayer>(renderer, o.height, layout.s);
     root->addChild(panelLayer->camera());
-    renderer.camera()->setClearColor(osg::Vec4(0.86f, 0.87f, 0.90f, 1.0f));
+    const auto& bg = style::kFrameBackground;
+    renderer.camera()->setClearColor(osg::Vec4(bg[0], bg[1], bg[2], 1.0f));
   }
 
   void setContent(ViewerContent content) {

@@ -6,10 +6,13 @@
 #include <imgui.h>
 
 #include "core/animation/StoryCaption.hpp"
+#include "render/picture/Style.hpp"
 
 namespace asmplan::render {
 
 namespace {
+
+ImU32 imColour(const Colour& c) { return IM_COL32(c.r, c.g, c.b, c.a); }
 
 // Text broken at spaces into lines of at most `width` pixels in the
 // current font, the lines after the first indented; the last of `most`
@@ -201,18 +204,18 @@ void ViewerPanels::captionAndTimeline(const ViewerContent& c, Playhead& play, fl
     ImGui::PopStyleVar();
   }
   ImDrawList* dl = ImGui::GetForegroundDrawList();
-  dl->AddRectFilled(ImVec2(a0, y0), ImVec2(a1, y1), IM_COL32(255, 255, 255, 220), 4 * u);
+  dl->AddRectFilled(ImVec2(a0, y0), ImVec2(a1, y1), imColour(style::kTrack), 4 * u);
   int lane = 0;
   for (const auto& st : sb.steps) {
     const float a = a0 + static_cast<float>((a1 - a0) * st.start / T), b = a0 + static_cast<float>((a1 - a0) * st.end / T);
     const bool on = play.now >= st.start && play.now < st.end, done = play.now >= st.end;
-    const ImU32 col = on ? IM_COL32(230, 120, 0, 255) : done ? IM_COL32(120, 160, 210, 255) : IM_COL32(190, 195, 205, 255);
+    const ImU32 col = imColour(on ? style::kStepRunning : done ? style::kStepDone : style::kStepToCome);
     const float ya = y0 + 3 * u + static_cast<float>(lane % 2) * 5 * u;
     dl->AddRectFilled(ImVec2(a, ya), ImVec2(std::max(b, a + 2 * u), ya + 5 * u), col, 2 * u);
     ++lane;
   }
   const float px = a0 + static_cast<float>((a1 - a0) * play.now / T);
-  dl->AddLine(ImVec2(px, y0 - 3 * u), ImVec2(px, y1 + 3 * u), IM_COL32(40, 40, 40, 255), 2 * u);
+  dl->AddLine(ImVec2(px, y0 - 3 * u), ImVec2(px, y1 + 3 * u), imColour(style::kInk), 2 * u);
 }
 
 // One chart per plan representation: a lane per arm, a box per action
@@ -226,8 +229,6 @@ void ViewerPanels::armTimelines(const ViewerContent& c, float x0, float x1, floa
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const float lane = 15 * u, labelW = ImGui::CalcTextSize("arm 2 ").x;
   const float inner = ImGui::GetContentRegionAvail().x, room = inner - labelW;
-  const ImU32 colours[4] = {IM_COL32(120, 150, 190, 255), IM_COL32(150, 90, 170, 255), IM_COL32(60, 150, 100, 255),
-                            IM_COL32(230, 120, 0, 255)};
   ImFont* font = ImGui::GetFont();
   const float pad = 4 * u;
   auto textWidth = [&](float size, const std::string& t) { return font->CalcTextSizeA(size, 1e9f, 0.0f, t.c_str()).x; };
@@ -253,9 +254,9 @@ void ViewerPanels::armTimelines(const ViewerContent& c, float x0, float x1, floa
     const ImVec2 at = ImGui::GetCursorScreenPos();
     for (int a = 0; a < ch.arms; ++a) {
       const float y = at.y + static_cast<float>(a) * lane;
-      dl->AddText(ImVec2(at.x, y + (lane - ImGui::GetFontSize()) / 2), IM_COL32(90, 90, 90, 255),
+      dl->AddText(ImVec2(at.x, y + (lane - ImGui::GetFontSize()) / 2), imColour(style::kNote),
                   ("arm " + std::to_string(a + 1)).c_str());
-      dl->AddLine(ImVec2(at.x + labelW, y + lane - 1), ImVec2(at.x + inner, y + lane - 1), IM_COL32(215, 215, 220, 255));
+      dl->AddLine(ImVec2(at.x + labelW, y + lane - 1), ImVec2(at.x + inner, y + lane - 1), imColour(style::kLane));
     }
     float x = at.x + labelW;
     for (const auto& act : ch.actions) {
@@ -265,12 +266,12 @@ void ViewerPanels::armTimelines(const ViewerContent& c, float x0, float x1, floa
       const auto [lo, hi] = std::minmax_element(act.arms.begin(), act.arms.end());
       const float bx = x - cell + 1, bw = cell - 2;
       const float by = at.y + static_cast<float>(*lo) * lane + 1, bh = static_cast<float>(*hi - *lo + 1) * lane - 3;
-      dl->AddRectFilled(ImVec2(bx, by), ImVec2(bx + bw, by + bh), colours[act.kind], 3 * u);
+      dl->AddRectFilled(ImVec2(bx, by), ImVec2(bx + bw, by + bh), imColour(style::kActions[act.kind]), 3 * u);
       std::string label = act.label;  // cut only when the chart is too long for the smallest type
       while (!label.empty() && textWidth(size, label) > bw - u) label.pop_back();
       if (!label.empty())
         dl->AddText(font, size, ImVec2(bx + (bw - textWidth(size, label)) / 2, by + (bh - size) / 2),
-                    IM_COL32(255, 255, 255, 255), label.c_str());
+                    imColour(style::kWhite), label.c_str());
     }
     ImGui::Dummy(ImVec2(inner, static_cast<float>(ch.arms) * lane + 6 * u - ImGui::GetStyle().ItemSpacing.y));
   }
@@ -281,7 +282,7 @@ void ViewerPanels::armTimelines(const ViewerContent& c, float x0, float x1, floa
     const ImVec2 q = ImGui::GetCursorScreenPos();
     const float side = ImGui::GetFontSize() * 0.8f;
     dl->AddRectFilled(ImVec2(q.x, q.y + (ImGui::GetFontSize() - side) / 2),
-                      ImVec2(q.x + side, q.y + (ImGui::GetFontSize() + side) / 2), colours[k], 2 * u);
+                      ImVec2(q.x + side, q.y + (ImGui::GetFontSize() + side) / 2), imColour(style::kActions[static_cast<std::size_t>(k)]), 2 * u);
     ImGui::Dummy(ImVec2(side + 2 * u, ImGui::GetFontSize()));
     ImGui::SameLine();
     ImGui::TextUnformatted(names[k]);
