@@ -52,8 +52,6 @@ namespace fs = std::filesystem;
 constexpr const char* kReleased = "stick";
 constexpr const char* kBrokenState = "cap+stick,receptacle,handle";
 constexpr const char* kBrokenBlock = "cap+stick+receptacle";  // what fell apart into cap+stick and receptacle
-constexpr const char* kFixedSequence = "cap|receptacle; cap+receptacle|stick; cap+receptacle+stick|handle";
-constexpr const char* kPrecedence = "cap-receptacle < receptacle-handle; stick-receptacle < receptacle-handle";
 // Table V: a product of ../shared/data is planned flat when the whole product
 // has at most this many candidate splits (estimated), else in the
 // subassemblies `asmplan cluster --write` proposes.
@@ -416,8 +414,8 @@ class Report {
   void tableFour() {
     say("Table IV: opportunistic scheduling, 24 arrival orders");
     const JoinIndex joins(g_);
-    const FixedSequence seq = parseFixedSequence(p(), joins, kFixedSequence, "fixed sequence");
-    const PrecedenceDiagram diagram = parsePrecedenceDiagram(p(), kPrecedence, "precedence diagram");
+    const FixedSequence seq = parseFixedSequence(p(), joins, kSimpleFixedSequence, "fixed sequence");
+    const PrecedenceDiagram diagram = parsePrecedenceDiagram(p(), kSimplePrecedence, "precedence diagram");
     RepresentationComparison reps(g_, p(), joins, seq, diagram, 2, 5000000);
     const auto orders = allOrders(p().partCount());
     std::vector<std::array<std::optional<int>, 3>> actions(orders.size());
@@ -428,12 +426,12 @@ class Report {
            "action (acquire, buffer, retrieve, mate) counts one. For each of the " << orders.size()
         << " arrival orders, the least number of actions that completes the product when the order is known, "
            "with three plan representations:\n\n"
-        << "- the fixed sequence `" << kFixedSequence << "` (only its next mate is allowed);\n"
-        << "- the precedence diagram `" << kPrecedence << "` (a mate that establishes exactly one new diagram "
+        << "- the fixed sequence `" << kSimpleFixedSequence << "` (only its next mate is allowed);\n"
+        << "- the precedence diagram `" << kSimplePrecedence << "` (a mate that establishes exactly one new diagram "
            "liaison, once that liaison's predecessors are established);\n"
         << "- the AND/OR graph (any hyperarc whose children are the two held subassemblies).\n\n"
-        << shellBlock({"asmplan schedule " + simple() + " --fixed " + quoted(kFixedSequence) + " \\",
-                       "    --precedence " + quoted(kPrecedence) + " --chart table4-average-actions.png"})
+        << shellBlock(scheduleChartScene("", {simple()}, kSimpleFixedSequence, kSimplePrecedence)
+                          .commandLines("table4-average-actions.png", "--precedence"))
         << "| arrival order | fixed sequence | precedence diagram | AND/OR graph |\n| --- | ---: | ---: | ---: |\n";
     long long sum[3] = {0, 0, 0}, done[3] = {0, 0, 0};
     for (std::size_t o = 0; o < orders.size(); ++o) {

@@ -43,7 +43,18 @@ std::string shellWord(const std::string& word) {
 std::string Scene::arguments(const std::string& out) const {
   std::string line;
   for (const auto& w : words) line += shellWord(w) + " ";
-  return line + "--out " + shellWord(out);
+  return line + outFlag + " " + shellWord(out);
+}
+
+std::vector<std::string> Scene::commandLines(const std::string& out, const std::string& breakBefore) const {
+  std::vector<std::string> lines{"asmplan"};
+  std::vector<std::string> all = words;
+  all.insert(all.end(), {outFlag, out});
+  for (const auto& w : all) {
+    if (w == breakBefore) lines.back() += " \\", lines.emplace_back("   ");
+    lines.back() += " " + shellWord(w);
+  }
+  return lines;
 }
 
 Scene renderScene(const std::string& name, const std::vector<std::string>& product, const DiagramRequest& r,
@@ -63,6 +74,15 @@ Scene animateScene(const std::string& name, const std::vector<std::string>& prod
   s.words.insert(s.words.end(), {"--plan", plan});
   if (!broken.empty()) s.words.insert(s.words.end(), {"--broken", broken});
   s.words.insert(s.words.end(), options.begin(), options.end());
+  return s;
+}
+
+Scene scheduleChartScene(const std::string& name, const std::vector<std::string>& product,
+                         const std::string& fixed, const std::string& precedence) {
+  Scene s{name, {"schedule"}, name + ".png", {}};
+  s.words.insert(s.words.end(), product.begin(), product.end());
+  s.words.insert(s.words.end(), {"--fixed", fixed, "--precedence", precedence});
+  s.outFlag = "--chart";
   return s;
 }
 
@@ -96,6 +116,10 @@ const std::vector<Scene>& goldenScenes() {
     s.push_back(screenshots("view-mouse", {"view", kSimple, "--script", "tests/scripts/simple-mouse.view"}, "view-",
                             {"mouse-plan-2", "mouse-orbit", "mouse-diagram", "mouse-node", "mouse-schedule",
                              "keyboard-schedule", "keyboard-bad-break"}));
+    // The report's chart of Table IV (docs/paper), as `asmplan reproduce` writes it too.
+    Scene chart = scheduleChartScene("table4-average-actions", simple, kSimpleFixedSequence, kSimplePrecedence);
+    chart.goldens = {{chart.output, "docs/paper/" + chart.output}};
+    s.push_back(chart);
     // The README's animation.
     Scene gif = animateScene("readme-animation", simple, "best", "", {"--width", "640", "--height", "360", "--fps", "15"});
     gif.output = "simple-best.gif";

@@ -84,5 +84,13 @@ TEST(Scenes, CommandLinesQuoteWhatAShellWouldSplit) {
             "asmplan render \"my product\" --highlight best --highlight \"release:stick\" --title \"a title\" --out x.png");
 }
 
+TEST(Scenes, CommandLinesBreakBeforeAWord) {
+  const Scene s = app::scheduleChartScene("c", {"p"}, "a|b", "a-b < b-c");
+  EXPECT_EQ(s.commandLine("c.png"), "asmplan schedule p --fixed \"a|b\" --precedence \"a-b < b-c\" --chart c.png");
+  EXPECT_EQ(s.commandLines("c.png", "--precedence"),
+            (std::vector<std::string>{"asmplan schedule p --fixed \"a|b\" \\", "    --precedence \"a-b < b-c\" --chart c.png"}));
+  EXPECT_EQ(s.commandLines("c.png", "--absent"), std::vector<std::string>{s.commandLine("c.png")});
+}
+
 }  // namespace
 }  // namespace asmplan
