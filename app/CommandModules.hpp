@@ -44,6 +44,12 @@ inline constexpr int kNeedsFullModule = -1;
 inline constexpr const char* kModuleEntry = "asmplan_main";
 inline constexpr const char* kPlanningModule = "asmplan-plan.so";
 inline constexpr const char* kFullModule = "asmplan-full.so";
+// The mesh reader through assimp (core/mesh/AssimpReader.hpp), beside the
+// two modules, which load it at the first mesh file they do not read
+// themselves (app/AssimpOnDemand.cpp); it exports kAssimpEntry, a function
+// returning the reader: const asmplan::MeshFileReader* ().
+inline constexpr const char* kAssimpModule = "asmplan-assimp.so";
+inline constexpr const char* kAssimpEntry = "asmplan_assimp_reader";
 // Where the modules are, from the folder of the asmplan binary: the build
 // tree and an installed prefix alike (bin/asmplan, lib/asmplan/*.so).
 inline constexpr const char* kModuleFolder = "../lib/asmplan";

@@ -10,6 +10,7 @@ add_library(asmplan_core STATIC
   mesh/ContactDetection.cpp
   mesh/FastenerDetection.cpp
   mesh/MeshErosion.cpp
+  mesh/AssimpReader.cpp
   mesh/MeshLoader.cpp
   mesh/PlainObj.cpp
   mesh/PlyLayout.cpp
@@ -70,6 +71,10 @@ add_library(asmplan_core STATIC
   io/ProductLoader.cpp
 )
 add_library(asmplan::core ALIAS asmplan_core)
+# The reader through assimp is an archive member of its own: the command
+# line's modules define assimpReader() themselves (app/AssimpOnDemand.cpp),
+# so the linker leaves this member, and libassimp, out of them.
+set_source_files_properties(mesh/AssimpReader.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 find_package(Threads REQUIRED)  # the blocking relation is computed on every core
 # Inside the build, "core/graph/AndOrGraph.hpp" from the repository root;
 # installed, <asmplan/core/graph/AndOrGraph.hpp> (the headers' own includes

@@ -10,7 +10,18 @@
 #include <unordered_map>
 #include <vector>
 
+// assimp's number parser, from its header alone. Its one call into the
+// library, a warning on integer overflow, goes to assimp's default logger,
+// which asmplan never creates (it is then a null logger): compiled out
+// here, so that reading a plain file needs nothing of libassimp, and the
+// command line's modules load assimp only for the files that need it
+// (core/mesh/AssimpReader.hpp). Logger.hpp's include guard keeps this
+// definition when fast_atof.h includes it again.
+#include <assimp/Logger.hpp>
+#undef ASSIMP_LOG_WARN
+#define ASSIMP_LOG_WARN(...) static_cast<void>(0)
 #include <assimp/fast_atof.h>
+#undef ASSIMP_LOG_WARN
 
 namespace asmplan {
 

@@ -572,5 +572,40 @@ TEST(CliImport, BoxesSideBySide) {
     EXPECT_EQ(e.path().filename().string().find(".partial-"), std::string::npos) << e.path();
 }
 
+// The shared objects a command loads (the dynamic loader's own report):
+// the planning module reads plain OBJ meshes without assimp, and opens the
+// assimp module (app/AssimpOnDemand.cpp) at the first mesh it cannot read
+// itself, whose errors then read as any mesh error.
+std::string loadedObjects(const std::string& args) {
+  const auto dir = test::tempDir();
+  const Outcome r = run(args, "LD_DEBUG=files LD_DEBUG_OUTPUT=" + (dir / "ld").string());
+  EXPECT_EQ(r.code, 0) << args << "\n" << r.err;
+  std::string all;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().filename().string().rfind("ld.", 0) == 0) all += test::readFile(e.path());
+  return all;
+}
+
+TEST(CliModules, AssimpIsLoadedOnlyForTheMeshesThatNeedIt) {
+  const std::string plain = loadedObjects("count " + test::simple() + " --json");
+  EXPECT_NE(plain.find("asmplan-plan.so"), std::string::npos);
+  EXPECT_EQ(plain.find("libassimp"), std::string::npos) << "the simple product's meshes are plain OBJ files";
+  EXPECT_EQ(plain.find("asmplan-assimp.so"), std::string::npos);
+  EXPECT_EQ(plain.find("libOSMesa"), std::string::npos);
+  EXPECT_EQ(loadedObjects("--help").find("libassimp"), std::string::npos);
+  const auto dir = test::tempDir();
+  test::writeFile(dir / "meshes" / "left.stl", boxStl({0, 0, 0}, {10, 10, 10}));
+  test::writeFile(dir / "meshes" / "right.stl", boxStl({10, 0, 0}, {20, 10, 10}));
+  ASSERT_EQ(run("import " + (dir / "meshes").string() + " --out " + (dir / "p").string()).code, 0);
+  const std::string stl = loadedObjects("count " + (dir / "p").string() + " --json");
+  EXPECT_NE(stl.find("asmplan-assimp.so"), std::string::npos);
+  EXPECT_NE(stl.find("libassimp"), std::string::npos);
+  // An STL file assimp cannot read: its message, exit code 2.
+  test::writeFile(dir / "p" / "meshes" / "left.stl", "solid x\nendsolid x\n");
+  const Outcome bad = run("count " + (dir / "p").string());
+  EXPECT_EQ(bad.code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("mesh \"meshes/left.stl\": cannot read the mesh"), std::string::npos) << bad.err;
+}
+
 }  // namespace
 }  // namespace asmplan
