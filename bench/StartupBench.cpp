@@ -83,6 +83,27 @@ const std::string kSimple = std::string(ASMPLAN_SOURCE_DIR) + "/assets/products/
   BENCHMARK_CAPTURE(BM_Process, name, std::vector<std::string>{__VA_ARGS__})                       \
       ->UseManualTime()->Repetitions(10)->ReportAggregatesOnly(true)->Iterations(1)->Unit(benchmark::kMillisecond)
 
+// A product whose meshes are STL files, which the planning module reads
+// through the assimp module it opens on demand (app/AssimpOnDemand.cpp):
+// the pen of ../shared/data, imported once into a temporary folder, untimed.
+void BM_CountStlProduct(benchmark::State& state) {
+  const auto source = std::filesystem::path(ASMPLAN_SOURCE_DIR) / "../shared/data/aplan/001_bourjault_pen_simple";
+  const auto product = std::filesystem::temp_directory_path() / ("asmplan-startup-pen-" + std::to_string(getpid()));
+  if (!std::filesystem::exists(source)) {
+    state.SkipWithError("no ../shared/data beside the repository");
+    return;
+  }
+  if (runAsmplan({"import", source.string(), "--out", product.string(), "--no-check", "--replace"}) != 0) {
+    state.SkipWithError("the import of the pen failed");
+    return;
+  }
+  BM_Process(state, {"count", product.string(), "--json"});
+  std::filesystem::remove_all(product);
+}
+BENCHMARK(BM_CountStlProduct)
+    ->Name("BM_Process/count_pen_stl_json")
+    ->UseManualTime()->Repetitions(10)->ReportAggregatesOnly(true)->Iterations(1)->Unit(benchmark::kMillisecond);
+
 ASMPLAN_PROCESS(help, "--help");
 ASMPLAN_PROCESS(version, "--version");
 ASMPLAN_PROCESS(count_simple_json, "count", kSimple, "--json");
