@@ -60,8 +60,6 @@ constexpr double kFlatSplits = 1e5;
 constexpr int kGifWidth = 640, kGifHeight = 360;
 constexpr double kGifFps = 10;
 
-std::string quoted(const std::string& s) { return "\"" + s + "\""; }
-
 std::string shellBlock(const std::vector<std::string>& commands) {
   std::string s = "```sh\n";
   for (const auto& c : commands) s += c + "\n";
@@ -406,7 +404,7 @@ class Report {
       md_ << " (" << steps << ")";
     }
     md_ << ". The blocks of the configuration are marked; the recovery tree is highlighted.\n\n"
-        << shellBlock({"asmplan plan " + simple() + " --from " + quoted(kBrokenState),
+        << shellBlock({"asmplan plan " + simple() + " --from " + shellWord(kBrokenState),
                        renderCommand("fig14-recovery.png", req, title)})
         << "![Recovery from cap+stick, receptacle, handle](fig14-recovery.png)\n\n";
   }
