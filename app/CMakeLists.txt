@@ -8,6 +8,7 @@ add_library(asmplan_app STATIC
   BlockingCommand.cpp
   BuildMessage.cpp
   ClusterCommand.cpp
+  CommandCache.cpp
   CommandLine.cpp
   CommandLineModel.cpp
   CompletionCommand.cpp

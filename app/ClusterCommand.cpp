@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/Command.hpp"
+#include "app/CommandCache.hpp"
 #include "app/ThreadCount.hpp"
 #include "app/ExitCodes.hpp"
 #include "app/NumberCheck.hpp"
@@ -72,7 +73,7 @@ Command addClusterCommand(CLI::App& app) {
             p.subassemblies.clear();
             p.interchangeable.clear();
             const double before = estimateCandidateSplits(p).splits;
-            const ProductAnalysis analysis(p, threadCount());
+            const ProductAnalysis analysis(p, threadCount(), commandCache());
             ClusterOptions co;
             co.maxUnits = opts->maxUnits;
             const ClusterProposal proposal = proposeClusters(analysis, co);

@@ -66,6 +66,8 @@ void writeManual(std::ostream& os, const std::vector<CommandModel>& commands, co
      << ".TP\n.B 3\nthe input is fine, but no plan exists; the message says why\n"
      << ".TP\n.B 130, 143\nstopped by Ctrl\\-C or SIGTERM; nothing half\\-written is left\n"
      << ".SH ENVIRONMENT\n.TP\n.B ASMPLAN_THREADS\nthe number of worker threads (default: one per processor)\n"
+     << ".TP\n.B ASMPLAN_CACHE\nthe folder of the blocking relations already computed, or \\fBoff\\fR "
+        "(default: $XDG_CACHE_HOME/asmplan, else ~/.cache/asmplan)\n"
      << ".SH EXAMPLES\n.nf\n"
      << "asmplan graph assets/products/simple\n"
      << "asmplan plan assets/products/simple \\-\\-all\n"

@@ -1,4 +1,5 @@
 #include "app/ProductArgument.hpp"
+#include "app/CommandCache.hpp"
 #include "app/ThreadCount.hpp"
 
 #include <iostream>
@@ -34,7 +35,7 @@ void printWarnings(const Product& p) {
 }
 
 std::unique_ptr<ProductAnalysis> ProductArgument::load() const {
-  return std::make_unique<ProductAnalysis>(loadProductOnly(), threadCount());
+  return std::make_unique<ProductAnalysis>(loadProductOnly(), threadCount(), commandCache());
 }
 
 }  // namespace asmplan::app

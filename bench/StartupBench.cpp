@@ -2,6 +2,10 @@
 // and exit, timed from outside (posix_spawn to waitpid), median of 10. Each
 // case also counts the shared libraries the process loaded, modules included
 // (the dynamic loader's own report, LD_DEBUG=files, taken once and untimed).
+// Without the cache of blocking relations (ASMPLAN_CACHE=off), so that each
+// run computes what it needs, except the cases named "cached": those read
+// the relation from a cache a first, untimed run filled, as a second
+// command on the same product does.
 #include <benchmark/benchmark.h>
 
 #include <fcntl.h>
@@ -47,9 +51,11 @@ int runAsmplan(const std::vector<std::string>& args, const std::vector<std::stri
 }
 
 // The shared objects the dynamic loader mapped for this command line.
-int loadedLibraries(const std::vector<std::string>& args) {
+int loadedLibraries(const std::vector<std::string>& args, std::vector<std::string> env) {
   const auto base = std::filesystem::temp_directory_path() / ("asmplan-startup-" + std::to_string(getpid()));
-  runAsmplan(args, {"LD_DEBUG=files", "LD_DEBUG_OUTPUT=" + base.string()});
+  env.push_back("LD_DEBUG=files");
+  env.push_back("LD_DEBUG_OUTPUT=" + base.string());
+  runAsmplan(args, env);
   std::set<std::string> files;
   for (const auto& e : std::filesystem::directory_iterator(base.parent_path())) {
     if (e.path().filename().string().rfind(base.filename().string() + ".", 0) != 0) continue;
@@ -64,23 +70,41 @@ int loadedLibraries(const std::vector<std::string>& args) {
   return static_cast<int>(files.size());
 }
 
-void BM_Process(benchmark::State& state, const std::vector<std::string>& args) {
+void BM_ProcessIn(benchmark::State& state, const std::vector<std::string>& args, const std::string& cache) {
+  const std::vector<std::string> env{"ASMPLAN_CACHE=" + cache};
+  if (cache != "off" && runAsmplan(args, env) != 0) {
+    state.SkipWithError("asmplan failed");
+    return;
+  }
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
-    const int code = runAsmplan(args);
+    const int code = runAsmplan(args, env);
     state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     if (code != 0) {
       state.SkipWithError("asmplan failed");
       return;
     }
   }
-  state.counters["libraries"] = loadedLibraries(args);
+  state.counters["libraries"] = loadedLibraries(args, env);
+}
+
+void BM_Process(benchmark::State& state, const std::vector<std::string>& args) { BM_ProcessIn(state, args, "off"); }
+
+// The same with a cache of its own, filled by a first run.
+void BM_ProcessCached(benchmark::State& state, const std::vector<std::string>& args) {
+  const auto cache = std::filesystem::temp_directory_path() / ("asmplan-startup-cache-" + std::to_string(getpid()));
+  BM_ProcessIn(state, args, cache.string());
+  std::filesystem::remove_all(cache);
 }
 
 const std::string kSimple = std::string(ASMPLAN_SOURCE_DIR) + "/assets/products/simple";
 
 #define ASMPLAN_PROCESS(name, ...)                                                                 \
   BENCHMARK_CAPTURE(BM_Process, name, std::vector<std::string>{__VA_ARGS__})                       \
+      ->UseManualTime()->Repetitions(10)->ReportAggregatesOnly(true)->Iterations(1)->Unit(benchmark::kMillisecond)
+
+#define ASMPLAN_PROCESS_CACHED(name, ...)                                                          \
+  BENCHMARK_CAPTURE(BM_ProcessCached, name, std::vector<std::string>{__VA_ARGS__})                 \
       ->UseManualTime()->Repetitions(10)->ReportAggregatesOnly(true)->Iterations(1)->Unit(benchmark::kMillisecond)
 
 // A product whose meshes are STL files, which the planning module reads
@@ -108,6 +132,8 @@ ASMPLAN_PROCESS(help, "--help");
 ASMPLAN_PROCESS(version, "--version");
 ASMPLAN_PROCESS(count_simple_json, "count", kSimple, "--json");
 ASMPLAN_PROCESS(plan_simple_json, "plan", kSimple, "--json");
+ASMPLAN_PROCESS_CACHED(count_simple_json_cached, "count", kSimple, "--json");
+ASMPLAN_PROCESS_CACHED(plan_simple_json_cached, "plan", kSimple, "--json");
 ASMPLAN_PROCESS(blocking_simple, "blocking", kSimple);
 ASMPLAN_PROCESS(count_complete16_json, "count", "--synthetic", "complete:16", "--json");
 ASMPLAN_PROCESS(count_chain400_json, "count", "--synthetic", "chain:400", "--json");

@@ -25,6 +25,7 @@ add_library(asmplan_core STATIC
   model/PartSetSyntax.cpp
   model/Product.cpp
   model/Synthetic.cpp
+  feasibility/BlockingCache.cpp
   feasibility/DirectionalBlocking.cpp
   feasibility/Directions.cpp
   feasibility/Interference.cpp

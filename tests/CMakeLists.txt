@@ -5,9 +5,15 @@ add_library(asmplan_test_support STATIC support/TestProducts.cpp support/BruteFo
 target_link_libraries(asmplan_test_support PUBLIC asmplan::core GTest::gtest)
 target_compile_definitions(asmplan_test_support PUBLIC ASMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The commands the tests run share one cache of blocking relations, in the
+# build (app/CommandCache.hpp): a user's own cache is neither read nor
+# written, and each product's relation is computed once per build.
+set(ASMPLAN_TEST_ENVIRONMENT "ASMPLAN_CACHE=${CMAKE_BINARY_DIR}/test-cache")
+
 # Core tests: no GL, no binaries; the sanitizer build runs these (label core).
 add_executable(asmplan_core_tests
   core/AndOrGraphTest.cpp
+  core/BlockingCacheTest.cpp
   core/CadAssemblyTest.cpp
   core/ClusterProposalTest.cpp
   core/HierarchyTest.cpp
@@ -60,13 +66,13 @@ add_test(NAME ConsumerOfTheInstalledPackage
 set_tests_properties(ConsumerOfTheInstalledPackage PROPERTIES LABELS app)
 
 # Tests of the executables and the committed assets.
-add_executable(asmplan_app_tests app/CliTest.cpp app/HugePagesTest.cpp app/CliConventionsTest.cpp app/PaperReportTest.cpp app/ClusterCliTest.cpp app/ErrorCatalogueTest.cpp app/ReproducibleOutputTest.cpp app/InterruptTest.cpp app/DocsTest.cpp app/RenderCliTest.cpp assets/SimpleProductMeshesTest.cpp assets/StepProductsTest.cpp assets/BoltedPlatesTest.cpp)
+add_executable(asmplan_app_tests app/CliTest.cpp app/CacheCliTest.cpp app/HugePagesTest.cpp app/CliConventionsTest.cpp app/PaperReportTest.cpp app/ClusterCliTest.cpp app/ErrorCatalogueTest.cpp app/ReproducibleOutputTest.cpp app/InterruptTest.cpp app/DocsTest.cpp app/RenderCliTest.cpp assets/SimpleProductMeshesTest.cpp assets/StepProductsTest.cpp assets/BoltedPlatesTest.cpp)
 target_link_libraries(asmplan_app_tests PRIVATE asmplan_test_support asmplan::render asmplan::cad GTest::gtest_main)
 target_compile_definitions(asmplan_app_tests PRIVATE
   ASMPLAN_BINARY="$<TARGET_FILE:asmplan>" ASMPLAN_MAKE_SIMPLE="$<TARGET_FILE:asmplan-make-simple>"
   ASMPLAN_MAKE_STEP="$<TARGET_FILE:asmplan-make-step>" ASMPLAN_MAKE_BOLTED="$<TARGET_FILE:asmplan-make-bolted>")
 add_dependencies(asmplan_app_tests asmplan asmplan_manual asmplan-make-simple asmplan-make-step asmplan-make-bolted)
-gtest_discover_tests(asmplan_app_tests PROPERTIES LABELS app DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(asmplan_app_tests PROPERTIES LABELS app ENVIRONMENT "${ASMPLAN_TEST_ENVIRONMENT}" DISCOVERY_TIMEOUT 60)
 
 # Renderer tests: headless GL on OSMesa (label gl), golden images in tests/golden.
 pkg_check_modules(LIBAV_TESTS REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
@@ -74,7 +80,7 @@ add_executable(asmplan_render_tests render/GoldenTest.cpp render/SceneGoldenTest
 target_link_libraries(asmplan_render_tests PRIVATE asmplan_test_support asmplan_app_full PkgConfig::LIBAV_TESTS GTest::gtest_main)
 target_compile_definitions(asmplan_render_tests PRIVATE ASMPLAN_BINARY="$<TARGET_FILE:asmplan>")
 add_dependencies(asmplan_render_tests asmplan)
-gtest_discover_tests(asmplan_render_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(asmplan_render_tests PROPERTIES LABELS gl ENVIRONMENT "${ASMPLAN_TEST_ENVIRONMENT}" DISCOVERY_TIMEOUT 60)
 
 # The fuzz targets' seeds and every input a fuzzing run ever crashed on,
 # replayed without libFuzzer (label core: the sanitizer build runs them too).

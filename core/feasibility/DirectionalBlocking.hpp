@@ -73,6 +73,8 @@ class DirectionalBlocking {
   }
 
  private:
+  friend class BlockingCache;  // reads and writes the fields below (core/feasibility/BlockingCache.hpp)
+
   int parts_ = 0, dirs_ = 0;
   std::vector<PartSet> blockers_;
   std::vector<std::pair<int, int>> overlaps_;

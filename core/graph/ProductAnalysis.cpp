@@ -4,10 +4,11 @@
 
 namespace asmplan {
 
-ProductAnalysis::ProductAnalysis(Product product, unsigned threads) : product_(std::move(product)), threads_(threads) {
+ProductAnalysis::ProductAnalysis(Product product, unsigned threads, const BlockingCache* cache)
+    : product_(std::move(product)), threads_(threads), cache_(cache) {
   if (product_.hasGeometry) {
     directions_ = candidateDirections(product_);
-    blocking_ = DirectionalBlocking::compute(product_, directions_, threads_);
+    computeBlocking();
   } else if (!product_.splitOverrides.empty()) {
     directions_ = candidateDirections(product_);
   }
@@ -16,7 +17,7 @@ ProductAnalysis::ProductAnalysis(Product product, unsigned threads) : product_(s
 }
 
 ProductAnalysis::ProductAnalysis(Product product, const ProductAnalysis& geometry)
-    : product_(std::move(product)), threads_(geometry.threads_) {
+    : product_(std::move(product)), threads_(geometry.threads_), cache_(geometry.cache_) {
   if (product_.hasGeometry) {
     directions_ = candidateDirections(product_);
     if (geometry.blocking_ && directions_.vectors == geometry.directions_.vectors) {
@@ -24,13 +25,18 @@ ProductAnalysis::ProductAnalysis(Product product, const ProductAnalysis& geometr
       if (product_.splitOverrides.empty() && geometry.product_.splitOverrides.empty())
         inseparable_ = geometry.inseparable_;
     } else {
-      blocking_ = DirectionalBlocking::compute(product_, directions_, threads_);
+      computeBlocking();
     }
   } else if (!product_.splitOverrides.empty()) {
     directions_ = candidateDirections(product_);
   }
   derive();
   if (!inseparable_) findInseparable();
+}
+
+void ProductAnalysis::computeBlocking() {
+  blocking_ = cache_ ? cache_->blocking(product_, directions_, threads_)
+                     : DirectionalBlocking::compute(product_, directions_, threads_);
 }
 
 void ProductAnalysis::findInseparable() {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/graph/AndOrGraphBuilder.hpp"
+#include "core/feasibility/BlockingCache.hpp"
 #include "core/feasibility/DirectionalBlocking.hpp"
 #include "core/feasibility/Directions.hpp"
 #include "core/model/Product.hpp"
@@ -23,9 +24,10 @@ namespace asmplan {
 class ProductAnalysis {
  public:
   // threads: for the blocking relation and the advice on inseparable pairs
-  // (the results are the same for any count).
-  explicit ProductAnalysis(Product product, unsigned threads = machineThreads());
-  // The same, with `geometry`'s threads, and its directions and blocking relation when the
+  // (the results are the same for any count). cache: where the blocking
+  // relation is looked up and kept (none: computed every time).
+  explicit ProductAnalysis(Product product, unsigned threads = machineThreads(), const BlockingCache* cache = nullptr);
+  // The same, with `geometry`'s threads and cache, and its directions and blocking relation when the
   // product's candidate directions are its: the caller promises the same
   // meshes, poses, liaisons and tolerance (a product that differs only in
   // its stability, subassemblies or groups), and saves the sweeps.
@@ -51,6 +53,7 @@ class ProductAnalysis {
   BuildResult buildGraph(const BuildOptions& options = {}) const;
 
  private:
+  void computeBlocking();
   void derive();  // feasibility and stability, from the directions and blocking
   void findInseparable();
 
@@ -62,6 +65,7 @@ class ProductAnalysis {
 
   Product product_;
   unsigned threads_;
+  const BlockingCache* cache_;
   DirectionSet directions_;
   std::optional<DirectionalBlocking> blocking_;
   std::unique_ptr<SplitFeasibility> feasibility_;

@@ -13,8 +13,9 @@ namespace {
 using test::Outcome;
 using test::run;
 
+// Without the cache: each run computes the blocking relation with its threads.
 Outcome runWithThreads(const std::string& threads, const std::string& args) {
-  return run(args, "ASMPLAN_THREADS=" + threads);
+  return run(args, "ASMPLAN_CACHE=off ASMPLAN_THREADS=" + threads);
 }
 
 // A product whose blocking relation has several directions to share out:
