@@ -34,34 +34,44 @@ std::vector<std::array<std::uint8_t, 3>> fitPalette(const std::vector<Image>& sa
     for (std::size_t i = 0; i < n; i += step) px.push_back({img.rgba[i * 4], img.rgba[i * 4 + 1], img.rgba[i * 4 + 2]});
   }
   if (px.empty()) px.push_back({0, 0, 0});
-  std::vector<std::pair<std::size_t, std::size_t>> boxes{{0, px.size()}};  // ranges of px
+  // Boxes are ranges of px, each with its channels' ranges, found once:
+  // only the box that is split has its pixels moved.
+  struct Box {
+    std::size_t lo, hi;
+    int range[3];
+  };
+  auto box = [&](std::size_t lo, std::size_t hi) {
+    Box b{lo, hi, {0, 0, 0}};
+    int mn[3] = {255, 255, 255}, mx[3] = {0, 0, 0};
+    for (std::size_t i = lo; i < hi; ++i)
+      for (int c = 0; c < 3; ++c) mn[c] = std::min<int>(mn[c], px[i][c]), mx[c] = std::max<int>(mx[c], px[i][c]);
+    for (int c = 0; c < 3; ++c) b.range[c] = mx[c] - mn[c];
+    return b;
+  };
+  std::vector<Box> boxes{box(0, px.size())};
   while (static_cast<int>(boxes.size()) < colours) {
     // Split the box with the widest channel range (that has 2+ pixels).
     int best = -1, bestChannel = 0, bestRange = -1;
     for (std::size_t b = 0; b < boxes.size(); ++b) {
-      const auto [lo, hi] = boxes[b];
-      if (hi - lo < 2) continue;
-      for (int c = 0; c < 3; ++c) {
-        int mn = 255, mx = 0;
-        for (std::size_t i = lo; i < hi; ++i) mn = std::min<int>(mn, px[i][c]), mx = std::max<int>(mx, px[i][c]);
-        if (mx - mn > bestRange) bestRange = mx - mn, best = static_cast<int>(b), bestChannel = c;
-      }
+      if (boxes[b].hi - boxes[b].lo < 2) continue;
+      for (int c = 0; c < 3; ++c)
+        if (boxes[b].range[c] > bestRange) bestRange = boxes[b].range[c], best = static_cast<int>(b), bestChannel = c;
     }
     if (best < 0 || bestRange <= 0) break;
-    const auto [lo, hi] = boxes[static_cast<std::size_t>(best)];
+    const std::size_t lo = boxes[static_cast<std::size_t>(best)].lo, hi = boxes[static_cast<std::size_t>(best)].hi;
     const std::size_t mid = lo + (hi - lo) / 2;
     std::nth_element(px.begin() + static_cast<std::ptrdiff_t>(lo), px.begin() + static_cast<std::ptrdiff_t>(mid),
                      px.begin() + static_cast<std::ptrdiff_t>(hi),
                      [c = bestChannel](const auto& a, const auto& b) { return a[c] < b[c]; });
-    boxes[static_cast<std::size_t>(best)] = {lo, mid};
-    boxes.emplace_back(mid, hi);
+    boxes[static_cast<std::size_t>(best)] = box(lo, mid);
+    boxes.push_back(box(mid, hi));
   }
   std::vector<std::array<std::uint8_t, 3>> pal;
-  for (const auto& [lo, hi] : boxes) {
+  for (const Box& b : boxes) {
     long sum[3] = {0, 0, 0};
-    for (std::size_t i = lo; i < hi; ++i)
+    for (std::size_t i = b.lo; i < b.hi; ++i)
       for (int c = 0; c < 3; ++c) sum[c] += px[i][c];
-    const long n = static_cast<long>(std::max<std::size_t>(1, hi - lo));
+    const long n = static_cast<long>(std::max<std::size_t>(1, b.hi - b.lo));
     pal.push_back({static_cast<std::uint8_t>(sum[0] / n), static_cast<std::uint8_t>(sum[1] / n),
                    static_cast<std::uint8_t>(sum[2] / n)});
   }
