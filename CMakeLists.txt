@@ -58,6 +58,11 @@ if(ASMPLAN_SANITIZE)
     add_compile_options(--param=asan-globals=0)
   endif()
   add_link_options(-fsanitize=address,undefined)
+  # The glue, the commands of app/ and the tests' own sources, with -Og: the
+  # optimisations that cost little compile time, a third less than -O1's
+  # for them (a minute of the CI run, which builds this way). The code that
+  # computes (core, render, the tests' brute forces) keeps its -O1.
+  set(ASMPLAN_GLUE_OPT -Og)
 endif()
 
 # Subassemblies are bitsets: a hardware popcount matters on the hot paths.

@@ -52,6 +52,8 @@ add_library(asmplan_app_full STATIC
   ViewerSession.cpp
 )
 target_link_libraries(asmplan_app_full PUBLIC asmplan_app asmplan::render PRIVATE asmplan::cad)
+target_compile_options(asmplan_app PRIVATE ${ASMPLAN_GLUE_OPT})  # -Og in the sanitized build (CMakeLists.txt)
+target_compile_options(asmplan_app_full PRIVATE ${ASMPLAN_GLUE_OPT})
 
 # The two modules: each a whole command line (its own copy of the core),
 # exporting only asmplan_main; the static libraries' symbols stay inside, and

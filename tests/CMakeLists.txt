@@ -44,6 +44,7 @@ add_executable(asmplan_core_tests
   core/SyntheticTest.cpp
 )
 target_link_libraries(asmplan_core_tests PRIVATE asmplan_test_support asmplan::cad PkgConfig::FCL GTest::gtest_main)
+target_compile_options(asmplan_core_tests PRIVATE ${ASMPLAN_GLUE_OPT})
 gtest_discover_tests(asmplan_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
 
 # The stage folders' include rule (docs/architecture.md).
@@ -68,6 +69,7 @@ set_tests_properties(ConsumerOfTheInstalledPackage PROPERTIES LABELS app)
 # Tests of the executables and the committed assets.
 add_executable(asmplan_app_tests app/CliTest.cpp app/CacheCliTest.cpp app/HugePagesTest.cpp app/CliConventionsTest.cpp app/PaperReportTest.cpp app/ClusterCliTest.cpp app/ErrorCatalogueTest.cpp app/ReproducibleOutputTest.cpp app/InterruptTest.cpp app/DocsTest.cpp app/RenderCliTest.cpp assets/SimpleProductMeshesTest.cpp assets/StepProductsTest.cpp assets/BoltedPlatesTest.cpp)
 target_link_libraries(asmplan_app_tests PRIVATE asmplan_test_support asmplan::render asmplan::cad GTest::gtest_main)
+target_compile_options(asmplan_app_tests PRIVATE ${ASMPLAN_GLUE_OPT})
 target_compile_definitions(asmplan_app_tests PRIVATE
   ASMPLAN_BINARY="$<TARGET_FILE:asmplan>" ASMPLAN_MAKE_SIMPLE="$<TARGET_FILE:asmplan-make-simple>"
   ASMPLAN_MAKE_STEP="$<TARGET_FILE:asmplan-make-step>" ASMPLAN_MAKE_BOLTED="$<TARGET_FILE:asmplan-make-bolted>")
@@ -78,6 +80,7 @@ gtest_discover_tests(asmplan_app_tests PROPERTIES LABELS app ENVIRONMENT "${ASMP
 pkg_check_modules(LIBAV_TESTS REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
 add_executable(asmplan_render_tests render/GoldenTest.cpp render/SceneGoldenTest.cpp render/LayoutCrossingsTest.cpp render/AnimationTest.cpp render/ViewerTest.cpp render/PaperFiguresTest.cpp support/GoldenImage.cpp)
 target_link_libraries(asmplan_render_tests PRIVATE asmplan_test_support asmplan_app_full PkgConfig::LIBAV_TESTS GTest::gtest_main)
+target_compile_options(asmplan_render_tests PRIVATE ${ASMPLAN_GLUE_OPT})
 target_compile_definitions(asmplan_render_tests PRIVATE ASMPLAN_BINARY="$<TARGET_FILE:asmplan>")
 add_dependencies(asmplan_render_tests asmplan)
 gtest_discover_tests(asmplan_render_tests PROPERTIES LABELS gl ENVIRONMENT "${ASMPLAN_TEST_ENVIRONMENT}" DISCOVERY_TIMEOUT 60)

@@ -74,14 +74,15 @@ TEST(CliRender, TiedPlansEachInTheirColourAndPlanNumbers) {
 
 TEST(CliRender, FullDrawsALargeGraphWholeAndSaysWhatItTakes) {
   const auto dir = test::tempDir();
-  // chain:14 has 105 nodes: summarised without --full.
-  ASSERT_EQ(render("--synthetic chain:14 --format svg --out " + (dir / "s.svg").string()).code, 0);
+  // star:8 has 135 nodes: summarised without --full (and fewer hyperarcs
+  // than chain:14's 105 nodes have, for Graphviz to lay out).
+  ASSERT_EQ(render("--synthetic star:8 --format svg --out " + (dir / "s.svg").string()).code, 0);
   EXPECT_NE(test::readFile(dir / "s.svg").find("summarised"), std::string::npos);
-  const Outcome full = render("--synthetic chain:14 --full --format svg --out " + (dir / "f.svg").string());
+  const Outcome full = render("--synthetic star:8 --full --format svg --out " + (dir / "f.svg").string());
   ASSERT_EQ(full.code, 0) << full.err;
   EXPECT_EQ(test::readFile(dir / "f.svg").find("summarised"), std::string::npos);
-  EXPECT_NE(test::readFile(dir / "f.svg").find(">n104<"), std::string::npos) << "the last node drawn";
-  EXPECT_NE(full.err.find("drawing all 105 nodes"), std::string::npos) << full.err;
+  EXPECT_NE(test::readFile(dir / "f.svg").find(">n134<"), std::string::npos) << "the last node drawn";
+  EXPECT_NE(full.err.find("drawing all 135 nodes"), std::string::npos) << full.err;
   const Outcome huge = render("--synthetic complete:12 --full --out " + (dir / "h.png").string());
   EXPECT_EQ(huge.code, 2);
   EXPECT_NE(huge.err.find("a full drawing can show legibly"), std::string::npos) << huge.err;
