@@ -13,8 +13,8 @@ namespace asmplan::app {
 
 namespace {
 
-// The GNU build ID of the loaded object that holds this function, in
-// hexadecimal; "" when it has none.
+// The GNU build ID of the loaded object that holds this function, as its
+// bytes (the cache digests it); "" when it has none.
 std::string buildId() {
   struct Search {
     std::uintptr_t address;
@@ -43,8 +43,7 @@ std::string buildId() {
             const auto* next = desc + ((note.n_descsz + 3) & ~3u);
             if (next > end) break;
             if (note.n_type == NT_GNU_BUILD_ID && note.n_namesz == 4 && std::memcmp(name, "GNU", 4) == 0) {
-              static const char* digits = "0123456789abcdef";
-              for (unsigned b = 0; b < note.n_descsz; ++b) s.id += digits[desc[b] >> 4], s.id += digits[desc[b] & 15];
+              s.id.assign(reinterpret_cast<const char*>(desc), note.n_descsz);
               return 1;
             }
             at = next;

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iterator>
 #include <set>
+#include <string_view>
 #include <system_error>
 #include <utility>
 #include <vector>
@@ -98,7 +99,7 @@ class Writer {
 
 class Reader {
  public:
-  explicit Reader(const std::string& bytes) : bytes_(bytes) {}
+  explicit Reader(std::string_view bytes) : bytes_(bytes) {}
   template <typename T>
   bool get(T& v) {
     return getRaw(&v, sizeof v);
@@ -116,7 +117,7 @@ class Reader {
   std::size_t at() const { return at_; }
 
  private:
-  const std::string& bytes_;
+  std::string_view bytes_;
   std::size_t at_ = 0;
 };
 
@@ -132,13 +133,28 @@ fs::path BlockingCache::fileFor(const Product& p, const DirectionSet& directions
 }
 
 std::optional<DirectionalBlocking> BlockingCache::find(const Product& p, const DirectionSet& directions) const {
-  const fs::path file = fileFor(p, directions);
+  return read(fileFor(p, directions), p.partCount(), directions.size());
+}
+
+void BlockingCache::keep(const Product& p, const DirectionSet& directions, const DirectionalBlocking& b) const {
+  write(fileFor(p, directions), b);
+}
+
+DirectionalBlocking BlockingCache::blocking(const Product& p, const DirectionSet& directions, unsigned threads) const {
+  const fs::path file = fileFor(p, directions);  // the digest once: it reads every mesh
+  if (auto b = read(file, p.partCount(), directions.size())) return std::move(*b);
+  DirectionalBlocking b = DirectionalBlocking::compute(p, directions, threads);
+  write(file, b);
+  return b;
+}
+
+std::optional<DirectionalBlocking> BlockingCache::read(const fs::path& file, int partCount, int directionCount) const {
   std::error_code ec;
   const std::uintmax_t size = fs::file_size(file, ec);
   // At most: the header, the rows, every pair in each list, the sweeps and the digest.
-  const auto m = static_cast<std::uintmax_t>(p.partCount());
+  const auto m = static_cast<std::uintmax_t>(partCount);
   const std::uintmax_t most = sizeof kMagic + 2 * kKeyChars + 12 +
-                              m * static_cast<std::uintmax_t>(directions.size()) * 8 * kPartSetWords + 16 +
+                              m * static_cast<std::uintmax_t>(directionCount) * 8 * kPartSetWords + 16 +
                               m * m * (8 + 16 + 20 + 8) + 8;
   if (ec || size > most || size < sizeof kMagic + 2 * kKeyChars) return std::nullopt;
   std::ifstream in(file, std::ios::binary);
@@ -146,10 +162,10 @@ std::optional<DirectionalBlocking> BlockingCache::find(const Product& p, const D
   if (!in.good() && !in.eof()) return std::nullopt;
   if (bytes.size() != size) return std::nullopt;
   // The digest at the end covers the rest.
-  const std::string body = bytes.substr(0, bytes.size() - kKeyChars);
+  const std::string_view body(bytes.data(), bytes.size() - kKeyChars);
   Digest sum;
   sum.add(body.data(), body.size());
-  if (sum.hex() != bytes.substr(bytes.size() - kKeyChars)) return std::nullopt;
+  if (sum.hex() != std::string_view(bytes).substr(body.size())) return std::nullopt;
 
   Reader r(body);
   char magic[sizeof kMagic];
@@ -158,7 +174,7 @@ std::optional<DirectionalBlocking> BlockingCache::find(const Product& p, const D
   if (!r.getRaw(key.data(), kKeyChars) || key != file.stem().string()) return std::nullopt;
   std::int32_t parts = 0, dirs = 0, words = 0;
   if (!r.get(parts) || !r.get(dirs) || !r.get(words)) return std::nullopt;
-  if (parts != p.partCount() || dirs != directions.size() || words != kPartSetWords) return std::nullopt;
+  if (parts != partCount || dirs != directionCount || words != kPartSetWords) return std::nullopt;
   DirectionalBlocking b;
   b.parts_ = parts;
   b.dirs_ = dirs;
@@ -199,8 +215,7 @@ std::optional<DirectionalBlocking> BlockingCache::find(const Product& p, const D
   return b;
 }
 
-void BlockingCache::keep(const Product& p, const DirectionSet& directions, const DirectionalBlocking& b) const {
-  const fs::path file = fileFor(p, directions);
+void BlockingCache::write(const fs::path& file, const DirectionalBlocking& b) const {
   Writer w;
   w.putRaw(kMagic, sizeof kMagic);
   w.putRaw(file.stem().string().data(), kKeyChars);
@@ -235,13 +250,6 @@ void BlockingCache::keep(const Product& p, const DirectionSet& directions, const
   if (files.size() <= static_cast<std::size_t>(kMaxFiles)) return;
   std::sort(files.begin(), files.end());
   for (std::size_t k = 0; k + kMaxFiles < files.size(); ++k) fs::remove(files[k].second, ec);
-}
-
-DirectionalBlocking BlockingCache::blocking(const Product& p, const DirectionSet& directions, unsigned threads) const {
-  if (auto b = find(p, directions)) return std::move(*b);
-  DirectionalBlocking b = DirectionalBlocking::compute(p, directions, threads);
-  keep(p, directions, b);
-  return b;
 }
 
 }  // namespace asmplan

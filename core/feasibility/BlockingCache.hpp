@@ -41,6 +41,9 @@ class BlockingCache {
   void keep(const Product& p, const DirectionSet& directions, const DirectionalBlocking& b) const;
 
  private:
+  std::optional<DirectionalBlocking> read(const std::filesystem::path& file, int partCount, int directionCount) const;
+  void write(const std::filesystem::path& file, const DirectionalBlocking& b) const;
+
   std::filesystem::path folder_;
   std::string program_;
 };
