@@ -5,6 +5,7 @@ add_library(asmplan_core STATIC
   support/JsonReader.cpp
   support/Remedy.cpp
   support/TemporaryOutput.cpp
+  support/ThreadCrew.cpp
   support/WorkerThreads.cpp
   mesh/ComponentGaps.cpp
   mesh/ContactDetection.cpp

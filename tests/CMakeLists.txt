@@ -31,6 +31,7 @@ add_executable(asmplan_core_tests
   core/PaperTablesTest.cpp
   core/PartSetTest.cpp
   core/RemedyTest.cpp
+  core/ParallelBuildTest.cpp
   core/PlanJsonTest.cpp
   core/PlanSearchTest.cpp
   core/ScheduleTest.cpp

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <mutex>
 #include <thread>
+#include <tuple>
+#include <type_traits>
+#include <utility>
 
 namespace asmplan {
 
@@ -93,25 +96,35 @@ std::optional<TreeSequenceCounts> countTreesAndSequencesModular(const AndOrGraph
   const int parts = g.partCount();
 
   // Bounding pass. Sequences in the scaled form E(v) = S(v) / (|v|-1)!, for
-  // which E(v) = (sum over hyperarcs of E(c1) E(c2)) / (|v|-1).
-  std::vector<long double> bt(n), be(n);
-  for (std::size_t v = n; v-- > 0;) {
-    if (size[v] == 1) {
-      bt[v] = be[v] = 1;
-      continue;
+  // which E(v) = (sum over hyperarcs of E(c1) E(c2)) / (|v|-1). In double
+  // when the bounds stay finite there (twice as fast as long double over
+  // millions of hyperarcs), else in long double. Scaled values can be small
+  // (1/(|v|-1)! for one sequence): in double each is kept above 1e-150, so
+  // that every product of two stays a normal number, or the pass is redone.
+  const auto bound = [&]<typename Real>(Real) -> std::pair<long double, long double> {
+    std::vector<Real> bt(n), be(n);
+    for (std::size_t v = n; v-- > 0;) {
+      if (size[v] == 1) {
+        bt[v] = be[v] = 1;
+        continue;
+      }
+      Real t = 0, e = 0;
+      for (std::uint32_t h = g.firstArc(v); h < g.lastArc(v); ++h) {
+        const auto k = g.arcChildren(h);
+        t += bt[k[0]] * bt[k[1]];
+        e += be[k[0]] * be[k[1]];
+      }
+      bt[v] = t;
+      be[v] = e / static_cast<Real>(size[v] - 1);
+      if (std::is_same_v<Real, double> && be[v] != 0 && be[v] < 1e-150) return {HUGE_VALL, HUGE_VALL};
     }
-    long double t = 0, e = 0;
-    for (std::uint32_t h = g.firstArc(v); h < g.lastArc(v); ++h) {
-      const auto k = g.arcChildren(h);
-      t += bt[k[0]] * bt[k[1]];
-      e += be[k[0]] * be[k[1]];
-    }
-    bt[v] = t;
-    be[v] = e / (size[v] - 1);
-  }
+    return {bt[0], be[0]};
+  };
+  auto [treeBound, scaledBound] = bound(0.0);
+  if (!std::isfinite(treeBound) || !std::isfinite(scaledBound)) std::tie(treeBound, scaledBound) = bound(0.0L);
   long double fact = 1;
   for (int i = 2; i < parts; ++i) fact *= i;
-  const long double treeBound = bt[0], seqBound = be[0] * fact;
+  const long double seqBound = scaledBound * fact;
   if (!std::isfinite(treeBound) || !std::isfinite(seqBound)) return std::nullopt;
   const std::size_t pt = trees ? (boundBits(treeBound) + kPrimeBits - 1) / kPrimeBits : 0;
   const std::size_t pe = sequences ? (boundBits(seqBound) + kPrimeBits - 1) / kPrimeBits : 0;

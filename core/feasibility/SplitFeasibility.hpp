@@ -30,6 +30,9 @@ class SplitFeasibility {
   // The blocking relation when geometry alone decides (no caller's
   // predicate), else null: the builder enumerates feasible splits from it.
   const DirectionalBlocking* geometry() const { return predicate_ ? nullptr : blocking_; }
+  // Whether check() may be called from several threads at once: always,
+  // but for a caller's predicate (which need not be thread-safe).
+  bool concurrent() const { return !predicate_; }
   // The model's split overrides (may be empty).
   const std::vector<SplitOverride>& overrides() const;
 

@@ -4,6 +4,8 @@
 #include <sstream>
 
 #include <algorithm>
+#include <atomic>
+#include <memory>
 #include <numeric>
 #include <stdexcept>
 #include <unordered_set>
@@ -14,6 +16,7 @@
 #include "core/model/Hierarchy.hpp"
 #include "core/feasibility/Mobility.hpp"
 #include "core/support/SplitMix64.hpp"
+#include "core/support/ThreadCrew.hpp"
 #include "core/graph/SubsetTable.hpp"
 
 namespace asmplan {
@@ -100,7 +103,7 @@ class Builder {
     for (const auto& u : p.unstable) unstable_.insert(widen<W>(u));
     for (const auto& l : p.liaisons) allRigid_ = allRigid_ && l.joint.type == JointType::Rigid;
     bySize_.resize(n_ + 1);
-    scratch_.resize(n_ + 1);  // one level per recursion depth; never reallocated
+    serial_.scratch.resize(n_ + 1);
   }
 
   SplitEstimate estimate() const {
@@ -187,20 +190,18 @@ class Builder {
         if (u.level >= 0) opaque_.insert(widen<W>(u.parts));
     const std::size_t rootSlot = table_.slot(all, zobrist(all));
     table_.state(rootSlot) = kCspNotNode;
+    // Several threads expand a level's nodes when nothing but the builder
+    // itself decides their splits in order.
+    const bool parallel = opt_.threads > 1 && levels_.empty() && opt_.maxArity == 2 && feas_.concurrent();
     try {
       makeNode(all, rootSlot);
       for (int size = n_; size >= 1; --size) {
         auto& bucket = bySize_[size];
         std::sort(bucket.begin(), bucket.end(),
                   [&](std::uint32_t a, std::uint32_t b) { return masks_[a].lexLess(masks_[b]); });
-        for (std::uint32_t tmp : bucket) {
-          finalOf_[tmp] = static_cast<std::uint32_t>(order_.size());
-          order_.push_back(tmp);
-          arcBegin_.push_back(static_cast<std::uint32_t>(weight_.size()));
-          if (size > 1 && !opaque_.count(masks_[tmp])) levels_.empty() ? expand(masks_[tmp]) : expandLevel(masks_[tmp]);
-          if (opt_.progress && (order_.size() & 1023) == 0) opt_.progress(order_.size(), masks_.size(), weight_.size());
-          checkDeadline();
-        }
+        if (parallel && size > 1 && bucket.size() > 1) expandInRounds(bucket);
+        else
+          for (std::uint32_t tmp : bucket) expandAlone(tmp);
       }
     } catch (const LimitHit& e) {
       r.status = e.status;
@@ -230,12 +231,14 @@ class Builder {
   std::int32_t cspState(const Set& s, std::uint64_t z, bool knownConnected, std::size_t& slotOut) {
     slotOut = table_.slot(s, z);
     std::int32_t& st = table_.state(slotOut);
-    if (st == SubsetTable<W, Direct>::kUnknown) {
-      const bool ok = (knownConnected || connected(s)) && !unstable_.count(s) &&
-                      (!opt_.stability || opt_.stability->stable(s));
-      st = ok ? kCspNotNode : kNotCsp;
-    }
+    if (st == kUnknown) st = csp(s, knownConnected) ? kCspNotNode : kNotCsp;
     return st;
+  }
+  static constexpr std::int32_t kUnknown = SubsetTable<W, Direct>::kUnknown;
+  // Whether s is a candidate subassembly: connected, not declared unstable,
+  // stable under gravity.
+  bool csp(const Set& s, bool knownConnected) const {
+    return (knownConnected || connected(s)) && !unstable_.count(s) && (!opt_.stability || opt_.stability->stable(s));
   }
 
   std::uint32_t makeNode(const Set& s, std::size_t slot) {
@@ -300,36 +303,300 @@ class Builder {
                      BuildLimit::Memory};
   }
 
+  // One node of the current level, alone: its hyperarcs appended at once.
+  void expandAlone(std::uint32_t tmp) {
+    finalOf_[tmp] = static_cast<std::uint32_t>(order_.size());
+    order_.push_back(tmp);
+    arcBegin_.push_back(static_cast<std::uint32_t>(weight_.size()));
+    const Set s = masks_[tmp];  // a copy: makeNode grows masks_
+    if (s.count() > 1 && !opaque_.count(s)) {
+      if (!levels_.empty()) {
+        expandLevel(s);
+      } else {
+        Immediate now(*this);
+        expand(now, s);
+        if (opt_.maxArity > 2) expandMulti(s);
+      }
+    }
+    if (opt_.progress && (order_.size() & 1023) == 0) opt_.progress(order_.size(), masks_.size(), weight_.size());
+    checkDeadline();
+  }
+
+  // What a thread expanding nodes keeps: a level per recursion depth of
+  // enumerateConnected, a batch of candidates, the candidates tried.
+  struct Scratch {
+    std::vector<int> idx;
+    std::vector<Set> adj, set;
+    std::vector<std::uint64_t> z;
+  };
+  struct Worker {
+    std::vector<Scratch> scratch;
+    std::vector<std::pair<Set, std::uint64_t>> batch, ready;  // candidates and their keys
+    std::uint64_t candidates = 0;
+  };
+
+  // How a node's expansion reaches the table and the graph. Immediate: its
+  // lookups insert, its hyperarcs are appended (one thread). Recorded (one
+  // of a round's threads): its lookups only read the table, and what the
+  // immediate way would have changed is kept, in the same order, for the
+  // round's commit.
+  class Immediate {
+   public:
+    using Ref = std::size_t;  // the table slot
+    explicit Immediate(Builder& b) : b_(b) {}
+    Worker& worker() { return b_.serial_; }
+    std::int32_t state(const Set& s, std::uint64_t z, bool knownConnected, Ref& slot) {
+      return b_.cspState(s, z, knownConnected, slot);
+    }
+    void arc(const Set& c, Ref slotC, const Set& r, Ref slotR, int moving, int direction, int op) {
+      const std::uint32_t ic = b_.makeNode(c, slotC);
+      const std::uint32_t ir = b_.makeNode(r, slotR);
+      b_.addArc({ic, ir}, moving, direction, op);
+    }
+
+   private:
+    Builder& b_;
+  };
+
+  // A round's record of the table's changes, in order: a set's csp state
+  // first computed (Memo), a csp set made a node (Make, whose node id the
+  // commit fills in).
+  enum class EventKind : std::uint8_t { Memo, Make };
+  struct Event {
+    Set set;
+    std::uint64_t z;
+    std::int32_t state;  // Memo: the computed state
+    std::uint32_t node;  // Make: the node, once committed
+    EventKind kind;
+  };
+  // A hyperarc found in a round: its children are node ids, or (flag) the
+  // index of their Make event in the same arena.
+  struct PendingArc {
+    std::uint32_t child[2];
+    std::uint16_t direction;
+    std::int16_t op;
+    std::uint8_t flags;
+  };
+  static constexpr std::uint8_t kMovingFlag = 1, kEventFlag[2] = {2, 4};
+  // One thread's share of a round.
+  struct Arena {
+    Worker worker;
+    std::vector<PendingArc> arcs;
+    std::vector<Event> events;
+    std::size_t makes = 0, memos = 0;
+  };
+  // Where a node's record lies: its arena and ranges there.
+  struct NodeSpan {
+    unsigned arena = 0;
+    std::size_t arcBegin = 0, arcEnd = 0, eventBegin = 0, eventEnd = 0;
+  };
+
+  class Recorded {
+   public:
+    struct Ref {
+      std::int32_t state;  // at the lookup
+      std::uint64_t z;
+    };
+    Recorded(const Builder& b, Arena& a) : b_(b), a_(a) {}
+    Worker& worker() { return a_.worker; }
+    std::int32_t state(const Set& s, std::uint64_t z, bool knownConnected, Ref& ref) {
+      std::int32_t st = b_.table_.find(s, z);
+      if (st == kUnknown) {
+        st = b_.csp(s, knownConnected) ? kCspNotNode : kNotCsp;
+        a_.events.push_back({s, z, st, 0, EventKind::Memo});
+        ++a_.memos;
+      }
+      ref = {st, z};
+      return st;
+    }
+    void arc(const Set& c, const Ref& refC, const Set& r, const Ref& refR, int moving, int direction, int op) {
+      PendingArc p;
+      p.flags = static_cast<std::uint8_t>(moving);
+      p.child[0] = child(c, refC, 0, p.flags);
+      p.child[1] = child(r, refR, 1, p.flags);
+      p.direction = static_cast<std::uint16_t>(direction < 0 ? kNoDirection : direction);
+      p.op = static_cast<std::int16_t>(op);
+      a_.arcs.push_back(p);
+    }
+
+   private:
+    // The child's node id, or the index of the Make event that the commit
+    // turns into one (flagged).
+    std::uint32_t child(const Set& s, const Ref& ref, int k, std::uint8_t& flags) {
+      if (ref.state >= 0) return static_cast<std::uint32_t>(ref.state);
+      flags = static_cast<std::uint8_t>(flags | kEventFlag[k]);
+      a_.events.push_back({s, ref.z, 0, 0, EventKind::Make});
+      ++a_.makes;
+      return static_cast<std::uint32_t>(a_.events.size() - 1);
+    }
+    const Builder& b_;
+    Arena& a_;
+  };
+
+  // The hyperarcs a round holds before it is committed (4 MiB of them: the
+  // copy to their places then reads from the cache; 64 MiB made complete:16
+  // slower on two threads than on one).
+  static constexpr std::size_t kRoundArcs = std::size_t{1} << 18;
+
+  // The nodes of one level (more than one), expanded by the crew in rounds.
+  // In a round the threads take nodes in turn and record each one's
+  // expansion; the commit then replays the records in node order (so the
+  // table, the node ids and the hyperarcs are those of one thread) and the
+  // threads copy the hyperarcs to their places. A round that a limit would
+  // stop, or that threw, is done again on one thread, which stops where one
+  // thread stops.
+  void expandInRounds(const std::vector<std::uint32_t>& bucket) {
+    if (!crew_) crew_ = std::make_unique<ThreadCrew>(opt_.threads);
+    if (arenas_.empty()) {
+      arenas_.resize(crew_->members());
+      for (auto& a : arenas_) a.worker.scratch.resize(static_cast<std::size_t>(n_) + 1);
+    }
+    for (std::size_t next = 0; next < bucket.size();) {
+      for (auto& a : arenas_) a.arcs.clear(), a.events.clear(), a.makes = a.memos = 0;
+      spans_.assign(bucket.size() - next, NodeSpan{});
+      std::atomic<std::size_t> take{next}, held{0};
+      std::atomic<bool> full{false};
+      bool threw = false;
+      try {
+        crew_->run([&](unsigned m) {
+          Arena& arena = arenas_[m];
+          Recorded record(*this, arena);
+          try {
+            while (!full.load(std::memory_order_relaxed)) {
+              const std::size_t i = take.fetch_add(1);
+              if (i >= bucket.size()) break;
+              NodeSpan& span = spans_[i - next];
+              span.arena = m;
+              span.arcBegin = arena.arcs.size();
+              span.eventBegin = arena.events.size();
+              expand(record, masks_[bucket[i]]);
+              span.arcEnd = arena.arcs.size();
+              span.eventEnd = arena.events.size();
+              if (held.fetch_add(span.arcEnd - span.arcBegin) + (span.arcEnd - span.arcBegin) >= kRoundArcs) full = true;
+            }
+          } catch (...) {
+            full = true;
+            throw;
+          }
+        });
+      } catch (const LimitHit&) {
+        threw = true;
+      }
+      const std::size_t done = threw ? bucket.size() : std::min(take.load(), bucket.size());
+      if (threw || !roundFits(done - next)) {
+        for (std::size_t i = next; i < done; ++i) expandAlone(bucket[i]);
+      } else {
+        commitRound(bucket, next, done);
+      }
+      next = done;
+    }
+  }
+
+  // Whether committing the round's first `nodes` nodes keeps within the
+  // limits, counting every Make as a new node and the table as grown by
+  // every Memo (bounds: when they hold, one thread would not stop either).
+  bool roundFits(std::size_t nodes) const {
+    std::size_t arcs = 0, makes = 0, memos = 0;
+    for (std::size_t k = 0; k < nodes; ++k) arcs += spans_[k].arcEnd - spans_[k].arcBegin;
+    for (const auto& a : arenas_) makes += a.makes, memos += a.memos;
+    if (weight_.size() + arcs > opt_.maxHyperarcs || masks_.size() + makes > opt_.maxNodes) return false;
+    if (opt_.maxBytes <= 0) return true;
+    const double bytes = static_cast<double>(masks_.size() + makes) * kNodeBytes<W> +
+                         static_cast<double>(weight_.size() + arcs) * kHyperarcBytes +
+                         static_cast<double>(table_.bytesAfter(memos));
+    return bytes <= opt_.maxBytes;
+  }
+
+  // The round's nodes [first, last) of the level, in order: their events
+  // replayed, then their hyperarcs written by the crew.
+  void commitRound(const std::vector<std::uint32_t>& bucket, std::size_t first, std::size_t last) {
+    std::size_t arcs = weight_.size();
+    const std::size_t orderBase = order_.size();
+    for (std::size_t i = first; i < last; ++i) {
+      const NodeSpan& span = spans_[i - first];
+      Arena& a = arenas_[span.arena];
+      finalOf_[bucket[i]] = static_cast<std::uint32_t>(order_.size());
+      order_.push_back(bucket[i]);
+      arcBegin_.push_back(static_cast<std::uint32_t>(arcs));
+      for (std::size_t k = span.eventBegin; k < span.eventEnd; ++k) {
+        Event& e = a.events[k];
+        const std::size_t slot = table_.slot(e.set, e.z);
+        if (e.kind == EventKind::Make) e.node = makeNode(e.set, slot);
+        else if (std::int32_t& st = table_.state(slot); st == kUnknown) st = e.state;
+      }
+      arcs += span.arcEnd - span.arcBegin;
+      if (opt_.progress && (order_.size() & 1023) == 0) opt_.progress(order_.size(), masks_.size(), arcs);
+    }
+    weight_.resizeForOverwrite(arcs);
+    direction_.resizeForOverwrite(arcs);
+    operation_.resizeForOverwrite(arcs);
+    moving_.resizeForOverwrite(arcs);
+    children_.resizeForOverwrite(2 * arcs);
+    // Each member writes one stretch of the arrays (an equal share of the
+    // hyperarcs, whole nodes): neighbours in memory are written by one thread.
+    const std::size_t begin = arcBegin_[orderBase], members = crew_->members();
+    const auto from = [&](std::size_t m) {
+      const std::size_t at = begin + (arcs - begin) * m / members;
+      return first + static_cast<std::size_t>(std::lower_bound(arcBegin_.begin() + static_cast<std::ptrdiff_t>(orderBase),
+                                                               arcBegin_.end(), at) -
+                                              (arcBegin_.begin() + static_cast<std::ptrdiff_t>(orderBase)));
+    };
+    crew_->run([&](unsigned m) {
+      for (std::size_t i = from(m), end = from(m + 1); i < end; ++i) {
+        const NodeSpan& span = spans_[i - first];
+        const Arena& a = arenas_[span.arena];
+        std::size_t h = arcBegin_[orderBase + (i - first)];
+        for (std::size_t k = span.arcBegin; k < span.arcEnd; ++k, ++h) {
+          const PendingArc& p = a.arcs[k];
+          int w = p.op >= 0 ? costs_.complexity(p.op) : 0;
+          for (int j = 0; j < 2; ++j) {
+            const std::uint32_t c = p.flags & kEventFlag[j] ? a.events[p.child[j]].node : p.child[j];
+            children_[2 * h + static_cast<std::size_t>(j)] = c;
+            w += dof_[c];
+          }
+          weight_[h] = w;
+          direction_[h] = p.direction;
+          operation_[h] = static_cast<std::uint8_t>(p.op < 0 ? 0 : p.op);
+          moving_[h] = static_cast<std::uint8_t>(p.flags & kMovingFlag);
+        }
+      }
+    });
+    checkDeadline();
+  }
+
   // Binary splits of s: every connected C holding s's lowest part whose
   // complement is connected too (each unordered split once).
-  void expand(const Set s) {  // by value: makeNode grows masks_
+  template <typename Access>
+  void expand(Access& a, const Set s) {  // by value: makeNode grows masks_
     const std::uint64_t zs = zobrist(s);
     if (const DirectionalBlocking* b = feas_.geometry(); b && s.count() >= opt_.closureSplitsFrom) {
-      closedSplits(s, zs, *b);
-      if (opt_.maxArity > 2) expandMulti(s);
+      closedSplits(a, s, zs, *b);
       return;
     }
     const int v0 = s.lowest();
     Set c0 = Set::single(v0);
     Set n0 = (adj_[v0] & s).minus(c0);
-    // The candidates are tried in the order they come, a batch behind: the
-    // table lookups of a batch are prefetched (probes, then entries) while
-    // the enumeration goes on.
-    auto& batch = pending_;
+    // The candidates are tried in the order they come, two batches behind:
+    // a batch's index probes are prefetched while it fills, its entries
+    // while the next one fills, and it is tried after that.
+    auto& batch = a.worker().batch;   // filling
+    auto& ready = a.worker().ready;   // its entries on their way
     batch.clear();
-    auto flush = [&] {
+    ready.clear();
+    auto advance = [&] {
       for (const auto& [c, zc] : batch) table_.prefetchEntry(zc), table_.prefetchEntry(zs ^ zc);
-      for (const auto& [c, zc] : batch) trySplit(s, zs, c, zc, true);
+      for (const auto& [c, zc] : ready) trySplit(a, s, zs, c, zc, true);
+      ready.swap(batch);
       batch.clear();
     };
-    enumerateConnected(s, c0, zob_[v0], n0, c0, 0, adj_, zob_, [&](const Set& c, std::uint64_t zc) {
+    enumerateConnected(a.worker().scratch, s, c0, zob_[v0], n0, c0, 0, adj_, zob_, [&](const Set& c, std::uint64_t zc) {
       table_.prefetchProbe(zc);
       table_.prefetchProbe(zs ^ zc);
       batch.emplace_back(c, zc);
-      if (batch.size() == kBatch) flush();
+      if (batch.size() == kBatch) advance();
     });
-    flush();
-    if (opt_.maxArity > 2) expandMulti(s);
+    advance();
+    advance();
   }
   static constexpr std::size_t kBatch = 16;
 
@@ -340,7 +607,8 @@ class Builder {
   // part includes its blockers, excluding one excludes the parts it blocks)
   // and pruned when M can no longer be connected. Each split is then tried
   // as the connected-set enumeration tries it, in a fixed order.
-  void closedSplits(const Set& s, std::uint64_t zs, const DirectionalBlocking& b) {
+  template <typename Access>
+  void closedSplits(Access& a, const Set& s, std::uint64_t zs, const DirectionalBlocking& b) {
     const int v0 = s.lowest();
     std::unordered_set<Set, PartSetHash> seen;
     std::vector<Set> sides;  // the side holding v0
@@ -355,7 +623,7 @@ class Builder {
       s.forEach([&](int v) {
         Set inc = Set::single(v), exc = s & Set::firstN(v);  // M's lowest part is v
         if (!close(inc, exc, blockedBy, blocks, inc, exc)) return;
-        searchClosed(s, v, inc, exc, blockedBy, blocks, keep);
+        searchClosed(a.worker(), s, v, inc, exc, blockedBy, blocks, keep);
       });
     }
     for (const auto& o : feas_.overrides())  // splits an override allows whatever the geometry
@@ -365,7 +633,7 @@ class Builder {
     std::vector<std::pair<std::vector<std::uint64_t>, std::size_t>> keyed;
     for (std::size_t k = 0; k < sides.size(); ++k) keyed.push_back({emissionKey(s, sides[k]), k});
     std::sort(keyed.begin(), keyed.end());
-    for (const auto& [key, k] : keyed) trySplit(s, zs, sides[k], zobrist(sides[k]), true);
+    for (const auto& [key, k] : keyed) trySplit(a, s, zs, sides[k], zobrist(sides[k]), true);
   }
 
   // Where enumerateConnected(s from its lowest part) emits the connected
@@ -414,9 +682,9 @@ class Builder {
   }
 
   template <typename Keep>
-  void searchClosed(const Set& s, int v, const Set& inc, const Set& exc, const std::vector<Set>& blockedBy,
-                    const std::vector<Set>& blocks, Keep& keep) {
-    if ((++candidates_ & 4095) == 0) checkDeadline();
+  void searchClosed(Worker& w, const Set& s, int v, const Set& inc, const Set& exc, const std::vector<Set>& blockedBy,
+                    const std::vector<Set>& blocks, Keep& keep) const {
+    if ((++w.candidates & 4095) == 0) checkDeadline();
     const Set open = s.minus(exc);
     if (!inc.subsetOf(reachable(adj_, open, v))) return;  // M could no longer be connected
     Set near;
@@ -430,29 +698,28 @@ class Builder {
     Set inc1 = inc, exc1 = exc;
     inc1.set(f);
     if (close(Set::single(f), Set{}, blockedBy, blocks, inc1, exc1))
-      searchClosed(s, v, inc1, exc1, blockedBy, blocks, keep);
+      searchClosed(w, s, v, inc1, exc1, blockedBy, blocks, keep);
     Set inc2 = inc, exc2 = exc;
     exc2.set(f);
     if (close(Set{}, Set::single(f), blockedBy, blocks, inc2, exc2))
-      searchClosed(s, v, inc2, exc2, blockedBy, blocks, keep);
+      searchClosed(w, s, v, inc2, exc2, blockedBy, blocks, keep);
   }
 
   // The binary split of s (key zs) into c (key zc) and the rest, when both
   // sides are csp and one can leave the other.
-  void trySplit(const Set& s, std::uint64_t zs, const Set& c, std::uint64_t zc, bool cKnownConnected) {
-    if ((++candidates_ & 4095) == 0) checkDeadline();  // one node can have millions of candidates
+  template <typename Access>
+  void trySplit(Access& a, const Set& s, std::uint64_t zs, const Set& c, std::uint64_t zc, bool cKnownConnected) {
+    if ((++a.worker().candidates & 4095) == 0) checkDeadline();  // one node can have millions of candidates
     const Set r = s.minus(c);
-    std::size_t slotR, slotC;
-    if (cspState(r, zs ^ zc, false, slotR) == kNotCsp) return;
-    if (cspState(c, zc, cKnownConnected, slotC) == kNotCsp) return;
+    typename Access::Ref refR, refC;
+    if (a.state(r, zs ^ zc, false, refR) == kNotCsp) return;
+    if (a.state(c, zc, cKnownConnected, refC) == kNotCsp) return;
     // The smaller side moves; with equal sides, the one without s's lowest part.
     const bool cMoves = c.count() < r.count();
     const int dir = cMoves ? feas_.check(c, r) : feas_.check(r, c);
     if (dir == kInfeasible) return;
-    const std::uint32_t ic = makeNode(c, slotC);
-    const std::uint32_t ir = makeNode(r, slotR);
     const Set kids[2] = {c, r};
-    addArc({ic, ir}, cMoves ? 0 : 1, dir, costs_.operation<W>(kids));
+    a.arc(c, refC, r, refR, cMoves ? 0 : 1, dir, costs_.operation<W>(kids));
   }
 
   // A level of the hierarchy as the builder plans over it: each unit's parts,
@@ -499,11 +766,12 @@ class Builder {
     const int u0 = su.lowest();
     const Set c0 = Set::single(u0);
     const Set n0 = (l.adj[u0] & su).minus(c0);
-    enumerateConnected(su, c0, l.zob[u0], n0, c0, 0, l.adj, l.zob, [&](const Set& cu, std::uint64_t zc) {
+    Immediate now(*this);
+    enumerateConnected(serial_.scratch, su, c0, l.zob[u0], n0, c0, 0, l.adj, l.zob, [&](const Set& cu, std::uint64_t zc) {
       if (groupAlone(cu) || groupAlone(su.minus(cu))) return;
       Set c;
       cu.forEach([&](int u) { c |= l.mask[u]; });
-      trySplit(s, zs, c, zc, !l.hasGroups);  // whole units are connected, groups need not be
+      trySplit(now, s, zs, c, zc, !l.hasGroups);  // whole units are connected, groups need not be
     });
     // Each group put in place at once: its parts leave the rest together
     // along one direction; the rest is one subassembly, or several that the
@@ -674,22 +942,35 @@ class Builder {
   // c0) by adding neighbours outside `excluded` (DPccp's csg enumeration:
   // each connected set once). Emits every C but s itself.
   template <typename Emit>
-  void enumerateConnected(const Set& s, const Set& c, std::uint64_t zc, const Set& nbrs, const Set& excluded,
-                          int depth, const std::vector<Set>& adj, const std::vector<std::uint64_t>& zob, Emit&& emit) {
-    if (!(c == s)) emit(c, zc);
-    const Set cand = nbrs.minus(excluded);
-    if (cand.none()) return;
+  void enumerateConnected(std::vector<Scratch>& scratch, const Set& s, Set c, std::uint64_t zc, Set nbrs,
+                          Set excluded, int depth, const std::vector<Set>& adj,
+                          const std::vector<std::uint64_t>& zob, Emit&& emit) const {
+    // While there is one candidate, it is added in place (the recursion
+    // would emit the same sets in the same order): along a chain of parts,
+    // a loop instead of a call per part.
+    Set cand;
+    for (;;) {
+      if (!(c == s)) emit(c, zc);
+      cand = nbrs.minus(excluded);
+      if (cand.none()) return;
+      const int i = cand.lowest();
+      if (!cand.minus(Set::single(i)).none()) break;
+      excluded |= cand;
+      c.set(i);
+      zc ^= zob[i];
+      nbrs = ((nbrs | adj[i]) & s).minus(c);
+    }
     const Set excluded2 = excluded | cand;
-    auto& idx = scratch_[depth].idx;
+    auto& idx = scratch[depth].idx;
     idx.clear();
     cand.forEach([&](int i) { idx.push_back(i); });
     const int k = static_cast<int>(idx.size());
     if (k > 40)
       throw LimitHit{"a subassembly has " + std::to_string(k) +
                      " parts next to one connected subset: more than 2^40 splits to enumerate"};
-    auto& adjOf = scratch_[depth].adj;
-    auto& zOf = scratch_[depth].z;
-    auto& setOf = scratch_[depth].set;
+    auto& adjOf = scratch[depth].adj;
+    auto& zOf = scratch[depth].z;
+    auto& setOf = scratch[depth].set;
     const std::size_t count = std::size_t{1} << k;
     const bool table = k <= 16;
     if (table) {
@@ -723,7 +1004,7 @@ class Builder {
       }
       const Set c2 = c | tset;
       const Set n2 = ((nbrs | tadj) & s).minus(c2);
-      enumerateConnected(s, c2, zc ^ tz, n2, excluded2, depth + 1, adj, zob, emit);
+      enumerateConnected(scratch, s, c2, zc ^ tz, n2, excluded2, depth + 1, adj, zob, emit);
     }
   }
 
@@ -800,14 +1081,37 @@ class Builder {
     // Children to final ids, ascending; the moving index follows its child.
     const std::size_t arcs = weight_.size();
     const bool binary = childBegin_.empty();
-    for (std::size_t h = 0; h < arcs; ++h) {
-      std::uint32_t* b = children_.data() + (binary ? 2 * h : childBegin_[h]);
-      std::uint32_t* e = children_.data() + (binary ? 2 * h + 2 : childBegin_[h + 1]);
-      const int flag = moving_[h] & AndOrGraph::kMovesTogether;
-      const std::uint32_t movingFinal = finalOf_[b[moving_[h] & ~AndOrGraph::kMovesTogether]];
-      for (std::uint32_t* c = b; c != e; ++c) *c = finalOf_[*c];
-      std::sort(b, e);
-      moving_[h] = static_cast<std::uint8_t>((std::find(b, e, movingFinal) - b) | flag);
+    auto renumber = [&](std::size_t from, std::size_t to) {
+      if (binary) {  // two children: one comparison
+        for (std::size_t h = from; h < to; ++h) {
+          std::uint32_t* b = children_.data() + 2 * h;
+          // Read ahead: a virtual machine's hardware prefetcher may not,
+          // and this pass then waited on memory at every line (0.13 against
+          // 0.075 s of processor time for chain:400's 10.7 million).
+          __builtin_prefetch(b + 256, 1);
+          const std::uint32_t first = finalOf_[b[0]], second = finalOf_[b[1]];
+          const bool swap = second < first;
+          b[0] = swap ? second : first;
+          b[1] = swap ? first : second;
+          moving_[h] = static_cast<std::uint8_t>(moving_[h] ^ static_cast<std::uint8_t>(swap));
+        }
+        return;
+      }
+      for (std::size_t h = from; h < to; ++h) {
+        std::uint32_t* b = children_.data() + (binary ? 2 * h : childBegin_[h]);
+        std::uint32_t* e = children_.data() + (binary ? 2 * h + 2 : childBegin_[h + 1]);
+        const int flag = moving_[h] & AndOrGraph::kMovesTogether;
+        const std::uint32_t movingFinal = finalOf_[b[moving_[h] & ~AndOrGraph::kMovesTogether]];
+        for (std::uint32_t* c = b; c != e; ++c) *c = finalOf_[*c];
+        std::sort(b, e);
+        moving_[h] = static_cast<std::uint8_t>((std::find(b, e, movingFinal) - b) | flag);
+      }
+    };
+    if (!crew_) {
+      renumber(0, arcs);
+    } else {  // the crew of the levels, each member a stretch of the hyperarcs
+      const std::size_t members = crew_->members();
+      crew_->run([&](unsigned m) { renumber(arcs * m / members, arcs * (m + 1) / members); });
     }
     childBegin_.shrinkToFit();
     children_.shrinkToFit();
@@ -823,12 +1127,6 @@ class Builder {
     a.operation() = std::move(operation_);
     a.moving() = std::move(moving_);
   }
-
-  struct Scratch {
-    std::vector<int> idx;
-    std::vector<Set> adj, set;
-    std::vector<std::uint64_t> z;
-  };
 
   const Product& p_;
   const SplitFeasibility& feas_;
@@ -858,9 +1156,10 @@ class Builder {
   LargeArray<std::uint16_t> direction_;
   LargeArray<std::uint8_t> operation_;
   LargeArray<std::uint8_t> moving_;
-  std::vector<Scratch> scratch_;
-  std::uint64_t candidates_ = 0;  // splits tried
-  std::vector<std::pair<Set, std::uint64_t>> pending_;  // expand()'s batch of candidates and their keys
+  Worker serial_;  // the calling thread's, for nodes expanded alone
+  std::unique_ptr<ThreadCrew> crew_;  // once a level is expanded by several threads
+  std::vector<Arena> arenas_;         // one per member of the crew
+  std::vector<NodeSpan> spans_;       // the current round's nodes
 };
 
 template <int W, bool Direct>

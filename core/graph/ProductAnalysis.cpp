@@ -66,6 +66,7 @@ BuildResult ProductAnalysis::buildGraph(const BuildOptions& options) const {
   }
   BuildOptions o = options;
   if (!o.stability) o.stability = stability_.get();
+  if (o.threads == 0) o.threads = threads_;
   return buildAndOrGraph(product_, *feasibility_, directions_, o);
 }
 

@@ -23,7 +23,8 @@ namespace asmplan {
 
 class ProductAnalysis {
  public:
-  // threads: for the blocking relation and the advice on inseparable pairs
+  // threads: for the blocking relation, the advice on inseparable pairs and
+  // the graph build (BuildOptions::threads, when it gives none)
   // (the results are the same for any count). cache: where the blocking
   // relation is looked up and kept (none: computed every time).
   explicit ProductAnalysis(Product product, unsigned threads = machineThreads(), const BlockingCache* cache = nullptr);

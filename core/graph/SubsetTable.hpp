@@ -4,6 +4,7 @@
 // incrementally (the hash of a set is the XOR of its parts' keys).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -46,6 +47,41 @@ class SubsetTable {
       }
     }
   }
+  // The state of s without adding it: kUnknown when it is absent. A const
+  // lookup, so several threads may call it while none calls slot().
+  std::int32_t find(const BasicPartSet<W>& s, std::uint64_t z) const {
+    if constexpr (Direct) {
+      (void)z;
+      return state_[static_cast<std::size_t>(s.w[0])];
+    } else {
+      const std::size_t mask = index_.size() - 1;
+      const std::size_t h0 = mix(z);
+      const auto tag = static_cast<std::uint32_t>(h0 >> 32);
+      for (std::size_t h = h0 & mask;; h = (h + 1) & mask) {
+        const Probe& p = index_[h];
+        if (p.entry == kEmpty) return kUnknown;
+        if (p.tag == tag && same(keys_[p.entry], s)) return states_[p.entry];
+      }
+    }
+  }
+  // A bound on bytes() once `more` keys are added (the vectors' growth
+  // included), for a caller that checks a memory budget ahead.
+  std::size_t bytesAfter(std::size_t more) const {
+    if constexpr (Direct) {
+      (void)more;
+      return bytes();
+    } else {
+      const std::size_t keys = keys_.size() + more;
+      auto grown = [&](std::size_t capacity) {  // doubled as push_back does
+        while (capacity < keys) capacity = std::max<std::size_t>(2 * capacity, 1);
+        return capacity;
+      };
+      std::size_t index = index_.size();
+      while (keys * 2 > index) index *= 2;
+      return grown(states_.capacity()) * sizeof(std::int32_t) + grown(hashes_.capacity()) * sizeof(std::uint64_t) +
+             grown(keys_.capacity()) * sizeof(BasicPartSet<W>) + index * sizeof(Probe);
+    }
+  }
   // Hints for a slot() call to come, in two stages a few calls apart: the
   // index probe for z, then (once it has arrived) the key and state it
   // names. A large graph's table is far bigger than the cache, and a lookup
@@ -60,7 +96,10 @@ class SubsetTable {
     } else {
       const Probe& p = index_[mix(z) & (index_.size() - 1)];
       if (p.entry == kEmpty) return;
-      __builtin_prefetch(&keys_[p.entry]);
+      // A key of several words may straddle two cache lines: both.
+      const char* key = reinterpret_cast<const char*>(&keys_[p.entry]);
+      __builtin_prefetch(key);
+      if constexpr (sizeof(BasicPartSet<W>) > 8) __builtin_prefetch(key + sizeof(BasicPartSet<W>) - 1);
       __builtin_prefetch(&states_[p.entry]);
     }
   }

@@ -4,6 +4,7 @@
 // copy on growth, and no second buffer at the peak.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstring>
 #include <new>
@@ -63,6 +64,14 @@ class LargeArray {
   void resize(std::size_t n) {
     reserve(n);
     if (n > size_) std::memset(static_cast<void*>(data_ + size_), 0, (n - size_) * sizeof(T));
+    size_ = n;
+  }
+  // Size n, the new elements to be written by the caller (for writers that
+  // fill disjoint ranges at once: the pages are first touched by them).
+  // It grows as push_back does, by doubling: a remap (page tables moved,
+  // every thread's TLB flushed) is rare.
+  void resizeForOverwrite(std::size_t n) {
+    if (n * sizeof(T) > bytes_) reserve(std::max(n, 2 * size_));
     size_ = n;
   }
   void clear() { size_ = 0; }

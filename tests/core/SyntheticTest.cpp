@@ -7,7 +7,7 @@
 namespace asmplan {
 namespace {
 
-std::string errorOf(const std::string& spec) {
+std::string specError(const std::string& spec) {
   try {
     syntheticProduct(spec);
   } catch (const InputError& e) {
@@ -42,16 +42,16 @@ TEST(Synthetic, RandomIsConnectedDeterministicAndHasTheAskedDegree) {
 }
 
 TEST(Synthetic, MalformedSpecsAreNamed) {
-  EXPECT_NE(errorOf("complete").find("expected complete:N"), std::string::npos);
-  EXPECT_NE(errorOf("complete:x").find("N must be an integer"), std::string::npos);
-  EXPECT_NE(errorOf("chain:0").find("N must lie in [1, 512]"), std::string::npos);
-  EXPECT_NE(errorOf("chain:513").find("N must lie in [1, 512]"), std::string::npos);
-  EXPECT_NE(errorOf("ring:5").find("unknown family \"ring\""), std::string::npos);
-  EXPECT_NE(errorOf("random:10:30:1").find("average degree"), std::string::npos);
-  EXPECT_NE(errorOf("random:10:3").find("expected random:N:DEGREE:SEED"), std::string::npos);
+  EXPECT_NE(specError("complete").find("expected complete:N"), std::string::npos);
+  EXPECT_NE(specError("complete:x").find("N must be an integer"), std::string::npos);
+  EXPECT_NE(specError("chain:0").find("N must lie in [1, 512]"), std::string::npos);
+  EXPECT_NE(specError("chain:513").find("N must lie in [1, 512]"), std::string::npos);
+  EXPECT_NE(specError("ring:5").find("unknown family \"ring\""), std::string::npos);
+  EXPECT_NE(specError("random:10:30:1").find("average degree"), std::string::npos);
+  EXPECT_NE(specError("random:10:3").find("expected random:N:DEGREE:SEED"), std::string::npos);
   // The message names the spec's source: "synthetic" unless the caller says
   // (the command line names its option).
-  EXPECT_EQ(errorOf("complete:x").rfind("synthetic: \"complete:x\": ", 0), 0u) << errorOf("complete:x");
+  EXPECT_EQ(specError("complete:x").rfind("synthetic: \"complete:x\": ", 0), 0u) << specError("complete:x");
   try {
     syntheticProduct("complete:x", "--synthetic");
     ADD_FAILURE() << "no error";
