@@ -1,9 +1,11 @@
 // Exact tree and sequence counts of binary AND/OR graphs by multi-modular
 // arithmetic: the recurrences run modulo several primes below 2^62, and the
-// Chinese remainder theorem recovers the integer. A first pass in long double
-// bounds the result, which fixes how many primes are needed. Each hyperarc
-// then costs one 64x64-bit product per prime instead of a big-integer
-// multiplication.
+// Chinese remainder theorem recovers the integer. A first pass in floating
+// point bounds every node's counts, which fixes how many primes the result
+// needs and how many each node's own counts need. Each hyperarc then costs
+// one 64x64-bit product per prime instead of a big-integer multiplication,
+// for the primes its node needs; a node's residues for the primes beyond
+// follow from its counts' mixed-radix digits.
 #pragma once
 
 #include <optional>

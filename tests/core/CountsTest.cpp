@@ -235,6 +235,14 @@ TEST(Counts, MultiModularPathAgreesWithBigIntegers) {
     EXPECT_EQ(m->sequences, countSequencesBig(r.graph)) << spec;
     EXPECT_EQ(countTrees(r.graph), m->trees) << spec;  // each alone, through the modular path
     EXPECT_EQ(countSequences(r.graph), m->sequences) << spec;
+    // The groups of primes after the first take the small nodes' counts
+    // from their digits, one worker or a pipeline of several.
+    for (unsigned threads : {1u, 3u}) {
+      const auto mt = countTreesAndSequencesModular(r.graph, true, true, threads);
+      ASSERT_TRUE(mt) << spec;
+      EXPECT_EQ(mt->trees, m->trees) << spec << ", " << threads << " threads";
+      EXPECT_EQ(mt->sequences, m->sequences) << spec << ", " << threads << " threads";
+    }
   }
 }
 
