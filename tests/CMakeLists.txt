@@ -65,7 +65,7 @@ if(ASMPLAN_SANITIZE)
 endif()
 add_test(NAME ConsumerOfTheInstalledPackage
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR} "${consumer_flags}")
-set_tests_properties(ConsumerOfTheInstalledPackage PROPERTIES LABELS app)
+set_tests_properties(ConsumerOfTheInstalledPackage PROPERTIES LABELS app COST 21)  # seconds: tests/TestCosts.cmake
 
 # Tests of the executables and the committed assets.
 add_executable(asmplan_app_tests app/CliTest.cpp app/CacheCliTest.cpp app/HugePagesTest.cpp app/CliConventionsTest.cpp app/PaperReportTest.cpp app/ClusterCliTest.cpp app/ErrorCatalogueTest.cpp app/ReproducibleOutputTest.cpp app/InterruptTest.cpp app/DocsTest.cpp app/RenderCliTest.cpp assets/SimpleProductMeshesTest.cpp assets/StepProductsTest.cpp assets/BoltedPlatesTest.cpp)
@@ -85,6 +85,8 @@ target_compile_options(asmplan_render_tests PRIVATE ${ASMPLAN_GLUE_OPT})
 target_compile_definitions(asmplan_render_tests PRIVATE ASMPLAN_BINARY="$<TARGET_FILE:asmplan>")
 add_dependencies(asmplan_render_tests asmplan)
 gtest_discover_tests(asmplan_render_tests PROPERTIES LABELS gl ENVIRONMENT "${ASMPLAN_TEST_ENVIRONMENT}" DISCOVERY_TIMEOUT 60)
+# The longest tests first (read by CTest after the discovered ones).
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/TestCosts.cmake)
 
 # The fuzz targets' seeds and every input a fuzzing run ever crashed on,
 # replayed without libFuzzer (label core: the sanitizer build runs them too).
