@@ -106,7 +106,8 @@ std::optional<TreeSequenceCounts> countTreesAndSequencesModular(const AndOrGraph
   std::vector<double> log2fact(static_cast<std::size_t>(std::max(parts, 1)), 0.0);  // log2 (k!)
   for (std::size_t k = 2; k < log2fact.size(); ++k) log2fact[k] = log2fact[k - 1] + std::log2(static_cast<double>(k));
   std::vector<std::uint16_t> needT(n), needS(n);  // primes for T(v) and S(v), before the caps below
-  const auto primesFor = [](long double log2Bound) {  // as boundBits, from the bound's logarithm
+  const auto primesFor = [](long double log2Bound) -> std::uint16_t {  // as boundBits, from the bound's logarithm
+    if (std::isnan(log2Bound)) return 65535;  // no bound: every prime (capped below)
     const long double bits = log2Bound < 0 ? 1 : std::ceil(log2Bound) + 16;
     return static_cast<std::uint16_t>(std::min<long double>((bits + kPrimeBits - 1) / kPrimeBits, 65535));
   };

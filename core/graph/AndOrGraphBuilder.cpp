@@ -433,10 +433,10 @@ class Builder {
     Arena& a_;
   };
 
-  // The hyperarcs a round holds before it is committed (4 MiB of them: the
-  // copy to their places then reads from the cache; 64 MiB made complete:16
-  // slower on two threads than on one).
-  static constexpr std::size_t kRoundArcs = std::size_t{1} << 18;
+  // What a round holds before it is committed, its hyperarcs and events
+  // (4 MiB: the copy to their places then reads from the cache; 64 MiB made
+  // complete:16 slower on two threads than on one).
+  static constexpr std::size_t kRoundBytes = std::size_t{4} << 20;
 
   // The nodes of one level (more than one), expanded by the crew in rounds.
   // In a round the threads take nodes in turn and record each one's
@@ -472,7 +472,9 @@ class Builder {
               expand(record, masks_[bucket[i]]);
               span.arcEnd = arena.arcs.size();
               span.eventEnd = arena.events.size();
-              if (held.fetch_add(span.arcEnd - span.arcBegin) + (span.arcEnd - span.arcBegin) >= kRoundArcs) full = true;
+              const std::size_t bytes = (span.arcEnd - span.arcBegin) * sizeof(PendingArc) +
+                                        (span.eventEnd - span.eventBegin) * sizeof(Event);
+              if (held.fetch_add(bytes) + bytes >= kRoundBytes) full = true;
             }
           } catch (...) {
             full = true;

@@ -55,9 +55,10 @@ struct BuildOptions {
   bool expandRootUnits = true;
   // The threads that expand the nodes of a level at once (0: one, or the
   // ProductAnalysis's count when it builds). The graph is the same, byte for
-  // byte, for any count. Each thread holds the hyperarcs it found until they
-  // are committed (16 bytes each, beside the budget below): about a quarter
-  // of a million, or the hyperarcs of one node that has more. A caller's SplitFeasibility predicate, declared subassemblies and
+  // byte, for any count. Each thread holds what it found (the hyperarcs, 16
+  // bytes each, and the subassemblies first seen) until it is committed,
+  // beside the budget below: about 4 MiB, or one node's when it has more.
+  // A caller's SplitFeasibility predicate, declared subassemblies and
   // k-connectors are built on one thread.
   unsigned threads = 0;
   // Stability under gravity (null, or inactive: every connected

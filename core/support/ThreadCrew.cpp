@@ -3,16 +3,24 @@
 namespace asmplan {
 
 ThreadCrew::ThreadCrew(unsigned members) {
-  for (unsigned m = 1; m < members; ++m) helpers_.emplace_back([this, m] { serve(m); });
+  try {
+    for (unsigned m = 1; m < members; ++m) helpers_.emplace_back([this, m] { serve(m); });
+  } catch (...) {  // a thread that could not start: those that did are stopped
+    close();
+    throw;
+  }
 }
 
-ThreadCrew::~ThreadCrew() {
+ThreadCrew::~ThreadCrew() { close(); }
+
+void ThreadCrew::close() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     closing_ = true;
   }
   start_.notify_all();
   for (auto& t : helpers_) t.join();
+  helpers_.clear();
 }
 
 void ThreadCrew::run(const std::function<void(unsigned)>& job) {

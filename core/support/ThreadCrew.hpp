@@ -26,11 +26,13 @@ class ThreadCrew {
   unsigned members() const { return static_cast<unsigned>(helpers_.size()) + 1; }
 
   // job(m) for every member m (0: the calling thread), at once; returns when
-  // all have returned, rethrowing the first exception one of them threw.
+  // all have returned, rethrowing an exception one of them threw (the
+  // caller's own, else the first of a helper's).
   void run(const std::function<void(unsigned)>& job);
 
  private:
   void serve(unsigned member);
+  void close();  // stops and joins the helpers
   void finish(std::exception_ptr error);
 
   std::vector<std::thread> helpers_;
