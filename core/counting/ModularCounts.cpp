@@ -220,9 +220,14 @@ std::optional<TreeSequenceCounts> countTreesAndSequencesModular(const AndOrGraph
   std::vector<u64> treeRes(total), seqRes(total);
   const std::size_t groups = groupList.size();
   const std::size_t arrayBytes = n * G * 2 * sizeof(u64);
+  // One worker for a small graph: a thread takes longer to start than its
+  // share.
   const std::size_t workers =
-      std::clamp<std::size_t>(std::min<std::size_t>(threads, (std::size_t{1} << 30) / std::max<std::size_t>(arrayBytes, 1)),
-                              1, std::max<std::size_t>(groups, 1));
+      arcs < (std::size_t{1} << 16)
+          ? 1
+          : std::clamp<std::size_t>(
+                std::min<std::size_t>(threads, (std::size_t{1} << 30) / std::max<std::size_t>(arrayBytes, 1)), 1,
+                std::max<std::size_t>(groups, 1));
   std::atomic<std::size_t> nextGroup{0};
   std::unique_ptr<std::atomic<std::size_t>[]> done(new std::atomic<std::size_t>[std::max<std::size_t>(groups, 1)]);
   for (std::size_t k = 0; k < groups; ++k) done[k] = 0;  // nodes finished, per group

@@ -199,7 +199,7 @@ class Builder {
         auto& bucket = bySize_[size];
         std::sort(bucket.begin(), bucket.end(),
                   [&](std::uint32_t a, std::uint32_t b) { return masks_[a].lexLess(masks_[b]); });
-        if (parallel && size > 1 && bucket.size() > 1) expandInRounds(bucket);
+        if (parallel && size > 1 && bucket.size() > 1 && masks_.size() >= opt_.threadsFromNodes) expandInRounds(bucket);
         else
           for (std::uint32_t tmp : bucket) expandAlone(tmp);
       }

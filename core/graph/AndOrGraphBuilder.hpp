@@ -61,6 +61,10 @@ struct BuildOptions {
   // A caller's SplitFeasibility predicate, declared subassemblies and
   // k-connectors are built on one thread.
   unsigned threads = 0;
+  // Until the build has found this many nodes, it runs on one thread: the
+  // threads would take longer to start than a small graph's levels (a
+  // millisecond of the simple product's count).
+  std::uint64_t threadsFromNodes = 1024;
   // Stability under gravity (null, or inactive: every connected
   // subassembly not declared unstable is stable).
   const Stability* stability = nullptr;

@@ -42,8 +42,11 @@ void expectSameGraph(const AndOrGraph& a, const AndOrGraph& b) {
   }
 }
 
+// Several threads from the first level of more than one node on, however
+// small the graph.
 BuildResult buildWith(const ProductAnalysis& a, unsigned threads, BuildOptions o = {}) {
   o.threads = threads;
+  o.threadsFromNodes = 0;
   return a.buildGraph(o);
 }
 
@@ -69,6 +72,12 @@ TEST(ParallelBuild, SyntheticFamiliesAreBuiltAsByOneThread) {
     ASSERT_EQ(one.status, BuildStatus::Complete) << one.message;
     for (unsigned threads : {2u, 3u}) expectSameOutcome(one, buildWith(a, threads));
   }
+  // By default the threads start once the build has found 1024 nodes:
+  // chain:70 (2485) begins on one thread and ends on two.
+  const ProductAnalysis chain(syntheticProduct("chain:70"), 1);
+  BuildOptions two;
+  two.threads = 2;
+  expectSameOutcome(buildWith(chain, 1), chain.buildGraph(two));
 }
 
 TEST(ParallelBuild, GeometryIsBuiltAsByOneThread) {
