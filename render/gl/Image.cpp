@@ -1,6 +1,7 @@
 #include "render/gl/Image.hpp"
 
 #include <algorithm>
+#include <utility>
 
 #ifdef __SSE2__
 #include <emmintrin.h>
@@ -61,9 +62,12 @@ Image downsample(const Image& image, int factor) {
   return out;
 }
 
-Image downsampleGlRows(const std::uint8_t* rgba, int width, int height, int factor) {
+Image downsampleGlRows(const std::uint8_t* rgba, int width, int height, int factor, Image reuse) {
   factor = std::max(factor, 1);
-  Image out(width / factor, height / factor);
+  Image out = std::move(reuse);  // every byte is written below
+  out.width = width / factor;
+  out.height = height / factor;
+  out.rgba.resize(static_cast<std::size_t>(out.width) * static_cast<std::size_t>(out.height) * 4);
   const std::size_t stride = static_cast<std::size_t>(width) * 4;
   const unsigned n = static_cast<unsigned>(factor * factor), half = n / 2;
   for (int y = 0; y < out.height; ++y) {

@@ -32,7 +32,9 @@ Image readPng(const std::string& path);
 Image downsample(const Image& image, int factor);
 // The same from a GL framebuffer read as it is (RGBA rows bottom up), in
 // one pass: rows turned top down, each factor x factor block averaged,
-// alpha set opaque. What every offscreen frame goes through.
-Image downsampleGlRows(const std::uint8_t* rgba, int width, int height, int factor);
+// alpha set opaque. What every offscreen frame goes through. The result
+// takes the buffer of `reuse` (an earlier frame no longer needed): a video
+// of many frames then writes into the same memory instead of fresh pages.
+Image downsampleGlRows(const std::uint8_t* rgba, int width, int height, int factor, Image reuse = {});
 
 }  // namespace asmplan::render

@@ -1,6 +1,7 @@
 #include "render/gl/OffscreenRenderer.hpp"
 
 #include <algorithm>
+#include <utility>
 
 #include <osgViewer/GraphicsWindow>
 #include <osgViewer/Viewer>
@@ -62,13 +63,13 @@ void OffscreenRenderer::resize(int width, int height) {
 
 osg::Camera* OffscreenRenderer::camera() { return viewer_->getCamera(); }
 
-Image OffscreenRenderer::render(osg::Node* scene) {
+Image OffscreenRenderer::render(osg::Node* scene, Image reuse) {
   viewer_->setSceneData(scene);
   if (!viewer_->isRealized()) viewer_->realize();
   viewer_->frame(time_);
   time_ += 1.0 / 30.0;
   glFinish();
-  return downsampleGlRows(context_->pixels(), context_->width(), context_->height(), supersample_);
+  return downsampleGlRows(context_->pixels(), context_->width(), context_->height(), supersample_, std::move(reuse));
 }
 
 }  // namespace asmplan::render

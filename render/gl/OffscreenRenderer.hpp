@@ -32,7 +32,8 @@ class OffscreenRenderer {
   // colour before render(). Its viewport follows the image size.
   osg::Camera* camera();
 
-  Image render(osg::Node* scene);
+  // reuse: an image no longer needed, whose buffer the frame takes.
+  Image render(osg::Node* scene, Image reuse = {});
 
   // Makes the GL context current (to release GL objects outside a frame).
   bool makeCurrent() { return context_->makeCurrent(); }

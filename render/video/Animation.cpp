@@ -1,6 +1,7 @@
 #include "render/video/Animation.hpp"
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
 
 #include "render/viewer/Viewer.hpp"
@@ -50,10 +51,10 @@ int AnimationRenderer::frameCount() const {
   return std::max(1, static_cast<int>(std::floor(impl_->duration * impl_->fps)) + 1);
 }
 double AnimationRenderer::timeOf(int frame) const { return frame / impl_->fps; }
-Image AnimationRenderer::frame(double t) {
+Image AnimationRenderer::frame(double t, Image reuse) {
   impl_->viewer.setTime(t);
   impl_->viewer.update(ViewerInput{}, 1.0 / impl_->fps);
-  return impl_->viewer.render();
+  return impl_->viewer.render(std::move(reuse));
 }
 
 }  // namespace asmplan::render

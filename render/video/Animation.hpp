@@ -51,7 +51,8 @@ class AnimationRenderer {
 
   int frameCount() const;
   double timeOf(int frame) const;
-  Image frame(double t);
+  // The frame at t seconds; reuse: an earlier frame no longer needed.
+  Image frame(double t, Image reuse = {});
 
  private:
   struct Impl;

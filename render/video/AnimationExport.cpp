@@ -10,6 +10,8 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "core/support/AtomicFile.hpp"
 #include "core/support/TemporaryOutput.hpp"
@@ -54,6 +56,15 @@ class EncoderThread {
     if (error_) std::rethrow_exception(error_);
     w_.finish();
   }
+  // A frame already encoded, for the next one to draw into (an empty image
+  // when none is back yet).
+  Image spare() {
+    std::lock_guard<std::mutex> lock(m_);
+    if (spares_.empty()) return {};
+    Image img = std::move(spares_.back());
+    spares_.pop_back();
+    return img;
+  }
 
  private:
   void run() {
@@ -69,6 +80,8 @@ class EncoderThread {
       cv_.notify_all();
       try {
         w_.add(img);
+        std::lock_guard<std::mutex> lock(m_);
+        spares_.push_back(std::move(img));
       } catch (...) {
         std::lock_guard<std::mutex> lock(m_);
         error_ = std::current_exception();
@@ -82,6 +95,7 @@ class EncoderThread {
   std::mutex m_;
   std::condition_variable cv_;
   std::deque<Image> queue_;
+  std::vector<Image> spares_;  // encoded frames whose buffers are drawn into again
   bool done_ = false;
   std::exception_ptr error_;
   std::thread thread_;
@@ -115,10 +129,12 @@ ExportResult exportAnimation(AnimationRenderer& a, const std::string& out, Anima
       throw RenderError("cannot create a folder for the frames beside " + target.string() + ": " +
                         (ec ? ec.message() : "it exists"));
     r.codec = "png";
+    Image img;
     for (int k = 0; k < n; ++k) {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%05d.png", k);
-      const std::string bytes = encodePng(a.frame(a.timeOf(k)));
+      img = a.frame(a.timeOf(k), std::move(img));
+      const std::string bytes = encodePng(img);
       std::FILE* f = std::fopen((tmp.path() / name).c_str(), "wb");
       const bool written = f && std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
       if (f && std::fclose(f) != 0) f = nullptr;
@@ -146,7 +162,7 @@ ExportResult exportAnimation(AnimationRenderer& a, const std::string& out, Anima
     encoder.push(first);
     if (progress) progress(1, n);
     for (int k = 1; k < n; ++k) {
-      encoder.push(a.frame(a.timeOf(k)));
+      encoder.push(a.frame(a.timeOf(k), encoder.spare()));
       if (progress) progress(k + 1, n);
     }
     encoder.finish();

@@ -197,13 +197,13 @@ struct Viewer::Impl {
     diagram.reset();
   }
 
-  Image render() {
+  Image render(Image reuse) {
     panelLayer->makeCurrent();
     if (!laidOut) update(ViewerInput{}, 0);
     view3d.draw(c.storyboard, play.now, panels.topShare(c), panels.bottomShare(c));
     diagram.draw(c, play.now, buttonsHeld());
     panelLayer->fit(o.width * layout.s, o.height * layout.s);
-    return renderer.render(root.get());
+    return renderer.render(root.get(), std::move(reuse));
   }
 };
 
@@ -222,7 +222,7 @@ void Viewer::setPlaying(bool on) { impl_->play.playing = on; }
 bool Viewer::playing() const { return impl_->play.playing; }
 void Viewer::resetView() { impl_->resetView(); }
 void Viewer::update(const ViewerInput& in, double dt) { impl_->update(in, dt); }
-Image Viewer::render() { return impl_->render(); }
+Image Viewer::render(Image reuse) { return impl_->render(std::move(reuse)); }
 std::vector<std::string> Viewer::takeRequests() { return std::exchange(impl_->requests, {}); }
 
 }  // namespace asmplan::render

@@ -119,8 +119,9 @@ class Viewer {
   // playing; lays out the panels. Call once per frame, before render().
   void update(const ViewerInput& in, double dt);
   // Draws the frame laid out by the last update() (update() with no input
-  // first, when there was none).
-  Image render();
+  // first, when there was none). reuse: an earlier frame no longer needed,
+  // whose buffer the new one takes.
+  Image render(Image reuse = {});
 
   // What the user asked for since the last call, as script lines.
   std::vector<std::string> takeRequests();
