@@ -84,9 +84,31 @@ find_package(Threads REQUIRED)  # the blocking relation is computed on every cor
 target_include_directories(asmplan_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/asmplan>)
 set_target_properties(asmplan_core PROPERTIES EXPORT_NAME core)
-target_link_libraries(asmplan_core
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Boost::headers
-  PRIVATE assimp::assimp PkgConfig::FCL Threads::Threads)
+set(asmplan_core_public_deps Eigen3::Eigen nlohmann_json::nlohmann_json Boost::headers)
+set(asmplan_core_private_deps assimp::assimp PkgConfig::FCL Threads::Threads)
+target_link_libraries(asmplan_core PUBLIC ${asmplan_core_public_deps} PRIVATE ${asmplan_core_private_deps})
+
+# The fuzz build (scripts/fuzz: clang, instrumented for libFuzzer) compiles
+# without optimisation the sources its targets link but never run: most of
+# the core, which -O1 took twice as long to compile. The sources they run
+# (libFuzzer's -print_coverage=1 over the corpora: the readers and parsers)
+# keep the build's -O1, and come first on the link line, so that the inline
+# functions both compile (std::string's, ...) are taken from them: the
+# fuzzers run as fast. A fuzz target that reaches further runs the same,
+# only slower there: add its sources here.
+if(ASMPLAN_FUZZ)
+  get_target_property(asmplan_core_sources asmplan_core SOURCES)
+  set(asmplan_fuzz_linked ${asmplan_core_sources})
+  list(FILTER asmplan_fuzz_linked EXCLUDE REGEX
+       "^((support|model)/.*|mesh/(AssimpReader|MeshLoader|PlainObj|PlyLayout)|io/(PoseJson|ProductLoader)|graph/(AndOrGraph|JoinIndex)|scheduling/(FixedSequence|PrecedenceDiagram))\\.cpp$")
+  list(REMOVE_ITEM asmplan_core_sources ${asmplan_fuzz_linked})
+  set_property(TARGET asmplan_core PROPERTY SOURCES ${asmplan_core_sources})
+  add_library(asmplan_core_linked STATIC ${asmplan_fuzz_linked})
+  target_compile_options(asmplan_core_linked PRIVATE -O0)
+  # Each calls the other: CMake repeats the pair on the link line.
+  target_link_libraries(asmplan_core_linked PRIVATE asmplan_core ${asmplan_core_private_deps})
+  target_link_libraries(asmplan_core PRIVATE asmplan_core_linked)
+endif()
 
 # STEP and IGES assemblies through Open CASCADE, in a library of its own so
 # that only what reads CAD files links OCCT (about 40 shared libraries).
