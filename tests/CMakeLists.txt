@@ -14,7 +14,6 @@ set(ASMPLAN_TEST_ENVIRONMENT "ASMPLAN_CACHE=${CMAKE_BINARY_DIR}/test-cache")
 add_executable(asmplan_core_tests
   core/AndOrGraphTest.cpp
   core/BlockingCacheTest.cpp
-  core/CadAssemblyTest.cpp
   core/ClusterProposalTest.cpp
   core/HierarchyTest.cpp
   core/ImportedPlanningTest.cpp
@@ -44,7 +43,7 @@ add_executable(asmplan_core_tests
   core/StabilityTest.cpp
   core/SyntheticTest.cpp
 )
-target_link_libraries(asmplan_core_tests PRIVATE asmplan_test_support asmplan::cad PkgConfig::FCL GTest::gtest_main)
+target_link_libraries(asmplan_core_tests PRIVATE asmplan_test_support PkgConfig::FCL GTest::gtest_main)
 target_compile_options(asmplan_core_tests PRIVATE ${ASMPLAN_GLUE_OPT})
 gtest_discover_tests(asmplan_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
 
@@ -67,9 +66,25 @@ add_test(NAME ConsumerOfTheInstalledPackage
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR} "${consumer_flags}")
 set_tests_properties(ConsumerOfTheInstalledPackage PROPERTIES LABELS app COST 21)  # seconds: tests/TestCosts.cmake
 
+# Each test is a process of its binary, which loads every shared library the
+# binary links: under the sanitizers, 70 ms with the core's 16, 175 ms with
+# Open CASCADE's too, 375 ms with the renderer's (OSMesa, LLVM, libav, ...).
+# So each binary links only what its tests call in the process: the CAD
+# reader's tests have their own, the render commands' tests (which read the
+# PNGs back) are with the renderer's.
+
+# The STEP and IGES reader through Open CASCADE, and the committed STEP
+# assemblies (label cad).
+add_executable(asmplan_cad_tests core/CadAssemblyTest.cpp assets/StepProductsTest.cpp)
+target_link_libraries(asmplan_cad_tests PRIVATE asmplan_test_support asmplan::cad GTest::gtest_main)
+target_compile_options(asmplan_cad_tests PRIVATE ${ASMPLAN_GLUE_OPT})
+target_compile_definitions(asmplan_cad_tests PRIVATE ASMPLAN_MAKE_STEP="$<TARGET_FILE:asmplan-make-step>")
+add_dependencies(asmplan_cad_tests asmplan-make-step)
+gtest_discover_tests(asmplan_cad_tests PROPERTIES LABELS cad DISCOVERY_TIMEOUT 60)
+
 # Tests of the executables and the committed assets.
-add_executable(asmplan_app_tests app/CliTest.cpp app/CacheCliTest.cpp app/HugePagesTest.cpp app/CliConventionsTest.cpp app/PaperReportTest.cpp app/ClusterCliTest.cpp app/ErrorCatalogueTest.cpp app/ReproducibleOutputTest.cpp app/InterruptTest.cpp app/DocsTest.cpp app/RenderCliTest.cpp assets/SimpleProductMeshesTest.cpp assets/StepProductsTest.cpp assets/BoltedPlatesTest.cpp)
-target_link_libraries(asmplan_app_tests PRIVATE asmplan_test_support asmplan::render asmplan::cad GTest::gtest_main)
+add_executable(asmplan_app_tests app/CliTest.cpp app/CacheCliTest.cpp app/HugePagesTest.cpp app/CliConventionsTest.cpp app/PaperReportTest.cpp app/ClusterCliTest.cpp app/ErrorCatalogueTest.cpp app/ReproducibleOutputTest.cpp app/InterruptTest.cpp app/DocsTest.cpp assets/SimpleProductMeshesTest.cpp assets/BoltedPlatesTest.cpp)
+target_link_libraries(asmplan_app_tests PRIVATE asmplan_test_support GTest::gtest_main)
 target_compile_options(asmplan_app_tests PRIVATE ${ASMPLAN_GLUE_OPT})
 target_compile_definitions(asmplan_app_tests PRIVATE
   ASMPLAN_BINARY="$<TARGET_FILE:asmplan>" ASMPLAN_MAKE_SIMPLE="$<TARGET_FILE:asmplan-make-simple>"
@@ -79,7 +94,7 @@ gtest_discover_tests(asmplan_app_tests PROPERTIES LABELS app ENVIRONMENT "${ASMP
 
 # Renderer tests: headless GL on OSMesa (label gl), golden images in tests/golden.
 pkg_check_modules(LIBAV_TESTS REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
-add_executable(asmplan_render_tests render/GoldenTest.cpp render/SceneGoldenTest.cpp render/LayoutCrossingsTest.cpp render/AnimationTest.cpp render/ViewerTest.cpp render/PaperFiguresTest.cpp support/GoldenImage.cpp)
+add_executable(asmplan_render_tests render/GoldenTest.cpp render/SceneGoldenTest.cpp render/LayoutCrossingsTest.cpp render/AnimationTest.cpp render/ViewerTest.cpp render/PaperFiguresTest.cpp app/RenderCliTest.cpp support/GoldenImage.cpp)
 target_link_libraries(asmplan_render_tests PRIVATE asmplan_test_support asmplan_app_full PkgConfig::LIBAV_TESTS GTest::gtest_main)
 target_compile_options(asmplan_render_tests PRIVATE ${ASMPLAN_GLUE_OPT})
 target_compile_definitions(asmplan_render_tests PRIVATE ASMPLAN_BINARY="$<TARGET_FILE:asmplan>")
