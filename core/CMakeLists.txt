@@ -20,6 +20,7 @@ add_library(asmplan_core STATIC
   mesh/MeshWriter.cpp
   mesh/RayHits.cpp
   mesh/SilhouetteSweep.cpp
+  mesh/FrameTree.cpp
   model/CostModel.cpp
   model/Hierarchy.cpp
   model/Joint.cpp

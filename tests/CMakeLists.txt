@@ -22,6 +22,7 @@ add_executable(asmplan_core_tests
   core/GreedyDisassemblyTest.cpp
   core/CountsTest.cpp
   core/DirectionalBlockingTest.cpp
+  core/FrameTreeTest.cpp
   core/ImportTest.cpp
   core/LargeArrayTest.cpp
   core/MeshLoaderTest.cpp

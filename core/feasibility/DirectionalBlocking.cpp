@@ -4,7 +4,7 @@
 #include <mutex>
 #include <thread>
 
-#include "core/mesh/FclMesh.hpp"
+#include "core/mesh/FrameTree.hpp"
 #include "core/mesh/SilhouetteSweep.hpp"
 #include "core/feasibility/Interference.hpp"
 #include "core/mesh/MeshErosion.hpp"
@@ -14,18 +14,14 @@
 #include <memory>
 #include <stdexcept>
 
-#include <Eigen/SVD>
-#include <fcl/geometry/bvh/BVH_model.h>
-#include <fcl/narrowphase/collision.h>
-
 namespace asmplan {
 
 namespace {
 
-using Model = SweepModel;
-const auto makeModel = makeSweepModel;
+const Eigen::Matrix3d kWorld = Eigen::Matrix3d::Identity();
 
-bool collides(const std::shared_ptr<Model>& a, const std::shared_ptr<Model>& b) { return fclCollide(a, b); }
+// A mesh's triangles boxed in the world's axes.
+FrameTree worldTree(const TriangleMesh& m) { return FrameTree(m.vertices, m.triangles, kWorld); }
 
 // Conservative cull: j can only block i along d if their shadows on the plane
 // normal to d overlap and some of j lies ahead of i.
@@ -54,11 +50,11 @@ bool mayBlock(const Eigen::AlignedBox3d& bi, const Eigen::AlignedBox3d& bj, cons
 }
 
 // The parts' meshes in the global frame, eroded by half the contact
-// tolerance, with their boxes and collision models.
+// tolerance, with their boxes and trees.
 struct Scene {
   std::vector<TriangleMesh> meshes;
   std::vector<Eigen::AlignedBox3d> boxes;
-  std::vector<std::shared_ptr<Model>> models;
+  std::vector<FrameTree> trees;  // in the world's axes
   Eigen::AlignedBox3d all;
 };
 
@@ -69,7 +65,7 @@ Scene erodedScene(const Product& p) {
     s.meshes.push_back(erode(part.mesh->transformed(part.pose), p.contactTolerance / 2));
     s.boxes.push_back(s.meshes.back().bounds());
     s.all.extend(s.boxes.back());
-    s.models.push_back(makeModel(s.meshes.back().vertices, s.meshes.back().triangles));
+    s.trees.push_back(worldTree(s.meshes.back()));
   }
   return s;
 }
@@ -78,7 +74,7 @@ Scene erodedScene(const Product& p) {
 struct Shrunk {
   TriangleMesh mesh;
   EdgeTable table;
-  std::shared_ptr<Model> model;
+  FrameTree tree;  // in the world's axes
 };
 struct PairMeshes {
   std::shared_ptr<const Shrunk> a, b;
@@ -99,7 +95,7 @@ void scanOverlaps(const Product& p, const Scene& scene, DirectionalBlocking::Ove
     if (!slot) {
       auto s = std::make_shared<Shrunk>();
       s->mesh = erode(p.parts[i].mesh->transformed(p.parts[i].pose), depth / 2);
-      s->model = makeModel(s->mesh.vertices, s->mesh.triangles);
+      s->tree = worldTree(s->mesh);
       slot = s;
     }
     return std::shared_ptr<const Shrunk>(slot);
@@ -107,18 +103,18 @@ void scanOverlaps(const Product& p, const Scene& scene, DirectionalBlocking::Ove
   auto own = [](TriangleMesh m) {
     auto s = std::make_shared<Shrunk>();
     s->mesh = std::move(m);
-    s->model = makeModel(s->mesh.vertices, s->mesh.triangles);
+    s->tree = worldTree(s->mesh);
     return std::shared_ptr<Shrunk>(s);
   };
   std::vector<std::shared_ptr<Shrunk>> drawn;
   for (int i = 0; i < n; ++i) {
     for (int j = i + 1; j < n; ++j) {
-      if (!scene.boxes[i].intersects(scene.boxes[j]) || !collides(scene.models[i], scene.models[j])) continue;
+      if (!scene.boxes[i].intersects(scene.boxes[j]) || !scene.trees[i].meets(scene.trees[j])) continue;
       const double least = std::min(scene.boxes[i].sizes().minCoeff(), scene.boxes[j].sizes().minCoeff());
       bool separated = false;
       for (double depth = 4 * p.contactTolerance; !separated && depth <= kShallowShare * least; depth *= 2) {
         const PairMeshes pm{shrunk(i, depth), shrunk(j, depth)};
-        if (collides(pm.a->model, pm.b->model)) continue;
+        if (pm.a->tree.meets(pm.b->tree)) continue;
         out.shallow.push_back({i, j, depth});
         if (pairs) pairs->emplace(std::pair{i, j}, pm);
         separated = true;
@@ -193,7 +189,6 @@ DirectionalBlocking DirectionalBlocking::compute(const Product& p, const Directi
   };
   const auto& meshes = scene.meshes;
   const auto& boxes = scene.boxes;
-  const auto& models = scene.models;
   const double length = 2.0 * scene.all.diagonal().norm() + 1.0;  // past everything
 
   std::vector<EdgeTable> tables;
@@ -202,16 +197,21 @@ DirectionalBlocking DirectionalBlocking::compute(const Product& p, const Directi
   // Each direction with its opposite is one pair: i moving along d against
   // j is the same relative motion as j moving along -d against i. A pair's
   // two passes (i along d, and i along -d) are two work items on the cores,
-  // which share the pair's sweeps: each is built once, by the first item to
-  // need it (many pairs of parts are culled by their boxes, so sweeps are
-  // built lazily), and dropped when both items are done. Each item keeps the
-  // blockers it finds to itself; they are merged at the end.
+  // which share the pair's trees, all boxed in one frame along d: each is
+  // built once, by the first item to need it (many pairs of parts are
+  // culled by their boxes, so trees are built lazily), and dropped when both
+  // items are done. Each item keeps the blockers it finds to itself; they
+  // are merged at the end. Along a coordinate axis, the parts' trees are the
+  // scene's, in the world's axes.
   struct Pair {
     int d = 0, od = -1;
-    std::vector<std::shared_ptr<Model>> sweeps;  // [which * n + part]; which 0: along d, 1: along od
+    Eigen::Matrix3d frame;
+    bool axes = false;  // the frame's boxes are the world's
+    std::vector<FrameTree> trees;  // [which * n + part]; which 0: the sweep along d, 1: along od, 2: the part
     std::unique_ptr<std::once_flag[]> built;
     std::mutex shrunkMutex;
-    std::map<std::pair<const Shrunk*, const Eigen::Vector3d*>, std::shared_ptr<Model>> shrunkSweeps;
+    std::map<std::pair<const Shrunk*, const Eigen::Vector3d*>, FrameTree> shrunkSweeps;
+    std::map<const Shrunk*, FrameTree> shrunkTrees;  // off the axes: a shrunk mesh in the pair's frame
     std::atomic<int> passesLeft{0};
   };
   std::vector<std::unique_ptr<Pair>> pairs;
@@ -226,8 +226,10 @@ DirectionalBlocking DirectionalBlocking::compute(const Product& p, const Directi
     auto pair = std::make_unique<Pair>();
     pair->d = d;
     pair->od = od;
-    pair->sweeps.resize(static_cast<std::size_t>(2 * n));
-    pair->built = std::make_unique<std::once_flag[]>(static_cast<std::size_t>(2 * n));
+    pair->frame = frameAlong(directions.vectors[d]);
+    pair->axes = isAxisFrame(pair->frame);
+    pair->trees.resize(static_cast<std::size_t>(3 * n));
+    pair->built = std::make_unique<std::once_flag[]>(static_cast<std::size_t>(3 * n));
     const int passes = od >= 0 && od != d ? 2 : 1;
     pair->passesLeft = passes;
     for (int pass = 0; pass < passes; ++pass) items.push_back({pair.get(), pass});
@@ -241,12 +243,19 @@ DirectionalBlocking DirectionalBlocking::compute(const Product& p, const Directi
       Pair& pr = *items[t].pair;
       const int pass = items[t].pass;
       const int d = pr.d, od = pr.od;
-      auto sweep = [&](int part, int which) -> const std::shared_ptr<Model>& {
+      auto sweep = [&](int part, int which) -> const FrameTree& {
         const std::size_t k = static_cast<std::size_t>(which) * n + part;
         std::call_once(pr.built[k], [&] {
-          pr.sweeps[k] = silhouetteSweep(meshes[part], tables[part], directions.vectors[which ? od : d], length);
+          pr.trees[k] = FrameTree(
+              silhouetteSweepTriangles(meshes[part], tables[part], directions.vectors[which ? od : d], length), pr.frame);
         });
-        return pr.sweeps[k];
+        return pr.trees[k];
+      };
+      auto placed = [&](int part) -> const FrameTree& {
+        if (pr.axes) return scene.trees[part];
+        const std::size_t k = static_cast<std::size_t>(2) * n + part;
+        std::call_once(pr.built[k], [&] { pr.trees[k] = FrameTree(meshes[part].vertices, meshes[part].triangles, pr.frame); });
+        return pr.trees[k];
       };
       const int dd = pass ? od : d;
       const Eigen::Vector3d& dv = directions.vectors[dd];
@@ -257,18 +266,27 @@ DirectionalBlocking DirectionalBlocking::compute(const Product& p, const Directi
           if (auto it = shallow.find({i, j}); it != shallow.end()) {
             const PairMeshes& pm = it->second;
             const Eigen::Vector3d& back = directions.vectors[pass ? d : (od >= 0 ? od : d)];
-            auto sweepShrunk = [&](const std::shared_ptr<const Shrunk>& m, const Eigen::Vector3d& v) {
-              std::lock_guard<std::mutex> lock(pr.shrunkMutex);  // rare: pairs of parts in shallow overlap
-              auto& slot = pr.shrunkSweeps[{m.get(), &v}];
-              if (!slot) slot = silhouetteSweep(m->mesh, m->table, v, length);
-              return slot;
+            // Rare (pairs of parts in shallow overlap): built under a lock;
+            // std::map keeps its entries in place.
+            auto sweepShrunk = [&](const std::shared_ptr<const Shrunk>& m, const Eigen::Vector3d& v) -> const FrameTree& {
+              std::lock_guard<std::mutex> lock(pr.shrunkMutex);
+              auto [it, fresh] = pr.shrunkSweeps.try_emplace({m.get(), &v});
+              if (fresh) it->second = FrameTree(silhouetteSweepTriangles(m->mesh, m->table, v, length), pr.frame);
+              return it->second;
             };
-            blocked = collides(sweepShrunk(pm.a, dv), pm.b->model) ||
-                      (od >= 0 && collides(sweepShrunk(pm.b, back), pm.a->model));
+            auto shrunkPlaced = [&](const std::shared_ptr<const Shrunk>& m) -> const FrameTree& {
+              if (pr.axes) return m->tree;
+              std::lock_guard<std::mutex> lock(pr.shrunkMutex);
+              auto [it, fresh] = pr.shrunkTrees.try_emplace(m.get());
+              if (fresh) it->second = FrameTree(m->mesh.vertices, m->mesh.triangles, pr.frame);
+              return it->second;
+            };
+            blocked = sweepShrunk(pm.a, dv).meets(shrunkPlaced(pm.b)) ||
+                      (od >= 0 && sweepShrunk(pm.b, back).meets(shrunkPlaced(pm.a)));
             ++swept;
           } else if (!blocked && mayBlock(boxes[i], boxes[j], dv)) {
             ++swept;
-            blocked = collides(sweep(i, pass), models[j]) || collides(sweep(j, 1 - pass), models[i]);
+            blocked = sweep(i, pass).meets(placed(j)) || sweep(j, 1 - pass).meets(placed(i));
           }
           if (blocked) {
             found[t].push_back({static_cast<std::size_t>(dd) * n + i, j});
@@ -276,9 +294,10 @@ DirectionalBlocking DirectionalBlocking::compute(const Product& p, const Directi
           }
         }
       }
-      if (--pr.passesLeft == 0) {  // the pair's last item: its sweeps go
-        pr.sweeps.clear();
+      if (--pr.passesLeft == 0) {  // the pair's last item: its trees go
+        pr.trees.clear();
         pr.shrunkSweeps.clear();
+        pr.shrunkTrees.clear();
       }
     }
   };

@@ -69,9 +69,8 @@ bool meets(const Placed& m, const Placed& o, const Eigen::Vector3d& v, double fr
     return out;
   };
   auto test = [&](const Placed& sweeping, const Eigen::Vector3d& dir, const Placed& fixed, const Eigen::Vector3d& back) {
-    const auto sweep = from > 0 ? silhouetteSweep(shifted(sweeping.mesh, from * dir), sweeping.table, dir, to - from,
-                                                  SweepBoxes::Covariance)
-                                : silhouetteSweep(sweeping.mesh, sweeping.table, dir, to, SweepBoxes::Covariance);
+    const auto sweep = from > 0 ? silhouetteSweep(shifted(sweeping.mesh, from * dir), sweeping.table, dir, to - from)
+                                : silhouetteSweep(sweeping.mesh, sweeping.table, dir, to);
     if (!sweep) return false;
     fcl::CollisionObjectd a(sweep), b(fixed.model);
     fcl::CollisionResultd result;

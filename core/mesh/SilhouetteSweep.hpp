@@ -36,17 +36,18 @@ struct EdgeTable {
 
 EdgeTable edgeTable(const TriangleMesh& m);
 
-// How the nodes of a sweep's tree are boxed. AlongMotion: in a frame along
-// the motion, cheap to fit; whether a sweep meets a part is the same either
-// way, so the blocking relation uses it. Covariance: FCL's own fit, for the
-// interlock report, which names the first contact FCL finds: a different
-// tree would find another point of the same contact, and the report's text
-// (docs/paper, docs/errors.md) would change.
-enum class SweepBoxes { AlongMotion, Covariance };
-
 // The surface swept by the silhouette edges of `m` translating by `length`
-// along the unit vector d; null when m has no silhouette.
+// along the unit vector d, as an FCL model (boxed by FCL's own fit); null
+// when m has no silhouette. The interlock report names the first contact FCL
+// finds in it: the report's text (docs/paper, docs/errors.md) depends on
+// this tree.
 std::shared_ptr<SweepModel> silhouetteSweep(const TriangleMesh& m, const EdgeTable& table, const Eigen::Vector3d& d,
-                                            double length, SweepBoxes boxes = SweepBoxes::AlongMotion);
+                                            double length);
+
+// The same surface as triangles (two a silhouette edge, none for an edge
+// along d), for a FrameTree (core/mesh/FrameTree.hpp); empty when m has no
+// silhouette.
+std::vector<std::array<Eigen::Vector3d, 3>> silhouetteSweepTriangles(const TriangleMesh& m, const EdgeTable& table,
+                                                                     const Eigen::Vector3d& d, double length);
 
 }  // namespace asmplan
