@@ -114,16 +114,17 @@ void FrameTree::build(const Eigen::Matrix3d& frame) {
       nodes_[slot] = node;
       continue;
     }
-    // Split at the median centre along the axis where the centres spread most.
+    // Split at the middle of the centres along the axis where they spread
+    // most (one pass); half and half by position when they all coincide.
     int axis = 0;
     for (int a = 1; a < 3; ++a)
       if (centreHi[a] - centreLo[a] > centreHi[axis] - centreLo[axis]) axis = a;
-    const std::size_t mid = begin + (end - begin) / 2;
-    std::nth_element(items.begin() + static_cast<std::ptrdiff_t>(begin), items.begin() + static_cast<std::ptrdiff_t>(mid),
-                     items.begin() + static_cast<std::ptrdiff_t>(end), [axis](const Item& x, const Item& y) {
-                       const double cx = x.lo[axis] + x.hi[axis], cy = y.lo[axis] + y.hi[axis];
-                       return cx < cy || (cx == cy && x.index < y.index);
-                     });
+    const double cut = (centreLo[axis] + centreHi[axis]) / 2;
+    auto first = items.begin() + static_cast<std::ptrdiff_t>(begin), last = items.begin() + static_cast<std::ptrdiff_t>(end);
+    std::size_t mid = begin + static_cast<std::size_t>(std::partition(first, last, [axis, cut](const Item& x) {
+                                                          return x.lo[axis] + x.hi[axis] < cut;
+                                                        }) - first);
+    if (mid == begin || mid == end) mid = begin + (end - begin) / 2;
     node.first = static_cast<std::uint32_t>(nodes_.size());
     node.count = 0;
     nodes_[slot] = node;
