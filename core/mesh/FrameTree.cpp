@@ -61,7 +61,7 @@ FrameTree::FrameTree(const std::vector<Eigen::Vector3d>& vertices,
 void FrameTree::build(const Eigen::Matrix3d& frame) {
   const std::size_t n = triangles_.size();
   if (n == 0) return;
-  // Each triangle's box in the frame, and its centre, by which it is sorted.
+  // Each triangle's box in the frame (its centre, twice, is lo + hi).
   struct Item {
     double lo[3], hi[3];
     std::uint32_t index;

@@ -38,7 +38,10 @@ namespace {
 
 // Calls f(a, b) for each edge of `m` on its silhouette seen along d: an edge
 // between a face towards d and one away from it (or edgewise), or an edge of
-// one face only.
+// one face only. An edge along d is left out: it would sweep a segment, no
+// area, and the segment is an edge of its neighbours' quads; FCL's triangle
+// test takes such a flat triangle for meeting every triangle of its plane,
+// however far.
 template <typename F>
 void forEachSilhouetteEdge(const TriangleMesh& m, const EdgeTable& table, const Eigen::Vector3d& d, F&& f) {
   auto sign = [&](std::int64_t face) {
@@ -50,7 +53,10 @@ void forEachSilhouetteEdge(const TriangleMesh& m, const EdgeTable& table, const 
   for (const auto& e : table.edges) {
     bool silhouette = e.right < 0;
     if (!silhouette) silhouette = sign(e.left) != sign(e.right) || sign(e.left) == 0;
-    if (silhouette) f(m.vertices[e.a], m.vertices[e.b]);
+    if (!silhouette) continue;
+    const Eigen::Vector3d& a = m.vertices[e.a];
+    const Eigen::Vector3d& b = m.vertices[e.b];
+    if ((b - a).cross(d).squaredNorm() != 0) f(a, b);
   }
 }
 
@@ -83,11 +89,6 @@ std::vector<std::array<Eigen::Vector3d, 3>> silhouetteSweepTriangles(const Trian
   std::vector<std::array<Eigen::Vector3d, 3>> out;
   const Eigen::Vector3d shift = d * length;
   forEachSilhouetteEdge(m, table, d, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-    // An edge along the motion sweeps a segment, no area: its quad is left
-    // out (the segment is an edge of its neighbours' quads). FCL's triangle
-    // test takes such a flat triangle for meeting every triangle in its
-    // plane, however far.
-    if ((b - a).cross(d).squaredNorm() == 0) return;
     out.push_back({a, b, b + shift});
     out.push_back({a, b + shift, a + shift});
   });

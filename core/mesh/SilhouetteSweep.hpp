@@ -37,16 +37,16 @@ struct EdgeTable {
 EdgeTable edgeTable(const TriangleMesh& m);
 
 // The surface swept by the silhouette edges of `m` translating by `length`
-// along the unit vector d, as an FCL model (boxed by FCL's own fit); null
-// when m has no silhouette. The interlock report names the first contact FCL
+// along the unit vector d (two triangles a silhouette edge, none for an edge
+// along d), as an FCL model (boxed by FCL's own fit); null when m has no
+// silhouette. The interlock report names the first contact FCL
 // finds in it: the report's text (docs/paper, docs/errors.md) depends on
 // this tree.
 std::shared_ptr<SweepModel> silhouetteSweep(const TriangleMesh& m, const EdgeTable& table, const Eigen::Vector3d& d,
                                             double length);
 
-// The same surface as triangles (two a silhouette edge, none for an edge
-// along d), for a FrameTree (core/mesh/FrameTree.hpp); empty when m has no
-// silhouette.
+// The same surface as triangles, for a FrameTree (core/mesh/FrameTree.hpp);
+// empty when m has no silhouette.
 std::vector<std::array<Eigen::Vector3d, 3>> silhouetteSweepTriangles(const TriangleMesh& m, const EdgeTable& table,
                                                                      const Eigen::Vector3d& d, double length);
 
