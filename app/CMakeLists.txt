@@ -59,24 +59,27 @@ target_compile_options(asmplan_app_full PRIVATE ${ASMPLAN_GLUE_OPT})
 # exporting only asmplan_main; the static libraries' symbols stay inside, and
 # the module's own references bind to itself.
 set(ASMPLAN_MODULE_DIR ${CMAKE_BINARY_DIR}/lib/asmplan)
-foreach(module plan full assimp)
+foreach(module plan full assimp fcl)
   add_library(asmplan_module_${module} MODULE)
   set_target_properties(asmplan_module_${module} PROPERTIES
     OUTPUT_NAME asmplan-${module} PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${ASMPLAN_MODULE_DIR})
   target_link_options(asmplan_module_${module} PRIVATE -Wl,--exclude-libs,ALL -Wl,-Bsymbolic -Wl,--no-undefined)
 endforeach()
 # The command modules read meshes through assimp only at the first file that
-# needs it, from a third module (app/AssimpOnDemand.cpp); --as-needed keeps
-# libassimp, which the core's static library brings to the link line, out of
-# their dependencies.
+# needs it, and query FCL only at the first collision query, from modules of
+# their own (app/AssimpOnDemand.cpp, app/FclOnDemand.cpp); --as-needed keeps
+# libassimp and libfcl, which the core's static library brings to the link
+# line, out of their dependencies.
 foreach(module plan full)
-  target_sources(asmplan_module_${module} PRIVATE AssimpOnDemand.cpp)
+  target_sources(asmplan_module_${module} PRIVATE AssimpOnDemand.cpp FclOnDemand.cpp ModuleBeside.cpp)
   target_link_options(asmplan_module_${module} PRIVATE -Wl,--as-needed)
   target_link_libraries(asmplan_module_${module} PRIVATE ${CMAKE_DL_LIBS})
 endforeach()
-set_source_files_properties(AssimpOnDemand.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+set_source_files_properties(AssimpOnDemand.cpp FclOnDemand.cpp ModuleBeside.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_sources(asmplan_module_assimp PRIVATE AssimpModule.cpp)
 target_link_libraries(asmplan_module_assimp PRIVATE asmplan::core)
+target_sources(asmplan_module_fcl PRIVATE FclModule.cpp)
+target_link_libraries(asmplan_module_fcl PRIVATE asmplan::core)
 target_sources(asmplan_module_plan PRIVATE PlanningModule.cpp)
 target_link_libraries(asmplan_module_plan PRIVATE asmplan_app)
 target_sources(asmplan_module_full PRIVATE FullModule.cpp)
@@ -90,7 +93,7 @@ target_link_options(asmplan_module_full PRIVATE "LINKER:--push-state,--no-as-nee
 add_executable(asmplan main.cpp)
 target_include_directories(asmplan PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(asmplan PRIVATE ${CMAKE_DL_LIBS})
-add_dependencies(asmplan asmplan_module_plan asmplan_module_full asmplan_module_assimp)
+add_dependencies(asmplan asmplan_module_plan asmplan_module_full asmplan_module_assimp asmplan_module_fcl)
 # The manual page and the bash completion, generated from the parser:
 # build/share/man/man1/asmplan.1 and build/share/bash-completion/completions/asmplan.
 set(ASMPLAN_SHARE ${CMAKE_BINARY_DIR}/share)
@@ -107,7 +110,8 @@ add_custom_target(asmplan_manual ALL
 # Installed: bin/asmplan and its modules in lib/asmplan (where it looks for
 # them, app/CommandModules.hpp), the manual page and the completion.
 install(TARGETS asmplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS asmplan_module_plan asmplan_module_full asmplan_module_assimp LIBRARY DESTINATION lib/asmplan)
+install(TARGETS asmplan_module_plan asmplan_module_full asmplan_module_assimp asmplan_module_fcl
+        LIBRARY DESTINATION lib/asmplan)
 install(FILES ${ASMPLAN_SHARE}/man/man1/asmplan.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(FILES ${ASMPLAN_SHARE}/bash-completion/completions/asmplan
         DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)

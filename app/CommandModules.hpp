@@ -1,12 +1,13 @@
 // The two modules the asmplan binary loads (app/main.cpp). The planning
 // module runs every command that draws nothing and reads meshes only: it
-// links the core, assimp and FCL, about a dozen shared libraries. The full
-// module runs every command: it adds the renderer (OSG on OSMesa, Graphviz,
-// Dear ImGui, libav) and Open CASCADE, about 200 shared libraries, which
-// take a quarter of a second to load. The commands below live in the full
-// module only (the planning module knows their names and descriptions, for
-// --help and for "did you mean"); schedule --chart and the import of a STEP
-// or IGES file also need it, which the planning module says after parsing
+// links the core and the C++ runtime, and opens assimp and FCL in modules of
+// their own (below) when a command needs them. The full module runs every
+// command: it adds the renderer (OSG on OSMesa, Graphviz, Dear ImGui, libav)
+// and Open CASCADE, about 200 shared libraries, which take a quarter of a
+// second to load. The commands below live in the full module only (the
+// planning module knows their names and descriptions, for --help and for
+// "did you mean"); schedule --chart and the import of a STEP or IGES file
+// also need it, which the planning module says after parsing
 // (Command::needsFullModule), before it runs anything.
 //
 // This header is read by the loader too: it speaks only the standard library.
@@ -50,6 +51,11 @@ inline constexpr const char* kFullModule = "asmplan-full.so";
 // returning the reader: const asmplan::MeshFileReader* ().
 inline constexpr const char* kAssimpModule = "asmplan-assimp.so";
 inline constexpr const char* kAssimpEntry = "asmplan_assimp_reader";
+// The collision queries through FCL (core/mesh/CollisionQueries.hpp), loaded
+// the same way at the first query (app/FclOnDemand.cpp); kFclEntry returns
+// them: const asmplan::CollisionQueries* ().
+inline constexpr const char* kFclModule = "asmplan-fcl.so";
+inline constexpr const char* kFclEntry = "asmplan_collision_queries";
 // Where the modules are, from the folder of the asmplan binary: the build
 // tree and an installed prefix alike (bin/asmplan, lib/asmplan/*.so).
 inline constexpr const char* kModuleFolder = "../lib/asmplan";

@@ -7,8 +7,10 @@ add_library(asmplan_core STATIC
   support/TemporaryOutput.cpp
   support/ThreadCrew.cpp
   support/WorkerThreads.cpp
+  mesh/CollisionQueries.cpp
   mesh/ComponentGaps.cpp
   mesh/ContactDetection.cpp
+  mesh/FclQueries.cpp
   mesh/FastenerDetection.cpp
   mesh/MeshErosion.cpp
   mesh/AssimpReader.cpp
@@ -21,6 +23,7 @@ add_library(asmplan_core STATIC
   mesh/RayHits.cpp
   mesh/SilhouetteSweep.cpp
   mesh/FrameTree.cpp
+  mesh/TrianglesMeet.cpp
   model/CostModel.cpp
   model/Hierarchy.cpp
   model/Joint.cpp
@@ -74,10 +77,11 @@ add_library(asmplan_core STATIC
   io/ProductLoader.cpp
 )
 add_library(asmplan::core ALIAS asmplan_core)
-# The reader through assimp is an archive member of its own: the command
-# line's modules define assimpReader() themselves (app/AssimpOnDemand.cpp),
-# so the linker leaves this member, and libassimp, out of them.
-set_source_files_properties(mesh/AssimpReader.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+# The reader through assimp and the collision queries through FCL are archive
+# members of their own: the command line's modules define assimpReader() and
+# collisionQueries() themselves (app/AssimpOnDemand.cpp, app/FclOnDemand.cpp),
+# so the linker leaves these members, and libassimp and libfcl, out of them.
+set_source_files_properties(mesh/AssimpReader.cpp mesh/FclQueries.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 find_package(Threads REQUIRED)  # the blocking relation is computed on every core
 # Inside the build, "core/graph/AndOrGraph.hpp" from the repository root;
 # installed, <asmplan/core/graph/AndOrGraph.hpp> (the headers' own includes

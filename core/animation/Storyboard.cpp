@@ -5,9 +5,7 @@
 #include <map>
 #include <memory>
 
-#include <fcl/fcl.h>
-
-#include "core/mesh/FclMesh.hpp"
+#include "core/mesh/CollisionQueries.hpp"
 #include "core/mesh/MeshErosion.hpp"
 
 namespace asmplan {
@@ -68,22 +66,19 @@ double settle(double x) {  // fast, then slowing down to rest
 // as for blocking; pairs that already overlap as assembled are left aside.
 bool turnsFreely(const Product& p, const PartSet& moving, const PartSet& rest, const Eigen::Vector3d& axis,
                  const Eigen::Vector3d& point) {
-  using Model = fcl::BVHModel<fcl::OBBRSSd>;
-  std::map<int, std::shared_ptr<Model>> models;
-  auto model = [&](int i) {
+  const CollisionQueries& queries = collisionQueries();
+  std::map<int, std::shared_ptr<const CollisionModel>> models;
+  auto model = [&](int i) -> const CollisionModel& {
     auto& m = models[i];
     if (!m) {
       const Part& part = p.parts[static_cast<std::size_t>(i)];
       const TriangleMesh e = erode(part.mesh->transformed(part.pose), p.contactTolerance / 2);
-      m = fclModel<fcl::OBBRSSd>(e.vertices, e.triangles);
+      m = queries.model(e.vertices, e.triangles, BoundingVolume::ObbRss);
     }
-    return m;
+    return *m;
   };
   auto collide = [&](int i, int j, const Eigen::Isometry3d& turn) {
-    const fcl::CollisionObjectd a(model(i), turn), b(model(j));
-    fcl::CollisionRequestd request;
-    fcl::CollisionResultd result;
-    return fcl::collide(&a, &b, request, result) > 0;
+    return queries.collide(model(i), turn, model(j), Eigen::Isometry3d::Identity(), {}, nullptr);
   };
   bool free = true;
   moving.forEach([&](int i) {

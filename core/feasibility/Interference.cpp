@@ -8,7 +8,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
-#include "core/mesh/FclMesh.hpp"
+#include "core/mesh/CollisionQueries.hpp"
 #include "core/support/FixedText.hpp"
 #include "core/mesh/MeshErosion.hpp"
 
@@ -87,26 +87,24 @@ double azimuthConcentration(const Crossing& c, const Eigen::Vector3d& axis, int 
 
 Interference analyseInterference(const TriangleMesh& a, const TriangleMesh& b, double step) {
   Interference out;
-  const auto ma = fclModel<fcl::OBBRSSd>(a.vertices, a.triangles);
-  const auto mb = fclModel<fcl::OBBRSSd>(b.vertices, b.triangles);
-  fcl::CollisionObjectd oa(ma), ob(mb);
-  fcl::CollisionRequestd request;
-  request.num_max_contacts = 1u << 20;  // every crossing pair of triangles (a thread has thousands)
-  fcl::CollisionResultd result;
-  fcl::collide(&oa, &ob, request, result);
-  if (!result.isCollision()) return out;
+  const CollisionQueries& queries = collisionQueries();
+  const auto ma = queries.model(a.vertices, a.triangles, BoundingVolume::ObbRss);
+  const auto mb = queries.model(b.vertices, b.triangles, BoundingVolume::ObbRss);
+  CollisionQuery query;
+  query.most = 1u << 20;  // every crossing pair of triangles (a thread has thousands)
+  std::vector<CollisionContact> contacts;
+  if (!queries.collide(*ma, Eigen::Isometry3d::Identity(), *mb, Eigen::Isometry3d::Identity(), query, &contacts)) return out;
 
   Crossing c;
   auto corners = [](const TriangleMesh& m, std::intptr_t id) {
     const auto& t = m.triangles[static_cast<std::size_t>(id)];
     return std::array<Eigen::Vector3d, 3>{m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]};
   };
-  for (std::size_t k = 0; k < result.numContacts(); ++k) {
-    const auto& contact = result.getContact(k);
-    if (contact.b1 < 0 || contact.b2 < 0 || static_cast<std::size_t>(contact.b1) >= a.triangles.size() ||
-        static_cast<std::size_t>(contact.b2) >= b.triangles.size())
+  for (const CollisionContact& contact : contacts) {
+    if (contact.first < 0 || contact.second < 0 || static_cast<std::size_t>(contact.first) >= a.triangles.size() ||
+        static_cast<std::size_t>(contact.second) >= b.triangles.size())
       continue;
-    const auto ta = corners(a, contact.b1), tb = corners(b, contact.b2);
+    const auto ta = corners(a, contact.first), tb = corners(b, contact.second);
     Eigen::Vector3d p, q;
     if (!crossingSegment(ta, tb, p, q)) continue;
     const double length = (q - p).norm();
@@ -242,11 +240,11 @@ double fitSeparation(const TriangleMesh& inner, const TriangleMesh& outer, const
     reach = std::max(reach, (d - d.dot(axis) * axis).norm());
   }
   if (!(step > 0)) return 0;
-  const auto fixedModel = fclModel<fcl::OBBd>(outer.vertices, outer.triangles);
+  const auto fixedModel = collisionQueries().model(outer.vertices, outer.triangles, BoundingVolume::Obb);
   if (most <= 0) most = 0.5 * reach;
   auto frees = [&](double depth, TriangleMesh* m) {
     *m = drawnTowardsAxis(inner, point, axis, depth);
-    return !fclCollide(fclModel<fcl::OBBd>(m->vertices, m->triangles), fixedModel);
+    return !collides(collisionQueries().model(m->vertices, m->triangles, BoundingVolume::Obb), fixedModel);
   };
   // A lesser draw only leaves the inner part wider: when `most` does not
   // free them none does (most pairs that are no fit end there, after one

@@ -6,8 +6,8 @@
 #include <thread>
 
 #include <Eigen/Geometry>
-#include <fcl/narrowphase/collision.h>
 
+#include "core/mesh/CollisionQueries.hpp"
 #include "core/support/FixedText.hpp"
 #include "core/support/Remedy.hpp"
 #include "core/feasibility/Interference.hpp"
@@ -43,7 +43,7 @@ namespace {
 struct Placed {
   TriangleMesh mesh;
   EdgeTable table;
-  std::shared_ptr<SweepModel> model;
+  std::shared_ptr<const CollisionModel> model;
   Eigen::AlignedBox3d box;
 };
 
@@ -52,7 +52,7 @@ Placed placed(const Product& p, int i) {
   Placed s;
   s.mesh = erode(part.mesh->transformed(part.pose), p.contactTolerance / 2);
   s.table = edgeTable(s.mesh);
-  s.model = makeSweepModel(s.mesh.vertices, s.mesh.triangles);
+  s.model = collisionQueries().model(s.mesh.vertices, s.mesh.triangles, BoundingVolume::Obb);
   s.box = s.mesh.bounds();
   return s;
 }
@@ -60,9 +60,8 @@ Placed placed(const Product& p, int i) {
 // Whether `m`, moved by `from` along v, meets `o` while it goes on to `to`;
 // and where (a point of the contact, in place).
 bool meets(const Placed& m, const Placed& o, const Eigen::Vector3d& v, double from, double to, Eigen::Vector3d* where) {
-  fcl::CollisionRequestd request;
-  request.num_max_contacts = 1;
-  request.enable_contact = where != nullptr;
+  CollisionQuery query;
+  query.points = where != nullptr;
   auto shifted = [](const TriangleMesh& mesh, const Eigen::Vector3d& by) {
     TriangleMesh out = mesh;
     for (auto& x : out.vertices) x += by;
@@ -72,11 +71,10 @@ bool meets(const Placed& m, const Placed& o, const Eigen::Vector3d& v, double fr
     const auto sweep = from > 0 ? silhouetteSweep(shifted(sweeping.mesh, from * dir), sweeping.table, dir, to - from)
                                 : silhouetteSweep(sweeping.mesh, sweeping.table, dir, to);
     if (!sweep) return false;
-    fcl::CollisionObjectd a(sweep), b(fixed.model);
-    fcl::CollisionResultd result;
-    fcl::collide(&a, &b, request, result);
-    if (!result.isCollision()) return false;
-    if (where && result.numContacts() > 0) *where = result.getContact(0).pos + back;
+    const Eigen::Isometry3d inPlace = Eigen::Isometry3d::Identity();
+    std::vector<CollisionContact> contacts;
+    if (!collisionQueries().collide(*sweep, inPlace, *fixed.model, inPlace, query, &contacts)) return false;
+    if (where && !contacts.empty()) *where = contacts.front().point + back;
     return true;
   };
   // The other part swept back along -v meets m where m, moved along v, meets it.

@@ -5,15 +5,11 @@
 #include <memory>
 #include <numeric>
 
-#include <fcl/fcl.h>
-
-#include "core/mesh/FclMesh.hpp"
+#include "core/mesh/CollisionQueries.hpp"
 
 namespace asmplan {
 
 namespace {
-
-using Model = fcl::BVHModel<fcl::OBBRSSd>;
 
 double boxDistance(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
   return (a.min() - b.max()).cwiseMax(b.min() - a.max()).cwiseMax(0.0).norm();
@@ -29,12 +25,12 @@ std::vector<ComponentGap> componentGaps(const std::vector<TriangleMesh>& meshes,
     for (int i : components[c]) of[static_cast<std::size_t>(i)] = static_cast<int>(c);
   std::vector<Eigen::AlignedBox3d> boxes;
   for (const auto& m : meshes) boxes.push_back(m.bounds());
-  std::vector<std::shared_ptr<Model>> models(meshes.size());
-  auto model = [&](int i) -> const std::shared_ptr<Model>& {
+  std::vector<std::shared_ptr<const CollisionModel>> models(meshes.size());
+  auto model = [&](int i) -> const CollisionModel& {
     auto& m = models[static_cast<std::size_t>(i)];
     const TriangleMesh& mesh = meshes[static_cast<std::size_t>(i)];
-    if (!m) m = fclModel<fcl::OBBRSSd>(mesh.vertices, mesh.triangles);
-    return m;
+    if (!m) m = collisionQueries().model(mesh.vertices, mesh.triangles, BoundingVolume::ObbRss);
+    return *m;
   };
   // Pairs across components, nearest boxes first: a pair whose boxes lie
   // farther apart than the best distance found between its two components
@@ -56,11 +52,7 @@ std::vector<ComponentGap> componentGaps(const std::vector<TriangleMesh>& meshes,
     const auto key = std::minmax(of[static_cast<std::size_t>(c.a)], of[static_cast<std::size_t>(c.b)]);
     auto it = closest.find(key);
     if (it != closest.end() && c.bound >= it->second.distance) continue;
-    fcl::CollisionObjectd oa(model(c.a)), ob(model(c.b));
-    fcl::DistanceRequestd request;
-    fcl::DistanceResultd result;
-    fcl::distance(&oa, &ob, request, result);
-    const double d = std::max(0.0, result.min_distance);
+    const double d = std::max(0.0, collisionQueries().distance(model(c.a), model(c.b)));
     if (it == closest.end() || d < it->second.distance) closest[key] = {c.a, c.b, d};
   }
   // The shortest gaps that join every component (Kruskal).

@@ -7,36 +7,18 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
-#include <fcl/fcl.h>
 
-#include "core/mesh/FclMesh.hpp"
+#include "core/mesh/CollisionQueries.hpp"
 #include "core/support/FixedText.hpp"
 
 namespace asmplan {
 
 namespace {
 
-// OBB-RSS trees answer both collision and distance queries.
-using Model = fcl::BVHModel<fcl::OBBRSSd>;
-
-std::shared_ptr<Model> makeModel(const TriangleMesh& m) { return fclModel<fcl::OBBRSSd>(m.vertices, m.triangles); }
-
-bool intersect(const std::shared_ptr<Model>& a, const std::shared_ptr<Model>& b) { return fclCollide(a, b); }
-
-double distance(const std::shared_ptr<Model>& a, const std::shared_ptr<Model>& b) {
-  fcl::CollisionObjectd oa(a), ob(b);
-  fcl::DistanceRequestd request;
-  fcl::DistanceResultd result;
-  fcl::distance(&oa, &ob, request, result);
-  return result.min_distance;
-}
-
 // The triangles of `m` (within `box`) whose centre lies within `tol` of the
 // other part's surface: their unit normals and areas.
-void touching(const TriangleMesh& m, const Eigen::AlignedBox3d& box, const std::shared_ptr<Model>& other, double tol,
+void touching(const TriangleMesh& m, const Eigen::AlignedBox3d& box, const CollisionModel& other, double tol,
               std::vector<Eigen::Vector3d>& normals, std::vector<double>& areas, std::vector<Eigen::Vector3d>& centres) {
-  auto sphere = std::make_shared<fcl::Sphered>(tol);
-  fcl::CollisionObjectd target(other);
   for (const auto& t : m.triangles) {
     const Eigen::Vector3d &p0 = m.vertices[t[0]], &p1 = m.vertices[t[1]], &p2 = m.vertices[t[2]];
     const Eigen::Vector3d c = (p0 + p1 + p2) / 3;
@@ -44,13 +26,7 @@ void touching(const TriangleMesh& m, const Eigen::AlignedBox3d& box, const std::
     const Eigen::Vector3d n = (p1 - p0).cross(p2 - p0);
     const double area = n.norm() / 2;
     if (area <= 0) continue;
-    fcl::Transform3d at = fcl::Transform3d::Identity();
-    at.translation() = c;
-    fcl::CollisionObjectd probe(sphere, at);
-    fcl::CollisionRequestd request;
-    fcl::CollisionResultd result;
-    fcl::collide(&probe, &target, request, result);
-    if (!result.isCollision()) continue;
+    if (!collisionQueries().ballMeets(c, tol, other)) continue;
     normals.push_back(n / (2 * area));
     areas.push_back(area);
     centres.push_back(c);
@@ -176,13 +152,16 @@ const char* contactKindName(Contact::Kind k) {
 
 std::vector<Contact> detectContacts(const std::vector<TriangleMesh>& meshes, double tol) {
   const int n = static_cast<int>(meshes.size());
-  std::vector<std::shared_ptr<Model>> models(static_cast<std::size_t>(n));
+  // OBB-RSS trees answer both collision and distance queries.
+  std::vector<std::shared_ptr<const CollisionModel>> models(static_cast<std::size_t>(n));
   std::vector<Eigen::AlignedBox3d> boxes;
   for (const auto& m : meshes) boxes.push_back(m.bounds());
-  auto model = [&](int i) -> const std::shared_ptr<Model>& {
+  const CollisionQueries& queries = collisionQueries();
+  auto model = [&](int i) -> const CollisionModel& {
     auto& m = models[static_cast<std::size_t>(i)];
-    if (!m) m = makeModel(meshes[static_cast<std::size_t>(i)]);
-    return m;
+    const TriangleMesh& mesh = meshes[static_cast<std::size_t>(i)];
+    if (!m) m = queries.model(mesh.vertices, mesh.triangles, BoundingVolume::ObbRss);
+    return *m;
   };
   std::vector<Contact> out;
   for (int i = 0; i < n; ++i)
@@ -193,9 +172,10 @@ std::vector<Contact> detectContacts(const std::vector<TriangleMesh>& meshes, dou
       if (!near.intersects(boxes[static_cast<std::size_t>(j)])) continue;
       Contact c;
       c.a = i, c.b = j;
-      const bool overlapping = intersect(model(i), model(j));
+      const bool overlapping = queries.collide(model(i), Eigen::Isometry3d::Identity(), model(j),
+                                                Eigen::Isometry3d::Identity(), {}, nullptr);
       if (!overlapping) {
-        c.distance = distance(model(i), model(j));
+        c.distance = queries.distance(model(i), model(j));
         if (c.distance > tol) continue;
       }
       // Where they touch: the triangles of each near the other.

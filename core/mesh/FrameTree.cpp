@@ -5,7 +5,7 @@
 #include <limits>
 #include <utility>
 
-#include <fcl/narrowphase/detail/traversal/collision/intersect.h>
+#include "core/mesh/TrianglesMeet.hpp"
 
 namespace asmplan {
 
@@ -159,7 +159,7 @@ bool FrameTree::meets(const FrameTree& other) const {
         const Triangle& s = triangles_[p];
         for (std::uint32_t q = b.first; q < b.first + b.count; ++q) {
           const Triangle& t = other.triangles_[q];
-          if (fcl::detail::Intersect<double>::intersect_Triangle(s[0], s[1], s[2], t[0], t[1], t[2])) return true;
+          if (trianglesMeet(s[0], s[1], s[2], t[0], t[1], t[2])) return true;
         }
       }
       continue;

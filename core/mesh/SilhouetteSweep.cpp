@@ -3,14 +3,7 @@
 #include <algorithm>
 #include <utility>
 
-#include "core/mesh/FclMesh.hpp"
-
 namespace asmplan {
-
-std::shared_ptr<SweepModel> makeSweepModel(const std::vector<Eigen::Vector3d>& vs,
-                                           const std::vector<std::array<std::uint32_t, 3>>& ts) {
-  return fclModel<fcl::OBBd>(vs, ts);
-}
 
 EdgeTable edgeTable(const TriangleMesh& m) {
   EdgeTable t;
@@ -66,8 +59,8 @@ void forEachSilhouetteEdge(const TriangleMesh& m, const EdgeTable& table, const 
 // along d. Together with the reverse sweep of the other part, it meets the
 // other part exactly when the translation collides (a first contact is a
 // vertex of one part on a face of the other, or an edge on an edge).
-std::shared_ptr<SweepModel> silhouetteSweep(const TriangleMesh& m, const EdgeTable& table, const Eigen::Vector3d& d,
-                                            double length) {
+std::shared_ptr<const CollisionModel> silhouetteSweep(const TriangleMesh& m, const EdgeTable& table,
+                                                      const Eigen::Vector3d& d, double length) {
   std::vector<Eigen::Vector3d> vs;
   std::vector<std::array<std::uint32_t, 3>> ts;
   const Eigen::Vector3d shift = d * length;
@@ -81,7 +74,7 @@ std::shared_ptr<SweepModel> silhouetteSweep(const TriangleMesh& m, const EdgeTab
     ts.push_back({base, base + 2, base + 3});
   });
   if (ts.empty()) return nullptr;
-  return makeSweepModel(vs, ts);
+  return collisionQueries().model(vs, ts, BoundingVolume::Obb);
 }
 
 std::vector<std::array<Eigen::Vector3d, 3>> silhouetteSweepTriangles(const TriangleMesh& m, const EdgeTable& table,

@@ -10,18 +10,11 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <fcl/geometry/bvh/BVH_model.h>
 
+#include "core/mesh/CollisionQueries.hpp"
 #include "core/mesh/Mesh.hpp"
 
 namespace asmplan {
-
-// Oriented bounding-volume trees: FCL collides them in place. (For AABB
-// trees it copies both models on every query.)
-using SweepModel = fcl::BVHModel<fcl::OBBd>;
-
-std::shared_ptr<SweepModel> makeSweepModel(const std::vector<Eigen::Vector3d>& vs,
-                                           const std::vector<std::array<std::uint32_t, 3>>& ts);
 
 // A mesh's edges with the faces on each side, computed once per part: the
 // silhouette for a direction is then a scan of this table.
@@ -38,12 +31,12 @@ EdgeTable edgeTable(const TriangleMesh& m);
 
 // The surface swept by the silhouette edges of `m` translating by `length`
 // along the unit vector d (two triangles a silhouette edge, none for an edge
-// along d), as an FCL model (boxed by FCL's own fit); null when m has no
-// silhouette. The interlock report names the first contact FCL
-// finds in it: the report's text (docs/paper, docs/errors.md) depends on
-// this tree.
-std::shared_ptr<SweepModel> silhouetteSweep(const TriangleMesh& m, const EdgeTable& table, const Eigen::Vector3d& d,
-                                            double length);
+// along d), as a collision model of oriented boxes (FCL collides them in
+// place; AABB trees it copies on every query); null when m has no
+// silhouette. The interlock report names the first contact FCL finds in it:
+// the report's text (docs/paper, docs/errors.md) depends on this tree.
+std::shared_ptr<const CollisionModel> silhouetteSweep(const TriangleMesh& m, const EdgeTable& table,
+                                                      const Eigen::Vector3d& d, double length);
 
 // The same surface as triangles, for a FrameTree (core/mesh/FrameTree.hpp);
 // empty when m has no silhouette.

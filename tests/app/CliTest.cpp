@@ -607,5 +607,22 @@ TEST(CliModules, AssimpIsLoadedOnlyForTheMeshesThatNeedIt) {
   EXPECT_NE(bad.err.find("mesh \"meshes/left.stl\": cannot read the mesh"), std::string::npos) << bad.err;
 }
 
+// The blocking relation runs without FCL (core/mesh/FrameTree): count and
+// blocking never load it; import asks FCL for the contacts, through the FCL
+// module (app/FclOnDemand.cpp).
+TEST(CliModules, FclIsLoadedOnlyForTheQueriesThatNeedIt) {
+  for (const std::string& args : {"count " + test::simple() + " --json", "blocking " + test::simple(), std::string("--help")}) {
+    const std::string objects = loadedObjects(args);
+    EXPECT_EQ(objects.find("libfcl"), std::string::npos) << args;
+    EXPECT_EQ(objects.find("asmplan-fcl.so"), std::string::npos) << args;
+  }
+  const auto dir = test::tempDir();
+  test::writeFile(dir / "meshes" / "left.stl", boxStl({0, 0, 0}, {10, 10, 10}));
+  test::writeFile(dir / "meshes" / "right.stl", boxStl({10, 0, 0}, {20, 10, 10}));
+  const std::string import = loadedObjects("import " + (dir / "meshes").string() + " --out " + (dir / "p").string());
+  EXPECT_NE(import.find("asmplan-fcl.so"), std::string::npos);
+  EXPECT_NE(import.find("libfcl"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace asmplan

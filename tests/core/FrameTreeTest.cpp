@@ -3,13 +3,13 @@
 // the parts of the simple product, in the world's axes and in tilted frames.
 #include <random>
 
-#include <fcl/narrowphase/detail/traversal/collision/intersect.h>
 #include <gtest/gtest.h>
 
-#include "core/mesh/FclMesh.hpp"
+#include "core/mesh/CollisionQueries.hpp"
 #include "core/mesh/FrameTree.hpp"
 #include "core/io/ProductLoader.hpp"
 #include "core/mesh/SilhouetteSweep.hpp"
+#include "core/mesh/TrianglesMeet.hpp"
 #include "tests/support/TestProducts.hpp"
 
 namespace asmplan {
@@ -20,7 +20,7 @@ using Triangles = std::vector<FrameTree::Triangle>;
 bool anyPairMeets(const Triangles& a, const Triangles& b) {
   for (const auto& s : a)
     for (const auto& t : b)
-      if (fcl::detail::Intersect<double>::intersect_Triangle(s[0], s[1], s[2], t[0], t[1], t[2])) return true;
+      if (trianglesMeet(s[0], s[1], s[2], t[0], t[1], t[2])) return true;
   return false;
 }
 
@@ -96,7 +96,7 @@ TEST(FrameTree, SweepsOfTheSimpleProductMeetAsWithFcl) {
       for (std::size_t j = 0; j < p.parts.size(); ++j) {
         if (j == i) continue;
         const TriangleMesh mj = p.parts[j].mesh->transformed(p.parts[j].pose);
-        const bool expected = fclCollide(fclSweep, fclModel<fcl::OBBd>(mj.vertices, mj.triangles));
+        const bool expected = collides(fclSweep, collisionQueries().model(mj.vertices, mj.triangles, BoundingVolume::Obb));
         EXPECT_EQ(sweep.meets(FrameTree(mj.vertices, mj.triangles, f)), expected)
             << p.parts[i].name << " along " << d.transpose() << " against " << p.parts[j].name;
         (expected ? blocked : free)++;

@@ -11,12 +11,10 @@
 #include <map>
 #include <set>
 
-#include <fcl/geometry/bvh/BVH_model.h>
-#include <fcl/narrowphase/collision.h>
 #include <gtest/gtest.h>
 
 #include "core/search/ClusterProposal.hpp"
-#include "core/mesh/FclMesh.hpp"
+#include "core/mesh/CollisionQueries.hpp"
 #include "core/mesh/MeshErosion.hpp"
 #include "core/search/PlanSearch.hpp"
 #include "core/graph/ProductAnalysis.hpp"
@@ -27,12 +25,9 @@
 namespace asmplan {
 namespace {
 
-using Model = fcl::BVHModel<fcl::OBBRSSd>;
-
-
 // The part pairs that collide at time t (boxes first).
 std::set<std::pair<int, int>> collisions(const Product& p, const Storyboard& sb, double t,
-                                         const std::vector<std::shared_ptr<Model>>& models,
+                                         const std::vector<std::shared_ptr<const CollisionModel>>& models,
                                          const std::vector<Eigen::AlignedBox3d>& boxes) {
   const int n = p.partCount();
   std::vector<Eigen::Isometry3d> poses;
@@ -47,11 +42,9 @@ std::set<std::pair<int, int>> collisions(const Product& p, const Storyboard& sb,
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) {
       if (!placed[static_cast<std::size_t>(i)].intersects(placed[static_cast<std::size_t>(j)])) continue;
-      const fcl::CollisionObjectd a(models[static_cast<std::size_t>(i)], poses[static_cast<std::size_t>(i)]);
-      const fcl::CollisionObjectd b(models[static_cast<std::size_t>(j)], poses[static_cast<std::size_t>(j)]);
-      fcl::CollisionRequestd req;
-      fcl::CollisionResultd res;
-      if (fcl::collide(&a, &b, req, res) > 0) out.insert({i, j});
+      if (collisionQueries().collide(*models[static_cast<std::size_t>(i)], poses[static_cast<std::size_t>(i)],
+                                     *models[static_cast<std::size_t>(j)], poses[static_cast<std::size_t>(j)], {}, nullptr))
+        out.insert({i, j});
     }
   return out;
 }
@@ -112,11 +105,11 @@ TEST(RealPlans, BestPlansAnimateWithoutCollisionsAlongFreeDirections) {
         });
       }
       // No collisions at sampled times, but for pairs that overlap as assembled.
-      std::vector<std::shared_ptr<Model>> models;
+      std::vector<std::shared_ptr<const CollisionModel>> models;
       std::vector<Eigen::AlignedBox3d> boxes;
       for (const auto& part : p.parts) {
         const TriangleMesh m = erode(*part.mesh, p.contactTolerance / 2);
-        models.push_back(fclModel<fcl::OBBRSSd>(m.vertices, m.triangles));
+        models.push_back(collisionQueries().model(m.vertices, m.triangles, BoundingVolume::ObbRss));
         boxes.push_back(m.bounds());
       }
       const auto assembled = collisions(p, sb, sb.duration, models, boxes);

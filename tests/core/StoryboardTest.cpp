@@ -3,10 +3,9 @@
 // (FCL on meshes eroded by half the contact tolerance, as for blocking).
 #include "core/animation/Storyboard.hpp"
 
-#include <fcl/geometry/bvh/BVH_model.h>
-#include <fcl/narrowphase/collision.h>
 #include <gtest/gtest.h>
 
+#include "core/mesh/CollisionQueries.hpp"
 #include "core/mesh/MeshErosion.hpp"
 #include "core/model/PartSetSyntax.hpp"
 #include "core/search/PlanSearch.hpp"
@@ -14,8 +13,6 @@
 
 namespace asmplan {
 namespace {
-
-using Model = fcl::BVHModel<fcl::OBBRSSd>;
 
 using test::simple_product::g;
 using test::simple_product::p;
@@ -26,18 +23,11 @@ Plan planOf(std::vector<std::uint32_t> arcs, PlanDirection dir = PlanDirection::
 }
 
 // Each part's eroded mesh in its own frame.
-std::vector<std::shared_ptr<Model>> models() {
-  std::vector<std::shared_ptr<Model>> out;
+std::vector<std::shared_ptr<const CollisionModel>> models() {
+  std::vector<std::shared_ptr<const CollisionModel>> out;
   for (const auto& part : p().parts) {
     const TriangleMesh m = erode(*part.mesh, p().contactTolerance / 2);
-    auto model = std::make_shared<Model>();
-    std::vector<fcl::Vector3d> v(m.vertices.begin(), m.vertices.end());
-    std::vector<fcl::Triangle> t;
-    for (const auto& x : m.triangles) t.emplace_back(x[0], x[1], x[2]);
-    model->beginModel(static_cast<int>(t.size()), static_cast<int>(v.size()));
-    model->addSubModel(v, t);
-    model->endModel();
-    out.push_back(model);
+    out.push_back(collisionQueries().model(m.vertices, m.triangles, BoundingVolume::ObbRss));
   }
   return out;
 }
@@ -50,10 +40,7 @@ double firstCollision(const Storyboard& sb) {
     const double t = sb.duration * k / 240.0;
     for (int i = 0; i < n; ++i)
       for (int j = i + 1; j < n; ++j) {
-        const fcl::CollisionObjectd a(ms[i], sb.pose(p(), i, t)), b(ms[j], sb.pose(p(), j, t));
-        fcl::CollisionRequestd req;
-        fcl::CollisionResultd res;
-        if (fcl::collide(&a, &b, req, res) > 0) {
+        if (collisionQueries().collide(*ms[i], sb.pose(p(), i, t), *ms[j], sb.pose(p(), j, t), {}, nullptr)) {
           ADD_FAILURE() << p().parts[i].name << " and " << p().parts[j].name << " collide at t=" << t;
           return t;
         }
