@@ -70,12 +70,15 @@ endforeach()
 # their own (app/AssimpOnDemand.cpp, app/FclOnDemand.cpp); --as-needed keeps
 # libassimp and libfcl, which the core's static library brings to the link
 # line, out of their dependencies.
+# (Objects, not an archive: their definitions must replace the core's.)
+add_library(asmplan_on_demand OBJECT AssimpOnDemand.cpp FclOnDemand.cpp ModuleBeside.cpp)
+set_target_properties(asmplan_on_demand PROPERTIES UNITY_BUILD OFF)
+target_link_libraries(asmplan_on_demand PRIVATE asmplan::core)
 foreach(module plan full)
-  target_sources(asmplan_module_${module} PRIVATE AssimpOnDemand.cpp FclOnDemand.cpp ModuleBeside.cpp)
+  target_sources(asmplan_module_${module} PRIVATE $<TARGET_OBJECTS:asmplan_on_demand>)
   target_link_options(asmplan_module_${module} PRIVATE -Wl,--as-needed)
   target_link_libraries(asmplan_module_${module} PRIVATE ${CMAKE_DL_LIBS})
 endforeach()
-set_source_files_properties(AssimpOnDemand.cpp FclOnDemand.cpp ModuleBeside.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_sources(asmplan_module_assimp PRIVATE AssimpModule.cpp)
 target_link_libraries(asmplan_module_assimp PRIVATE asmplan::core)
 target_sources(asmplan_module_fcl PRIVATE FclModule.cpp)

@@ -5,6 +5,13 @@ add_library(asmplan_test_support STATIC support/TestProducts.cpp support/BruteFo
 target_link_libraries(asmplan_test_support PUBLIC asmplan::core GTest::gtest)
 target_compile_definitions(asmplan_test_support PUBLIC ASMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The tests' own sources are checks, not the product: in a Release build they
+# compile at -O1 instead of -O3, which takes a third less time (a clean build
+# of everything is timed, docs/architecture.md), while the core, the
+# commands and the brute forces of asmplan_test_support they run keep -O3.
+# The sanitized build gives them -Og (ASMPLAN_GLUE_OPT, CMakeLists.txt).
+set(ASMPLAN_TEST_OPT ${ASMPLAN_GLUE_OPT} $<$<CONFIG:Release>:-O1>)
+
 # The commands the tests run share one cache of blocking relations, in the
 # build (app/CommandCache.hpp): a user's own cache is neither read nor
 # written, and each product's relation is computed once per build.
@@ -44,8 +51,8 @@ add_executable(asmplan_core_tests
   core/StabilityTest.cpp
   core/SyntheticTest.cpp
 )
-target_link_libraries(asmplan_core_tests PRIVATE asmplan_test_support PkgConfig::FCL GTest::gtest_main)
-target_compile_options(asmplan_core_tests PRIVATE ${ASMPLAN_GLUE_OPT})
+target_link_libraries(asmplan_core_tests PRIVATE asmplan_test_support GTest::gtest_main)
+target_compile_options(asmplan_core_tests PRIVATE ${ASMPLAN_TEST_OPT})
 gtest_discover_tests(asmplan_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
 
 # The stage folders' include rule (docs/architecture.md).
@@ -78,7 +85,7 @@ set_tests_properties(ConsumerOfTheInstalledPackage PROPERTIES LABELS app COST 21
 # assemblies (label cad).
 add_executable(asmplan_cad_tests core/CadAssemblyTest.cpp assets/StepProductsTest.cpp)
 target_link_libraries(asmplan_cad_tests PRIVATE asmplan_test_support asmplan::cad GTest::gtest_main)
-target_compile_options(asmplan_cad_tests PRIVATE ${ASMPLAN_GLUE_OPT})
+target_compile_options(asmplan_cad_tests PRIVATE ${ASMPLAN_TEST_OPT})
 target_compile_definitions(asmplan_cad_tests PRIVATE ASMPLAN_MAKE_STEP="$<TARGET_FILE:asmplan-make-step>")
 add_dependencies(asmplan_cad_tests asmplan-make-step)
 gtest_discover_tests(asmplan_cad_tests PROPERTIES LABELS cad DISCOVERY_TIMEOUT 60)
@@ -86,7 +93,7 @@ gtest_discover_tests(asmplan_cad_tests PROPERTIES LABELS cad DISCOVERY_TIMEOUT 6
 # Tests of the executables and the committed assets.
 add_executable(asmplan_app_tests app/CliTest.cpp app/CacheCliTest.cpp app/HugePagesTest.cpp app/CliConventionsTest.cpp app/PaperReportTest.cpp app/ClusterCliTest.cpp app/ErrorCatalogueTest.cpp app/ReproducibleOutputTest.cpp app/InterruptTest.cpp app/DocsTest.cpp assets/SimpleProductMeshesTest.cpp assets/BoltedPlatesTest.cpp)
 target_link_libraries(asmplan_app_tests PRIVATE asmplan_test_support GTest::gtest_main)
-target_compile_options(asmplan_app_tests PRIVATE ${ASMPLAN_GLUE_OPT})
+target_compile_options(asmplan_app_tests PRIVATE ${ASMPLAN_TEST_OPT})
 target_compile_definitions(asmplan_app_tests PRIVATE
   ASMPLAN_BINARY="$<TARGET_FILE:asmplan>" ASMPLAN_MAKE_SIMPLE="$<TARGET_FILE:asmplan-make-simple>"
   ASMPLAN_MAKE_STEP="$<TARGET_FILE:asmplan-make-step>" ASMPLAN_MAKE_BOLTED="$<TARGET_FILE:asmplan-make-bolted>")
@@ -97,7 +104,7 @@ gtest_discover_tests(asmplan_app_tests PROPERTIES LABELS app ENVIRONMENT "${ASMP
 pkg_check_modules(LIBAV_TESTS REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
 add_executable(asmplan_render_tests render/GoldenTest.cpp render/SceneGoldenTest.cpp render/LayoutCrossingsTest.cpp render/AnimationTest.cpp render/ViewerTest.cpp render/PaperFiguresTest.cpp app/RenderCliTest.cpp support/GoldenImage.cpp)
 target_link_libraries(asmplan_render_tests PRIVATE asmplan_test_support asmplan_app_full PkgConfig::LIBAV_TESTS GTest::gtest_main)
-target_compile_options(asmplan_render_tests PRIVATE ${ASMPLAN_GLUE_OPT})
+target_compile_options(asmplan_render_tests PRIVATE ${ASMPLAN_TEST_OPT})
 target_compile_definitions(asmplan_render_tests PRIVATE ASMPLAN_BINARY="$<TARGET_FILE:asmplan>")
 add_dependencies(asmplan_render_tests asmplan)
 gtest_discover_tests(asmplan_render_tests PROPERTIES LABELS gl ENVIRONMENT "${ASMPLAN_TEST_ENVIRONMENT}" DISCOVERY_TIMEOUT 60)
