@@ -19,6 +19,7 @@ option(ASMPLAN_RENDER "Build the renderer (render/): diagrams, animations, the v
 option(ASMPLAN_APP "Build the asmplan command (needs ASMPLAN_RENDER)" ON)
 option(ASMPLAN_TESTS "Build the tests (needs ASMPLAN_APP)" ON)
 option(ASMPLAN_BENCHMARKS "Build the Google Benchmark binaries under bench/ (needs ASMPLAN_APP)" ON)
+option(ASMPLAN_PYTHON "Build the Python module asmplan (pybind11; needs ASMPLAN_APP)" ON)
 option(ASMPLAN_FUZZ "Build only the core and the libFuzzer targets (clang)" OFF)
 # Unity build: each target's sources compiled eight to a translation unit, so
 # that the heavy headers (Eigen, CLI11, nlohmann-json, Boost.Multiprecision,
@@ -79,6 +80,17 @@ find_package(assimp REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(CLI11 CONFIG QUIET)
 pkg_check_modules(FCL REQUIRED IMPORTED_TARGET fcl)
+if(ASMPLAN_PYTHON AND NOT ASMPLAN_FUZZ)
+  # Debian's python3 (/usr/bin/python3), whose pybind11, NumPy and pytest
+  # packages scripts/install-deps installs, not another python3 earlier on
+  # the PATH (pyenv's, say); -DPython_EXECUTABLE=... chooses another.
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built for")
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python 3.11 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.10 CONFIG REQUIRED)
+endif()
 
 enable_testing()
 include(GNUInstallDirs)

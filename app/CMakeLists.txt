@@ -118,3 +118,7 @@ install(TARGETS asmplan_module_plan asmplan_module_full asmplan_module_assimp as
 install(FILES ${ASMPLAN_SHARE}/man/man1/asmplan.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(FILES ${ASMPLAN_SHARE}/bash-completion/completions/asmplan
         DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
+
+if(ASMPLAN_PYTHON)
+  add_subdirectory(python)
+endif()

@@ -6,14 +6,13 @@
 #include <iostream>
 #include <sstream>
 
-#include <unistd.h>
-
 #include "app/ExitCodes.hpp"
 #include "app/NumberCheck.hpp"
 #include "app/ProgressLine.hpp"
 #include "core/support/ByteSize.hpp"
 #include "core/search/GreedyDisassembly.hpp"
 #include "core/search/NoPlanReason.hpp"
+#include "core/support/MemoryBudget.hpp"
 #include "core/support/Remedy.hpp"
 
 namespace asmplan::app {
@@ -22,13 +21,6 @@ namespace {
 
 // Above this bound of its nodes a build says up front that it may be long.
 constexpr double kLargeBuildNodes = 1e6;
-
-// Three quarters of this machine's memory: the default budget of a build.
-double defaultMemoryBudget() {
-  const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);
-  if (pages <= 0 || size <= 0) return 0;
-  return 0.75 * static_cast<double>(pages) * static_cast<double>(size);
-}
 
 // "8G", "512M", "1.5g", "2GiB", "1048576": bytes (units of 1024), or -1.
 double parseByteSize(const std::string& text) {

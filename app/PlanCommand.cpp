@@ -6,7 +6,7 @@
 #include "app/ExitCodes.hpp"
 #include "app/GraphSession.hpp"
 #include "app/NumberCheck.hpp"
-#include "app/PlanSelection.hpp"
+#include "core/graph/ConfigurationNodes.hpp"
 #include "core/support/InputError.hpp"
 #include "core/model/PartSetSyntax.hpp"
 #include "core/search/PlanSearch.hpp"
@@ -34,13 +34,6 @@ void printTree(std::ostream& os, const AndOrGraph& g, const std::map<std::uint32
   const std::uint32_t h = it->second;
   os << "   [h" << h << " " << g.operationNames[g.arcOperation(h)] << ", weight " << costs[h] << "]\n";
   for (std::uint32_t c : g.arcChildren(h)) printTree(os, g, split, costs, c, depth + 1);
-}
-
-std::string stepText(const AndOrGraph& g, std::uint32_t h, PlanDirection dir) {
-  std::string kids;
-  for (std::uint32_t c : g.arcChildren(h)) kids += (kids.empty() ? "" : dir == PlanDirection::Assembly ? " + " : " | ") + g.nodeName(c);
-  const std::string parent = g.nodeName(g.arcParent(h));
-  return dir == PlanDirection::Assembly ? "join " + kids + " -> " + parent : "split " + parent + " -> " + kids;
 }
 
 }  // namespace

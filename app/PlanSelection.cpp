@@ -4,6 +4,7 @@
 #include <map>
 #include <set>
 
+#include "core/graph/ConfigurationNodes.hpp"
 #include "core/support/InputError.hpp"
 #include "core/model/PartSetSyntax.hpp"
 #include "core/search/PlanSearch.hpp"
@@ -46,23 +47,6 @@ void checkTree(const AndOrGraph& g, const std::vector<std::uint32_t>& arcs, cons
 std::string costText(Cost c) { return std::to_string(c); }
 
 }  // namespace
-
-std::vector<std::uint32_t> configurationNodes(const AndOrGraph& g, const Product& p, const std::string& text,
-                                              const std::string& option, const std::string& place) {
-  const auto blocks = parseConfiguration(p, text, option, place);
-  std::vector<std::uint32_t> ids;
-  std::string bad;
-  for (const auto& b : blocks) {
-    const long long id = g.findNode(b);
-    if (id < 0) bad += (bad.empty() ? "" : ", ") + p.partSetName(b);
-    else ids.push_back(static_cast<std::uint32_t>(id));
-  }
-  if (!bad.empty())
-    throw InputError(option, place,
-                     "not a node of the AND/OR graph (not connected, unstable, or never reached by feasible splits): " +
-                         bad);
-  return ids;
-}
 
 PlanSelection selectPlans(const AndOrGraph& g, const Product& p, const std::string& spec, const std::string& option) {
   PlanSelection s;

@@ -23,11 +23,6 @@ struct PlanSelection {
   std::string reason;
 };
 
-// The node ids of a configuration "a+b,c,d"; throws InputError(option,
-// place, reason) naming the blocks that are not nodes of the graph.
-std::vector<std::uint32_t> configurationNodes(const AndOrGraph& g, const Product& p, const std::string& text,
-                                              const std::string& option, const std::string& place);
-
 // Throws InputError(option, spec, reason) for a malformed spec.
 PlanSelection selectPlans(const AndOrGraph& g, const Product& p, const std::string& spec, const std::string& option);
 

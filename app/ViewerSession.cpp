@@ -4,7 +4,6 @@
 #include <optional>
 #include <set>
 
-#include "app/PlanSelection.hpp"
 #include "core/scheduling/ArmAssignment.hpp"
 #include "core/scheduling/ArrivalOrders.hpp"
 #include "core/scheduling/FixedSequence.hpp"
@@ -13,6 +12,7 @@
 #include "core/model/PartSetSyntax.hpp"
 #include "core/scheduling/PrecedenceDiagram.hpp"
 #include "core/scheduling/RepresentationComparison.hpp"
+#include "core/graph/ConfigurationNodes.hpp"
 #include "core/graph/SplitExplanation.hpp"
 #include "core/animation/Storyboard.hpp"
 #include "core/scheduling/Workstation.hpp"

@@ -3,6 +3,7 @@ add_library(asmplan_core STATIC
   support/ClosestName.cpp
   support/FileKinds.cpp
   support/JsonReader.cpp
+  support/MemoryBudget.cpp
   support/Remedy.cpp
   support/TemporaryOutput.cpp
   support/ThreadCrew.cpp
@@ -40,6 +41,7 @@ add_library(asmplan_core STATIC
   feasibility/Stability.cpp
   graph/AndOrGraph.cpp
   graph/AndOrGraphBuilder.cpp
+  graph/ConfigurationNodes.cpp
   graph/JoinIndex.cpp
   graph/ProductAnalysis.cpp
   graph/SplitExplanation.cpp

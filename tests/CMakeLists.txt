@@ -136,3 +136,23 @@ target_sources(asmplan_fuzz_replay_script PRIVATE ${PROJECT_SOURCE_DIR}/app/View
 # The library scripts/valgrind preloads (see the source); built on request.
 add_library(asmplan_valgrind_shim SHARED EXCLUDE_FROM_ALL valgrind/HwyTimerShim.cpp)
 target_link_options(asmplan_valgrind_shim PRIVATE "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/valgrind/hwy.map")
+
+# The Python module's tests (tests/python, pytest), with the module from
+# the build tree. In the sanitized build the interpreter is not
+# instrumented: the sanitizers' runtimes are preloaded into it, and leak
+# checking is off (Python frees little at exit).
+if(ASMPLAN_PYTHON)
+  set(python_test_environment "PYTHONPATH=${CMAKE_BINARY_DIR}/python" PYTHONDONTWRITEBYTECODE=1
+      "ASMPLAN_BINARY=$<TARGET_FILE:asmplan>" "ASMPLAN_SOURCE_DIR=${PROJECT_SOURCE_DIR}" ${ASMPLAN_TEST_ENVIRONMENT})
+  if(ASMPLAN_SANITIZE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE asan_runtime
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so OUTPUT_VARIABLE ubsan_runtime
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND python_test_environment "LD_PRELOAD=${asan_runtime}:${ubsan_runtime}" ASMPLAN_SANITIZED=1
+         "ASAN_OPTIONS=detect_leaks=0:intercept_tls_get_addr=0")
+  endif()
+  add_test(NAME Python.Module COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(Python.Module PROPERTIES LABELS app ENVIRONMENT "${python_test_environment}")
+  add_dependencies(asmplan_app_tests asmplan_python)
+endif()

@@ -70,6 +70,21 @@ class AndOrGraph {
   // Bytes held by the node and hyperarc arrays.
   std::size_t memoryBytes() const;
 
+  // The arrays themselves, read-only, for views that copy nothing (the
+  // Python module's NumPy arrays): wordsPerSet() words of part bits a node;
+  // each node's first hyperarc (nodeCount() + 1 of them); each hyperarc's
+  // children, two a hyperarc when childBegins() is empty (a binary graph),
+  // else from childBegins()[h] to childBegins()[h + 1]; and per hyperarc
+  // its weight, direction and operation.
+  std::span<const std::uint64_t> nodeMasks() const { return masks_; }
+  std::span<const std::int16_t> nodeDofs() const { return dof_; }
+  std::span<const std::uint32_t> arcBegins() const { return arcBegin_; }
+  std::span<const std::uint32_t> childBegins() const { return {childBegin_.data(), childBegin_.size()}; }
+  std::span<const std::uint32_t> children() const { return {children_.data(), children_.size()}; }
+  std::span<const std::int32_t> arcWeights() const { return {weight_.data(), weight_.size()}; }
+  std::span<const std::uint16_t> arcDirections() const { return {direction_.data(), direction_.size()}; }
+  std::span<const std::uint8_t> arcOperations() const { return {operation_.data(), operation_.size()}; }
+
  private:
   friend class AndOrGraphAssembler;
   int words_ = 1;

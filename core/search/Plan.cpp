@@ -106,4 +106,12 @@ SequenceList planSequences(const AndOrGraph& g, const Plan& plan, PlanDirection 
   return out;
 }
 
+std::string stepText(const AndOrGraph& g, std::uint32_t h, PlanDirection direction) {
+  std::string kids;
+  for (std::uint32_t c : g.arcChildren(h))
+    kids += (kids.empty() ? "" : direction == PlanDirection::Assembly ? " + " : " | ") + g.nodeName(c);
+  const std::string parent = g.nodeName(g.arcParent(h));
+  return direction == PlanDirection::Assembly ? "join " + kids + " -> " + parent : "split " + parent + " -> " + kids;
+}
+
 }  // namespace asmplan

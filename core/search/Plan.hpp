@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/graph/AndOrGraph.hpp"
@@ -32,6 +33,10 @@ struct Plan {
 // Builds the plan of the given tree. `arcs` holds each tree hyperarc once.
 Plan makePlan(const AndOrGraph& g, const ArcCosts& arcCost, std::vector<std::uint32_t> arcs,
               PlanDirection direction);
+
+// A step as the command line prints it: "join cap + stick -> cap+stick"
+// (assembly), "split cap+stick -> cap | stick" (disassembly).
+std::string stepText(const AndOrGraph& g, std::uint32_t h, PlanDirection direction);
 
 // Every executable order of the plan's steps (linear extensions of the
 // tree), at most `limit` of them; `complete` says whether all were listed.

@@ -1,0 +1,21 @@
+// The Python module `asmplan` (docs/python.md), built with pybind11: each
+// bind function adds one concept's classes and functions to the module.
+#pragma once
+
+#include <memory>
+
+#include <pybind11/pybind11.h>
+
+namespace asmplan::python {
+
+struct ProductHandle;
+struct GraphHandle;
+using ProductClass = pybind11::class_<ProductHandle, std::shared_ptr<ProductHandle>>;
+using GraphClass = pybind11::class_<GraphHandle, std::shared_ptr<GraphHandle>>;
+
+void bindErrors(pybind11::module_& m);                          // InputError, LimitError
+ProductClass bindProduct(pybind11::module_& m);                 // Product, Part, Liaison, load, synthetic
+GraphClass bindGraph(pybind11::module_& m, ProductClass& product);  // Graph (Product.graph): arrays, names, counts
+void bindPlans(pybind11::module_& m, GraphClass& graph);        // PlanResult, Plan, Step (Graph.best_plan, ...)
+
+}  // namespace asmplan::python

@@ -1,0 +1,30 @@
+# The Python module `asmplan` (docs/python.md): the package asmplan/ with
+# its extension _asmplan, built into build/python/asmplan (PYTHONPATH=
+# build/python imports it from the build tree) and installed into
+# lib/python3/dist-packages, where Debian's python3 finds it under
+# /usr/local. (Python and pybind11 are found in CMakeLists.txt.)
+
+set(ASMPLAN_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/asmplan)
+pybind11_add_module(asmplan_python MODULE NO_EXTRAS
+  Module.cpp
+  ErrorBindings.cpp
+  ProductBindings.cpp
+  GraphBindings.cpp
+  PlanBindings.cpp
+)
+set_target_properties(asmplan_python PROPERTIES OUTPUT_NAME _asmplan LIBRARY_OUTPUT_DIRECTORY ${ASMPLAN_PYTHON_DIR})
+target_link_libraries(asmplan_python PRIVATE asmplan::core)
+target_compile_definitions(asmplan_python PRIVATE ASMPLAN_VERSION="${PROJECT_VERSION}")
+target_compile_options(asmplan_python PRIVATE ${ASMPLAN_GLUE_OPT})
+# The core's symbols stay inside the extension.
+target_link_options(asmplan_python PRIVATE -Wl,--exclude-libs,ALL)
+
+# The package's Python files, beside the extension.
+set(asmplan_python_files asmplan/__init__.py)
+foreach(file ${asmplan_python_files})
+  configure_file(${file} ${CMAKE_BINARY_DIR}/python/${file} COPYONLY)
+endforeach()
+
+set(ASMPLAN_PYTHON_INSTALL_DIR lib/python3/dist-packages/asmplan)
+install(TARGETS asmplan_python LIBRARY DESTINATION ${ASMPLAN_PYTHON_INSTALL_DIR})
+install(FILES ${asmplan_python_files} DESTINATION ${ASMPLAN_PYTHON_INSTALL_DIR})

@@ -1,0 +1,42 @@
+"""asmplan: the AND/OR graph of every assembly plan of a product, its exact
+counts and its searches (best plan, repair, recovery), from Python.
+
+    import asmplan
+    product = asmplan.load("assets/products/simple")
+    graph = product.graph()
+    graph.counts()["trees"]        # exact, a Python int
+    best = graph.best_plan(all=True)
+    best.cost, best.plans[0].steps
+    best.to_json()                 # as `asmplan plan PRODUCT --json --all`
+
+See docs/python.md.
+"""
+
+from ._asmplan import (
+    __version__,
+    Graph,
+    InputError,
+    Liaison,
+    LimitError,
+    Part,
+    Plan,
+    PlanResult,
+    Product,
+    Step,
+    load,
+    synthetic,
+)
+
+__all__ = [
+    "Graph",
+    "InputError",
+    "Liaison",
+    "LimitError",
+    "Part",
+    "Plan",
+    "PlanResult",
+    "Product",
+    "Step",
+    "load",
+    "synthetic",
+]
