@@ -12,6 +12,7 @@
 #include "app/ProductArgument.hpp"
 #include "core/feasibility/DirectionalBlocking.hpp"
 #include "core/feasibility/Directions.hpp"
+#include "core/io/BlockingJson.hpp"
 #include "core/io/GraphJson.hpp"
 #include "core/support/InputError.hpp"
 #include "core/feasibility/Interference.hpp"
@@ -101,55 +102,10 @@ Command addBlockingCommand(CLI::App& app) {
               for (const auto& v : wanted) set.add(v);
             }
             const DirectionalBlocking b = DirectionalBlocking::compute(p, set);
-            nlohmann::ordered_json j;
-            j["product"] = p.name;
-            j["contact_tolerance"] = p.contactTolerance;
-            nlohmann::ordered_json ds = nlohmann::ordered_json::array();
-            for (const auto& v : wanted) {
-              const int d = set.find(v.normalized());
-              nlohmann::ordered_json entry;
-              entry["name"] = set.names[static_cast<std::size_t>(d)];
-              entry["vector"] = nlohmann::ordered_json::parse(vectorJson(set.vectors[static_cast<std::size_t>(d)]));
-              nlohmann::ordered_json by = nlohmann::ordered_json::object();
-              for (int i = 0; i < p.partCount(); ++i) {
-                nlohmann::ordered_json names = nlohmann::ordered_json::array();
-                b.blockers(d, i).forEach([&](int k) { names.push_back(p.parts[static_cast<std::size_t>(k)].name); });
-                by[p.parts[static_cast<std::size_t>(i)].name] = names;
-              }
-              entry["blocked_by"] = by;
-              ds.push_back(entry);
-            }
-            j["directions"] = ds;
-            nlohmann::ordered_json ov = nlohmann::ordered_json::array();
-            for (auto [i, k] : b.overlaps())
-              ov.push_back({p.parts[static_cast<std::size_t>(i)].name, p.parts[static_cast<std::size_t>(k)].name});
-            j["overlaps"] = ov;
-            nlohmann::ordered_json sh = nlohmann::ordered_json::array();
-            for (const auto& o : b.shallowOverlaps())
-              sh.push_back({{"parts", {p.parts[static_cast<std::size_t>(o.a)].name, p.parts[static_cast<std::size_t>(o.b)].name}},
-                            {"depth", o.depth}});
-            j["shallow_overlaps"] = sh;
-            nlohmann::ordered_json fits = nlohmann::ordered_json::array();
-            for (const auto& f : b.fits())
-              fits.push_back({{"parts", {p.parts[static_cast<std::size_t>(f.a)].name, p.parts[static_cast<std::size_t>(f.b)].name}},
-                              {"inside", p.parts[static_cast<std::size_t>(f.inner)].name},
-                              {"depth", f.depth}});
-            j["fits"] = fits;
-            nlohmann::ordered_json ign = nlohmann::ordered_json::array();
-            for (auto [i, k] : b.ignoredOverlaps())
-              ign.push_back({p.parts[static_cast<std::size_t>(i)].name, p.parts[static_cast<std::size_t>(k)].name});
-            j["ignored_overlaps"] = ign;
-            // Interlocked pairs: blocked every way without overlapping (only
-            // meaningful over the planner's own directions).
-            std::vector<std::pair<int, int>> interlocked;
-            if (opts->directions.empty())
-              for (auto [i, k] : inseparablePairs(p, b))
-                if (std::find(b.overlaps().begin(), b.overlaps().end(), std::pair{i, k}) == b.overlaps().end())
-                  interlocked.push_back({i, k});
-            nlohmann::ordered_json il = nlohmann::ordered_json::array();
-            for (auto [i, k] : interlocked)
-              il.push_back({p.parts[static_cast<std::size_t>(i)].name, p.parts[static_cast<std::size_t>(k)].name});
-            j["interlocks"] = il;
+            const nlohmann::ordered_json j = blockingJson(p, set, b, wanted, opts->directions.empty());
+            const nlohmann::ordered_json& ds = j["directions"];
+            const auto interlocked =
+                opts->directions.empty() ? interlockedPairs(p, b) : std::vector<std::pair<int, int>>{};
             if (opts->json) {
               std::cout << j.dump(2) << "\n";
               return kOk;

@@ -1,12 +1,11 @@
 // asmplan explain PRODUCT --split "A|B" [--json]: why a split is feasible or not.
 #include <iostream>
 
-#include <nlohmann/json.hpp>
 
 #include "app/Command.hpp"
 #include "app/ExitCodes.hpp"
 #include "app/ProductArgument.hpp"
-#include "core/io/GraphJson.hpp"
+#include "core/io/ExplanationJson.hpp"
 #include "core/feasibility/Interference.hpp"
 #include "core/model/PartSetSyntax.hpp"
 #include "core/graph/SplitExplanation.hpp"
@@ -67,41 +66,6 @@ void printText(const ProductAnalysis& a, const SplitExplanation& e) {
   std::cout << "verdict: " << (e.feasible ? "feasible" : "infeasible") << "\n";
 }
 
-void printJson(const ProductAnalysis& a, const SplitExplanation& e) {
-  const Product& p = a.product();
-  const DirectionSet& dirs = a.directions();
-  auto names = [&](const PartSet& s) {
-    nlohmann::ordered_json arr = nlohmann::ordered_json::array();
-    s.forEach([&](int i) { arr.push_back(p.parts[i].name); });
-    return arr;
-  };
-  nlohmann::ordered_json j;
-  j["product"] = p.name;
-  j["split"] = p.partSetName(e.first) + "|" + p.partSetName(e.second);
-  j["sides"] = {{{"parts", names(e.first)}, {"connected", e.firstConnected}, {"stable", e.firstStable}, {"unstable", e.firstUnstable}},
-                {{"parts", names(e.second)}, {"connected", e.secondConnected}, {"stable", e.secondStable}, {"unstable", e.secondUnstable}}};
-  j["geometric"] = e.geometric;
-  nlohmann::ordered_json ds = nlohmann::ordered_json::array();
-  for (const auto& v : e.directions) {
-    nlohmann::ordered_json d;
-    d["name"] = dirs.names[v.direction];
-    d["vector"] = nlohmann::ordered_json::parse(vectorJson(dirs.vectors[v.direction]));
-    d["free"] = v.free;
-    nlohmann::ordered_json blocks = nlohmann::ordered_json::array();
-    for (auto [i, k] : v.blocks) blocks.push_back({{"part", p.parts[i].name}, {"blocked_by", p.parts[k].name}});
-    d["blocks"] = blocks;
-    ds.push_back(d);
-  }
-  j["directions"] = ds;
-  nlohmann::ordered_json ov = nlohmann::ordered_json::array();
-  for (auto [i, k] : e.overlaps) ov.push_back({p.parts[i].name, p.parts[k].name});
-  j["overlaps"] = ov;
-  if (e.override) j["override"] = {{"feasible", e.override->feasible}, {"reason", e.override->reason}};
-  else j["override"] = nullptr;
-  j["feasible"] = e.feasible;
-  std::cout << j.dump(2) << "\n";
-}
-
 }  // namespace
 
 Command addExplainCommand(CLI::App& app) {
@@ -115,7 +79,7 @@ Command addExplainCommand(CLI::App& app) {
             const auto analysis = opts->product.load();
             const auto [a, b] = parseSplit(analysis->product(), opts->split, "--split", "\"" + opts->split + "\"");
             const SplitExplanation e = explainSplit(*analysis, a, b);
-            if (opts->json) printJson(*analysis, e);
+            if (opts->json) std::cout << explanationJson(*analysis, e).dump(2) << "\n";
             else printText(*analysis, e);
             return kOk;
           }};

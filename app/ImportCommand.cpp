@@ -1,12 +1,10 @@
 // asmplan import MESHES --out DIR: a product folder from a CAD export (a
 // folder of meshes, one part per file, or a manifest listing them), with the
 // liaisons found from contacts and marked as guesses (core/io/ProductImport.hpp).
-#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <map>
-#include <unistd.h>
 
 #include "app/BuildMessage.hpp"
 #include "app/Command.hpp"
@@ -14,17 +12,14 @@
 #include "app/NumberCheck.hpp"
 #include "app/ProductArgument.hpp"
 #include "app/ThreadCount.hpp"
-#include "core/support/AtomicFile.hpp"
 #include "core/support/FileKinds.hpp"
 #include "core/support/InputError.hpp"
-#include "core/mesh/MeshWriter.hpp"
 #include "core/search/GreedyDisassembly.hpp"
 #include "core/search/NoPlanReason.hpp"
 #include "core/search/PlanSearch.hpp"
 #include "core/graph/ProductAnalysis.hpp"
+#include "core/io/ImportedFolder.hpp"
 #include "core/io/ProductImport.hpp"
-#include "core/io/ProductLoader.hpp"
-#include "core/support/TemporaryOutput.hpp"
 
 namespace asmplan::app {
 
@@ -37,50 +32,6 @@ struct ImportCliOptions {
   double tolerance = 0;
   bool replace = false, flatten = false, noStability = false, noCheck = false;
 };
-
-// Everything goes into a temporary folder beside `out`, checked by loading
-// it back, then renamed into place: no half-written product.
-void stage(const ImportedProduct& imp, const fs::path& out, const fs::path& parent) {
-  fs::create_directories(parent);
-  fs::remove_all(parent / (out.filename().string() + ".partial-" + std::to_string(::getpid())));
-  TemporaryOutput staged(parent / (out.filename().string() + ".partial-" + std::to_string(::getpid())));
-  const fs::path& tmp = staged.path();
-  {
-    fs::create_directories(tmp / "meshes");
-    std::vector<std::string> paths;
-    std::map<std::string, int> used;
-    for (std::size_t i = 0; i < imp.meshFiles.size(); ++i) {
-      if (imp.meshFiles[i].empty()) {  // a part of one multi-mesh file: its own STL
-        std::string file = imp.product.parts[i].name;
-        for (char& ch : file)
-          if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '-' && ch != '.') ch = '_';
-        file += ".stl";
-        if (used[file]++) file = file.substr(0, file.size() - 4) + "_" + std::to_string(i) + ".stl";
-        writeStl(*imp.product.parts[i].mesh, (tmp / "meshes" / file).string());
-        paths.push_back("meshes/" + file);
-        continue;
-      }
-      const fs::path src(imp.meshFiles[i]);
-      std::string file = src.filename().string();
-      if (used[file]++) file = src.stem().string() + "_" + std::to_string(i) + src.extension().string();
-      fs::copy_file(src, tmp / "meshes" / file);
-      paths.push_back("meshes/" + file);
-    }
-    writeFileAtomically((tmp / "product.json").string(),
-                        [&](std::ostream& os) { os << importedProductJson(imp, paths); });
-    (void)loadProduct(tmp.string());  // what we wrote reads back
-    staged.commit([&] {  // never cut in two by Ctrl-C: the old product goes once the new one is in place
-      if (fs::exists(out)) {
-        const fs::path old = parent / (out.filename().string() + ".old-" + std::to_string(::getpid()));
-        fs::rename(out, old);
-        fs::rename(tmp, out);
-        fs::remove_all(old);
-      } else {
-        fs::rename(tmp, out);
-      }
-    });
-  }
-}
 
 // The question a user asks next: does it plan? The product as written is
 // planned flat, within the default limits and a minute; a product too large
@@ -162,14 +113,7 @@ Command addImportCommand(CLI::App& app, const FullModuleServices& full) {
             o.readCad = readCad;
             const ImportedProduct imp = importProduct(opts->source, o);
             printWarnings(imp.product);
-            const fs::path parent = out.has_parent_path() ? out.parent_path() : fs::path(".");
-            try {
-              stage(imp, out, parent);
-            } catch (const fs::filesystem_error& e) {  // named by --out, not by the staging folder
-              throw InputError(opts->out, "--out", "cannot write the product: " + e.code().message());
-            } catch (const InputError& e) {
-              throw InputError(opts->out, "--out", "cannot write the product: " + e.reason());
-            }
+            writeImportedProduct(imp, out, opts->out, "--out");
             const Product& p = imp.product;
             std::map<std::string, int> kinds;
             for (const auto& c : imp.contacts) ++kinds[contactKindName(c.kind)];

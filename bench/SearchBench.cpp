@@ -53,6 +53,19 @@ void BM_SimpleProduct(benchmark::State& state, bool exhaustive) {
 BENCHMARK_CAPTURE(BM_SimpleProduct, aostar, false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_SimpleProduct, exhaustive, true)->Unit(benchmark::kMicrosecond);
 
+// The whole question from the product folder: load it, its blocking
+// relation, its graph, the best plan (what bench/python_overhead.py times
+// from Python beside it).
+void BM_SimpleProductFromFolder(benchmark::State& state) {
+  for (auto _ : state) {
+    ProductAnalysis a(loadProduct(ASMPLAN_SOURCE_DIR "/assets/products/simple"));
+    const BuildResult r = a.buildGraph();
+    const PlanResult res = bestAssemblyPlans(r.graph, a.product(), PlanOptions{});
+    state.counters["cost"] = static_cast<double>(res.cost);
+  }
+}
+BENCHMARK(BM_SimpleProductFromFolder)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

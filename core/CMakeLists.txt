@@ -71,7 +71,10 @@ add_library(asmplan_core STATIC
   animation/StepMotions.cpp
   animation/StoryCaption.cpp
   animation/Storyboard.cpp
+  io/BlockingJson.cpp
+  io/ExplanationJson.cpp
   io/GraphJson.cpp
+  io/ImportedFolder.cpp
   io/ImportedPlanning.cpp
   io/PlanJson.cpp
   io/PoseJson.cpp

@@ -15,6 +15,8 @@ using GraphClass = pybind11::class_<GraphHandle, std::shared_ptr<GraphHandle>>;
 
 void bindErrors(pybind11::module_& m);                          // InputError, LimitError
 ProductClass bindProduct(pybind11::module_& m);                 // Product, Part, Liaison, load, synthetic
+void bindImport(pybind11::module_& m);                          // import_meshes
+void bindBlocking(ProductClass& product);                       // Product.blocking, Product.explain
 GraphClass bindGraph(pybind11::module_& m, ProductClass& product);  // Graph (Product.graph): arrays, names, counts
 void bindPlans(pybind11::module_& m, GraphClass& graph);        // PlanResult, Plan, Step (Graph.best_plan, ...)
 

@@ -9,6 +9,8 @@ pybind11_add_module(asmplan_python MODULE NO_EXTRAS
   Module.cpp
   ErrorBindings.cpp
   ProductBindings.cpp
+  ImportBindings.cpp
+  BlockingBindings.cpp
   GraphBindings.cpp
   PlanBindings.cpp
 )

@@ -101,6 +101,8 @@ GraphClass bindGraph(py::module_& m, ProductClass& product) {
         g->analysis = analysis;
         g->assemblable = built.status == BuildStatus::Complete;
         if (!g->assemblable) g->reason = noPlanReason(analysis->product(), built);
+        if (!g->assemblable && built.graph.nodeCount() == 0)  // the whole product alone, as `render` draws it
+          built.graph = wholeProductGraph(analysis->product(), analysis->directions());
         g->graph = std::make_shared<const AndOrGraph>(std::move(built.graph));
         return g;
       },

@@ -6,6 +6,8 @@ PYBIND11_MODULE(_asmplan, m) {
   m.attr("__version__") = ASMPLAN_VERSION;
   asmplan::python::bindErrors(m);
   auto product = asmplan::python::bindProduct(m);
+  asmplan::python::bindImport(m);
+  asmplan::python::bindBlocking(product);
   auto graph = asmplan::python::bindGraph(m, product);
   asmplan::python::bindPlans(m, graph);
 }

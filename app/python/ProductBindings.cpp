@@ -5,6 +5,7 @@
 
 #include "app/python/Bindings.hpp"
 #include "app/python/Handles.hpp"
+#include "app/python/PartNames.hpp"
 #include "core/io/ProductLoader.hpp"
 #include "core/model/Synthetic.hpp"
 #include "core/support/WorkerThreads.hpp"
@@ -35,15 +36,9 @@ struct LiaisonView {
   std::string nameA, nameB, joint, operation;
 };
 
-std::vector<std::string> names(const Product& p, const PartSet& s) {
-  std::vector<std::string> out;
-  s.forEach([&](int i) { out.push_back(p.parts[static_cast<std::size_t>(i)].name); });
-  return out;
-}
-
 std::map<std::string, std::vector<std::string>> namedSets(const Product& p, const std::vector<NamedPartSet>& sets) {
   std::map<std::string, std::vector<std::string>> out;
-  for (const auto& s : sets) out[s.name] = names(p, s.parts);
+  for (const auto& s : sets) out[s.name] = partNames(p, s.parts);
   return out;
 }
 

@@ -36,6 +36,14 @@ std::vector<std::pair<int, int>> inseparablePairs(const Product& p, const Direct
   return out;
 }
 
+std::vector<std::pair<int, int>> interlockedPairs(const Product& p, const DirectionalBlocking& blocking) {
+  std::vector<std::pair<int, int>> out;
+  for (auto [i, k] : inseparablePairs(p, blocking))
+    if (std::find(blocking.overlaps().begin(), blocking.overlaps().end(), std::pair{i, k}) == blocking.overlaps().end())
+      out.push_back({i, k});
+  return out;
+}
+
 namespace {
 
 // A part as the blocking test sees it: its mesh in place, eroded by half the

@@ -23,6 +23,10 @@ namespace asmplan {
 // The pairs (a < b) that block each other along every direction and that
 // no allowing split override separates; the overlapping pairs included.
 std::vector<std::pair<int, int>> inseparablePairs(const Product& p, const DirectionalBlocking& blocking);
+// The same without the overlapping pairs: the interlocked ones, blocked every
+// way while their meshes do not cross (meaningful over the planner's own
+// candidate directions).
+std::vector<std::pair<int, int>> interlockedPairs(const Product& p, const DirectionalBlocking& blocking);
 
 // The farthest straight move of one part of an interlocked pair away from
 // the other, along the axis directions and the pair's joint axis.

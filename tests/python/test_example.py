@@ -28,12 +28,16 @@ def test_the_example_refuses_a_missing_product(tmp_path):
     assert r.returncode == 2 and r.stderr.startswith("asmplan: ") and "none" in r.stderr
 
 
-def test_the_first_session_of_docs_python_md_runs(monkeypatch, capsys):
+def test_the_sessions_of_docs_python_md_run(monkeypatch, capsys, tmp_path):
     text = (SOURCE / "docs" / "python.md").read_text()
-    block = text.split("## A first session", 1)[1].split("```python\n", 1)[1].split("```", 1)[0]
-    monkeypatch.chdir(SOURCE)
-    exec(compile(block, "docs/python.md", "exec"), {})
+    blocks = [b.split("```", 1)[0] for b in text.split("```python\n")[1:]]
+    assert len(blocks) >= 2
+    (tmp_path / "assets").symlink_to(SOURCE / "assets")  # the paths of the text, whatever it writes kept here
+    monkeypatch.chdir(tmp_path)
+    namespace = {}
+    for block in blocks:
+        exec(compile(block, "docs/python.md", "exec"), namespace)
     out = capsys.readouterr().out.splitlines()
-    # the steps the text shows as comments are what it prints
-    shown = [line[2:] for line in block.splitlines() if line.startswith("# ")]
-    assert out[: len(shown)] == shown
+    # the steps the first session shows as comments are what it prints
+    shown = [line[2:] for line in blocks[0].splitlines() if line.startswith("# ")]
+    assert shown and out[: len(shown)] == shown

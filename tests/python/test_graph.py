@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import asmplan
-from conftest import SIMPLE, cli_json
+from conftest import SIMPLE, cli_json, run_cli
 
 
 def test_the_simple_product_has_twelve_nodes_and_fifteen_hyperarcs(simple_graph):
@@ -80,3 +80,13 @@ def test_a_limit_raises_limit_error():
         asmplan.synthetic("complete:12").graph(max_nodes=100)
     with pytest.raises(asmplan.LimitError):
         asmplan.synthetic("complete:12").graph(time_limit=1e-6)
+
+
+def test_a_product_that_cannot_come_apart_has_its_one_node_and_says_why(tmp_path):
+    # the simple product's meshes without their poses: the cap sits inside the stick
+    product = asmplan.import_meshes(SIMPLE + "/meshes", str(tmp_path / "p"))
+    g = product.graph()
+    assert not g.assemblable and (g.node_count, g.hyperarc_count) == (1, 0)
+    code, _, err = run_cli("plan", str(tmp_path / "p"), check=False)
+    assert code == 3 and err.rstrip("\n").endswith(": " + g.reason)
+    assert not g.best_plan()

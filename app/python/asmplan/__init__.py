@@ -23,6 +23,7 @@ from ._asmplan import (
     PlanResult,
     Product,
     Step,
+    import_meshes,
     load,
     synthetic,
 )
@@ -37,6 +38,7 @@ __all__ = [
     "PlanResult",
     "Product",
     "Step",
+    "import_meshes",
     "load",
     "synthetic",
 ]
