@@ -6,11 +6,11 @@ target_link_libraries(asmplan_test_support PUBLIC asmplan::core GTest::gtest)
 target_compile_definitions(asmplan_test_support PUBLIC ASMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The tests' own sources are checks, not the product: in a Release build they
-# compile at -O1 instead of -O3, which takes a third less time (a clean build
-# of everything is timed, docs/architecture.md), while the core, the
-# commands and the brute forces of asmplan_test_support they run keep -O3.
-# The sanitized build gives them -Og (ASMPLAN_GLUE_OPT, CMakeLists.txt).
-set(ASMPLAN_TEST_OPT ${ASMPLAN_GLUE_OPT} $<$<CONFIG:Release>:-O1>)
+# compile at -Og instead of -O3, which takes half the time (a clean build of
+# everything is timed, docs/architecture.md), while the core, the commands
+# and the brute forces of asmplan_test_support they run keep -O3. The
+# sanitized build gives them -Og too (ASMPLAN_GLUE_OPT, CMakeLists.txt).
+set(ASMPLAN_TEST_OPT ${ASMPLAN_GLUE_OPT} $<$<CONFIG:Release>:-Og>)
 
 # The commands the tests run share one cache of blocking relations, in the
 # build (app/CommandCache.hpp): a user's own cache is neither read nor
