@@ -5,7 +5,7 @@ graph (AO*), and the whole question from the product folder (load, blocking
 relation, graph, best plan). Each Python figure is the median of 15 timings
 of a loop of calls; the C++ ones are Google Benchmark's.
 
-    PYTHONPATH=build/python python3 bench/python_overhead.py [build]
+    PYTHONPATH=build/python /usr/bin/python3 bench/python_overhead.py [build]
 """
 
 import json

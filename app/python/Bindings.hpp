@@ -19,5 +19,6 @@ void bindImport(pybind11::module_& m);                          // import_meshes
 void bindBlocking(ProductClass& product);                       // Product.blocking, Product.explain
 GraphClass bindGraph(pybind11::module_& m, ProductClass& product);  // Graph (Product.graph): arrays, names, counts
 void bindPlans(pybind11::module_& m, GraphClass& graph);        // PlanResult, Plan, Step (Graph.best_plan, ...)
+void bindStateGraph(pybind11::module_& m, GraphClass& graph);   // StateGraph (Graph.state_graph), Graph.to_json
 
 }  // namespace asmplan::python

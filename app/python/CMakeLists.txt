@@ -13,6 +13,7 @@ pybind11_add_module(asmplan_python MODULE NO_EXTRAS
   BlockingBindings.cpp
   GraphBindings.cpp
   PlanBindings.cpp
+  StateGraphBindings.cpp
 )
 set_target_properties(asmplan_python PROPERTIES OUTPUT_NAME _asmplan LIBRARY_OUTPUT_DIRECTORY ${ASMPLAN_PYTHON_DIR})
 target_link_libraries(asmplan_python PRIVATE asmplan::core)

@@ -10,4 +10,5 @@ PYBIND11_MODULE(_asmplan, m) {
   asmplan::python::bindBlocking(product);
   auto graph = asmplan::python::bindGraph(m, product);
   asmplan::python::bindPlans(m, graph);
+  asmplan::python::bindStateGraph(m, graph);
 }

@@ -3,7 +3,7 @@
 exact counts, every optimal plan with its steps, and the cheapest way to
 release one part for a repair.
 
-    PYTHONPATH=build/python python3 examples/python/best_plan.py assets/products/simple [PART]
+    PYTHONPATH=build/python /usr/bin/python3 examples/python/best_plan.py assets/products/simple [PART]
 """
 
 import sys

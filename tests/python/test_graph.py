@@ -90,3 +90,23 @@ def test_a_product_that_cannot_come_apart_has_its_one_node_and_says_why(tmp_path
     code, _, err = run_cli("plan", str(tmp_path / "p"), check=False)
     assert code == 3 and err.rstrip("\n").endswith(": " + g.reason)
     assert not g.best_plan()
+
+
+def test_the_state_graph_has_the_counted_states_and_sequences(simple_graph):
+    s = simple_graph.state_graph()
+    counts = simple_graph.counts()
+    assert len(s) == len(s.configurations) == counts["states"] == 11
+    assert s.count_paths() == counts["sequences"] == 10
+    assert s.initial == 0 and s.configurations[0] == list(range(8, 12))  # every part alone
+    assert s.configurations[s.final] == [0]
+    assert s.edges.shape[1] == 3 and all(simple_graph.arc_parent(int(h)) in s.configurations[int(t)] for _, t, h in s.edges)
+
+
+def test_a_state_graph_beyond_its_limit_is_refused():
+    with pytest.raises(asmplan.InputError, match="configurations, more than 1000"):
+        asmplan.synthetic("complete:8").graph().state_graph(max_states=1000)
+
+
+@pytest.mark.parametrize("states", [False, True])
+def test_graph_to_json_is_the_command_lines(simple_graph, states):
+    assert simple_graph.to_json(states=states) == run_cli("graph", SIMPLE, "--json", *(["--states"] if states else []))[1]
