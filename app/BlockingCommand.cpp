@@ -102,10 +102,11 @@ Command addBlockingCommand(CLI::App& app) {
               for (const auto& v : wanted) set.add(v);
             }
             const DirectionalBlocking b = DirectionalBlocking::compute(p, set);
-            const nlohmann::ordered_json j = blockingJson(p, set, b, wanted, opts->directions.empty());
-            const nlohmann::ordered_json& ds = j["directions"];
+            // Interlocked pairs: only meaningful over the planner's own directions.
             const auto interlocked =
                 opts->directions.empty() ? interlockedPairs(p, b) : std::vector<std::pair<int, int>>{};
+            const nlohmann::ordered_json j = blockingJson(p, set, b, wanted, interlocked);
+            const nlohmann::ordered_json& ds = j["directions"];
             if (opts->json) {
               std::cout << j.dump(2) << "\n";
               return kOk;

@@ -4,6 +4,7 @@
 // explain --json: why a split is feasible or not), as Python dicts and lists.
 #include "app/python/Bindings.hpp"
 #include "app/python/Handles.hpp"
+#include "core/feasibility/Interlock.hpp"
 #include "core/graph/SplitExplanation.hpp"
 #include "core/io/BlockingJson.hpp"
 #include "core/io/ExplanationJson.hpp"
@@ -32,7 +33,8 @@ void bindBlocking(ProductClass& product) {
             if (!analysis->blocking())
               throw InputError(p.sourceFile, "", "this product has no geometry: nothing blocks anything");
             const DirectionSet& dirs = analysis->directions();
-            return pythonObject(blockingJson(p, dirs, *analysis->blocking(), dirs.vectors, true));
+            const DirectionalBlocking& b = *analysis->blocking();
+            return pythonObject(blockingJson(p, dirs, b, dirs.vectors, interlockedPairs(p, b)));
           },
           "the blocking relation over the planner's candidate directions, as `asmplan blocking --json` gives it: "
           "{'directions': [{'name': '+x', 'vector': [...], 'blocked_by': {part: [parts]}}, ...], 'overlaps': ..., "

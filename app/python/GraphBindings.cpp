@@ -12,6 +12,7 @@
 #include "app/python/Bindings.hpp"
 #include "app/python/Handles.hpp"
 #include "app/python/LimitError.hpp"
+#include "app/python/PythonValues.hpp"
 #include "core/counting/Counts.hpp"
 #include "core/model/PartSetSyntax.hpp"
 #include "core/search/NoPlanReason.hpp"
@@ -60,14 +61,6 @@ py::array view(std::span<const T> data, const py::object& owner, std::vector<py:
   py::array_t<T> a(shape, data.data(), owner);
   py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
   return a;
-}
-
-py::int_ pythonInt(const BigInt& n) { return py::reinterpret_steal<py::int_>(PyLong_FromString(n.str().c_str(), nullptr, 10)); }
-
-std::vector<std::string> partNames(const AndOrGraph& g, std::size_t n) {
-  std::vector<std::string> out;
-  g.nodeParts(n).forEach([&](int i) { out.push_back(g.partNames[static_cast<std::size_t>(i)]); });
-  return out;
 }
 
 void checkNode(const AndOrGraph& g, std::size_t n) {
@@ -129,7 +122,7 @@ GraphClass bindGraph(py::module_& m, ProductClass& product) {
                                for (std::size_t n = 0; n < h.graph->nodeCount(); ++n) out.push_back(h.graph->nodeName(n));
                                return out;
                              })
-      .def("node_parts", [](const GraphHandle& h, std::size_t n) { checkNode(*h.graph, n); return partNames(*h.graph, n); })
+      .def("node_parts", [](const GraphHandle& h, std::size_t n) { checkNode(*h.graph, n); return partNames(h.product(), h.graph->nodeParts(n)); })
       .def(
           "find_node",
           [](const GraphHandle& h, const std::string& parts) -> std::optional<std::size_t> {

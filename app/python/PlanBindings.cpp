@@ -8,6 +8,7 @@
 
 #include "app/python/Bindings.hpp"
 #include "app/python/Handles.hpp"
+#include "app/python/PythonValues.hpp"
 #include "core/graph/ConfigurationNodes.hpp"
 #include "core/io/PlanJson.hpp"
 #include "core/model/PartSetSyntax.hpp"
@@ -107,8 +108,7 @@ void bindPlans(py::module_& m, GraphClass& graph) {
       .def_property_readonly("optimal_plans",
                              [](const PlanResultHandle& r) -> py::object {
                                if (!r.ties) return py::none();
-                               return py::reinterpret_steal<py::object>(
-                                   PyLong_FromString(r.result.optimalTrees.str().c_str(), nullptr, 10));
+                               return pythonInt(r.result.optimalTrees);
                              },
                              "with all=True: how many plans reach the optimum (a Python int); else None")
       .def_property_readonly("listed_all", [](const PlanResultHandle& r) { return r.result.listedAll; })

@@ -5,7 +5,7 @@
 
 #include "app/python/Bindings.hpp"
 #include "app/python/Handles.hpp"
-#include "app/python/PartNames.hpp"
+#include "app/python/PythonValues.hpp"
 #include "core/io/ProductLoader.hpp"
 #include "core/model/Synthetic.hpp"
 #include "core/support/WorkerThreads.hpp"

@@ -8,6 +8,7 @@
 
 #include "app/python/Bindings.hpp"
 #include "app/python/Handles.hpp"
+#include "app/python/PythonValues.hpp"
 #include "core/counting/Counts.hpp"
 #include "core/counting/StateGraph.hpp"
 #include "core/io/GraphJson.hpp"
@@ -61,7 +62,7 @@ void bindStateGraph(py::module_& m, GraphClass& graph) {
       .def(
           "count_paths",
           [](const StateGraphHandle& s) {
-            return py::reinterpret_steal<py::int_>(PyLong_FromString(s.states.countPaths().str().c_str(), nullptr, 10));
+            return pythonInt(s.states.countPaths());
           },
           "the paths from the initial to the final configuration: the assembly sequences")
       .def("__len__", [](const StateGraphHandle& s) { return s.states.configurations.size(); })

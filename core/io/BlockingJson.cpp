@@ -1,12 +1,12 @@
 #include "core/io/BlockingJson.hpp"
 
-#include "core/feasibility/Interlock.hpp"
 #include "core/io/GraphJson.hpp"
 
 namespace asmplan {
 
 nlohmann::ordered_json blockingJson(const Product& p, const DirectionSet& set, const DirectionalBlocking& b,
-                                    const std::vector<Eigen::Vector3d>& wanted, bool interlocks) {
+                                    const std::vector<Eigen::Vector3d>& wanted,
+                                    const std::vector<std::pair<int, int>>& interlocked) {
   nlohmann::ordered_json j;
   j["product"] = p.name;
   j["contact_tolerance"] = p.contactTolerance;
@@ -45,8 +45,6 @@ nlohmann::ordered_json blockingJson(const Product& p, const DirectionSet& set, c
   for (auto [i, k] : b.ignoredOverlaps())
     ign.push_back({p.parts[static_cast<std::size_t>(i)].name, p.parts[static_cast<std::size_t>(k)].name});
   j["ignored_overlaps"] = ign;
-  std::vector<std::pair<int, int>> interlocked;
-  if (interlocks) interlocked = interlockedPairs(p, b);
   nlohmann::ordered_json il = nlohmann::ordered_json::array();
   for (auto [i, k] : interlocked)
     il.push_back({p.parts[static_cast<std::size_t>(i)].name, p.parts[static_cast<std::size_t>(k)].name});

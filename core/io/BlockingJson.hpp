@@ -4,6 +4,7 @@
 // ignored and interlocked pairs.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -15,10 +16,11 @@
 
 namespace asmplan {
 
-// `wanted`: the directions to list, in order (each in `set`); interlocks:
-// list the interlocked pairs (only meaningful when `set` is the planner's
-// candidate directions).
+// `wanted`: the directions to list, in order (each in `set`); `interlocked`:
+// the pairs interlockedPairs() gives (core/feasibility/Interlock.hpp), or none
+// when `set` is not the planner's candidate directions.
 nlohmann::ordered_json blockingJson(const Product& p, const DirectionSet& set, const DirectionalBlocking& b,
-                                    const std::vector<Eigen::Vector3d>& wanted, bool interlocks);
+                                    const std::vector<Eigen::Vector3d>& wanted,
+                                    const std::vector<std::pair<int, int>>& interlocked);
 
 }  // namespace asmplan

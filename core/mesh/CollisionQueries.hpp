@@ -56,8 +56,9 @@ class CollisionQueries {
                        std::vector<CollisionContact>* contacts) const = 0;
   // The distance between two ObbRss models that do not meet.
   virtual double distance(const CollisionModel& a, const CollisionModel& b) const = 0;
-  // Whether the ball of `radius` about `centre` meets the model.
-  virtual bool ballMeets(const Eigen::Vector3d& centre, double radius, const CollisionModel& model) const = 0;
+  // For each centre, whether the ball of `radius` about it meets the model.
+  virtual std::vector<char> ballsMeet(const std::vector<Eigen::Vector3d>& centres, double radius,
+                                      const CollisionModel& model) const = 0;
 };
 
 // The queries through FCL. Defined once in the core and once for the command

@@ -19,17 +19,23 @@ namespace {
 // other part's surface: their unit normals and areas.
 void touching(const TriangleMesh& m, const Eigen::AlignedBox3d& box, const CollisionModel& other, double tol,
               std::vector<Eigen::Vector3d>& normals, std::vector<double>& areas, std::vector<Eigen::Vector3d>& centres) {
+  std::vector<Eigen::Vector3d> candidates, crossed;  // centres, and twice-area normals
   for (const auto& t : m.triangles) {
     const Eigen::Vector3d &p0 = m.vertices[t[0]], &p1 = m.vertices[t[1]], &p2 = m.vertices[t[2]];
     const Eigen::Vector3d c = (p0 + p1 + p2) / 3;
     if (!box.contains(c)) continue;
     const Eigen::Vector3d n = (p1 - p0).cross(p2 - p0);
-    const double area = n.norm() / 2;
-    if (area <= 0) continue;
-    if (!collisionQueries().ballMeets(c, tol, other)) continue;
-    normals.push_back(n / (2 * area));
+    if (n.norm() <= 0) continue;
+    candidates.push_back(c);
+    crossed.push_back(n);
+  }
+  const std::vector<char> near = collisionQueries().ballsMeet(candidates, tol, other);
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    if (!near[k]) continue;
+    const double area = crossed[k].norm() / 2;
+    normals.push_back(crossed[k] / (2 * area));
     areas.push_back(area);
-    centres.push_back(c);
+    centres.push_back(candidates[k]);
   }
 }
 

@@ -69,14 +69,22 @@ class FclQueries final : public CollisionQueries {
     return result.min_distance;
   }
 
-  bool ballMeets(const Eigen::Vector3d& centre, double radius, const CollisionModel& model) const override {
-    fcl::Transform3d at = fcl::Transform3d::Identity();
-    at.translation() = centre;
-    const fcl::CollisionObjectd ball(std::make_shared<fcl::Sphered>(radius), at), target(geometry(model));
-    fcl::CollisionRequestd request;
-    fcl::CollisionResultd result;
-    fcl::collide(&ball, &target, request, result);
-    return result.isCollision();
+  std::vector<char> ballsMeet(const std::vector<Eigen::Vector3d>& centres, double radius,
+                              const CollisionModel& model) const override {
+    const auto sphere = std::make_shared<fcl::Sphered>(radius);
+    const fcl::CollisionObjectd target(geometry(model));
+    std::vector<char> out;
+    out.reserve(centres.size());
+    for (const Eigen::Vector3d& centre : centres) {
+      fcl::Transform3d at = fcl::Transform3d::Identity();
+      at.translation() = centre;
+      const fcl::CollisionObjectd ball(sphere, at);
+      fcl::CollisionRequestd request;
+      fcl::CollisionResultd result;
+      fcl::collide(&ball, &target, request, result);
+      out.push_back(result.isCollision());
+    }
+    return out;
   }
 };
 
