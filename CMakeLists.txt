@@ -97,7 +97,7 @@ include(GNUInstallDirs)
 
 # The stage folders, in order: each includes only its own and earlier ones
 # (docs/architecture.md; checked by the test StageOrder).
-set(ASMPLAN_CORE_STAGES support mesh model feasibility graph counting search scheduling animation io)
+set(ASMPLAN_CORE_STAGES support mesh model feasibility graph counting search scheduling animation io batch)
 set(ASMPLAN_RENDER_STAGES gl picture diagram viewer video)
 
 add_subdirectory(core)

@@ -5,8 +5,11 @@
 # and the others start without the renderer's two hundred shared libraries.
 add_library(asmplan_app STATIC
   AverageText.cpp
+  BatchCommand.cpp
+  BatchPipeline.cpp
   BlockingCommand.cpp
   BuildMessage.cpp
+  ChildProcess.cpp
   ClusterCommand.cpp
   CommandCache.cpp
   CommandLine.cpp
@@ -41,6 +44,7 @@ endif()
 add_library(asmplan_app_full STATIC
   AnimateCommand.cpp
   AnimationRequest.cpp
+  BatchPlot.cpp
   DiagramRequest.cpp
   PaperReport.cpp
   RenderCommand.cpp

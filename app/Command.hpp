@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "app/CommandModules.hpp"
 
@@ -36,6 +37,12 @@ struct FullModuleServices {
   std::function<void(const std::string& product, std::size_t orders, int arms,
                      const std::array<std::optional<double>, 3>& averages, const std::string& file)>
       writeScheduleChart;
+  // batch: the plot of its summary (time and graph size against parts) of
+  // the latest records (core/batch/BatchResults) into a PNG file; false
+  // when there is nothing to plot (no record with parts and a time).
+  std::function<bool(const std::vector<nlohmann::ordered_json>& latest, const std::string& title,
+                     const std::string& file)>
+      writeBatchPlot;
   // import of a STEP or IGES file (Open CASCADE).
   std::function<CadAssembly(const std::string& file)> readCad;
 };
@@ -49,6 +56,7 @@ Command addClusterCommand(CLI::App& app);
 Command addImportCommand(CLI::App& app, const FullModuleServices& full);
 Command addPlanCommand(CLI::App& app);
 Command addScheduleCommand(CLI::App& app, const FullModuleServices& full);
+Command addBatchCommand(CLI::App& app, const FullModuleServices& full);
 Command addRenderCommand(CLI::App& app);
 Command addAnimateCommand(CLI::App& app);
 Command addViewCommand(CLI::App& app);

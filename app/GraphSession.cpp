@@ -22,24 +22,6 @@ namespace {
 // Above this bound of its nodes a build says up front that it may be long.
 constexpr double kLargeBuildNodes = 1e6;
 
-// "8G", "512M", "1.5g", "2GiB", "1048576": bytes (units of 1024), or -1.
-double parseByteSize(const std::string& text) {
-  const std::size_t digits = text.find_first_not_of("0123456789.");
-  if (digits == 0 || text.empty()) return -1;
-  char* end = nullptr;
-  const std::string number = text.substr(0, digits);
-  const double v = std::strtod(number.c_str(), &end);
-  if (end != number.c_str() + number.size()) return -1;
-  std::string unit = digits == std::string::npos ? "" : text.substr(digits);
-  for (char& c : unit) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (unit.size() > 1 && unit.back() == 'b') unit.pop_back();  // "kb", "gib"
-  if (unit.size() > 1 && unit.back() == 'i') unit.pop_back();  // "ki", "gi"
-  if (unit.empty() || unit == "b") return v;
-  const std::string prefixes = "kmgtp";
-  const std::size_t power = unit.size() == 1 ? prefixes.find(unit[0]) : std::string::npos;
-  return power == std::string::npos ? -1 : v * std::pow(1024.0, static_cast<double>(power + 1));
-}
-
 }  // namespace
 
 void GraphSession::addTo(CLI::App* sub) {
@@ -65,15 +47,7 @@ void GraphSession::addTo(CLI::App* sub) {
               1, HUGE_VAL, false, "N");
   limits.maxBytes = defaultMemoryBudget();
   sub->add_option("--max-memory", memoryBytes, "the memory the AND/OR graph may take")
-      ->transform(CLI::Validator(
-          [](std::string& text) -> std::string {
-            const double bytes = parseByteSize(text);
-            if (bytes < 0) return "not a size: " + text + " (write 8G, 512M, or a number of bytes)";
-            if (bytes < 1048576.0 || bytes > 1125899906842624.0) return "must be from 1M to 1P, got " + text;
-            text = std::to_string(static_cast<std::uint64_t>(bytes));
-            return "";
-          },
-          ""))
+      ->transform(byteSizeOption())
       ->option_text("BYTES (as 8G or 512M, 1M to 1P; default 3/4 of this machine's, " + byteSizeText(limits.maxBytes) +
                     ")")
       ->group(limitGroup);

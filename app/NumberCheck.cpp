@@ -3,7 +3,9 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <cstdlib>
+#include <string>
 
 namespace asmplan::app {
 
@@ -65,6 +67,40 @@ CLI::Option* checkPositive(CLI::Option* o, const std::string& kind) {
       ""));
   describe(o, kind, "above 0");
   return o;
+}
+
+namespace {
+
+// "8G", "512M", "1.5g", "2GiB", "1048576": bytes (units of 1024), or -1.
+double parseByteSize(const std::string& text) {
+  const std::size_t digits = text.find_first_not_of("0123456789.");
+  if (digits == 0 || text.empty()) return -1;
+  char* end = nullptr;
+  const std::string number = text.substr(0, digits);
+  const double v = std::strtod(number.c_str(), &end);
+  if (end != number.c_str() + number.size()) return -1;
+  std::string unit = digits == std::string::npos ? "" : text.substr(digits);
+  for (char& c : unit) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (unit.size() > 1 && unit.back() == 'b') unit.pop_back();  // "kb", "gib"
+  if (unit.size() > 1 && unit.back() == 'i') unit.pop_back();  // "ki", "gi"
+  if (unit.empty() || unit == "b") return v;
+  const std::string prefixes = "kmgtp";
+  const std::size_t power = unit.size() == 1 ? prefixes.find(unit[0]) : std::string::npos;
+  return power == std::string::npos ? -1 : v * std::pow(1024.0, static_cast<double>(power + 1));
+}
+
+}  // namespace
+
+CLI::Validator byteSizeOption() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const double bytes = parseByteSize(text);
+        if (bytes < 0) return "not a size: " + text + " (write 8G, 512M, or a number of bytes)";
+        if (bytes < 1048576.0 || bytes > 1125899906842624.0) return "must be from 1M to 1P, got " + text;
+        text = std::to_string(static_cast<std::uint64_t>(bytes));
+        return "";
+      },
+      "");
 }
 
 }  // namespace asmplan::app

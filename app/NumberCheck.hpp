@@ -20,4 +20,8 @@ CLI::Option* checkNumber(CLI::Option* o, double lo, double hi, bool whole, const
 // Checks that the value is a number above zero.
 CLI::Option* checkPositive(CLI::Option* o, const std::string& kind);
 
+// A size in bytes as "8G", "512M", "1.5g", "2GiB" or "1048576" (units of
+// 1024), from 1M to 1P; the option's text becomes the number of bytes.
+CLI::Validator byteSizeOption();
+
 }  // namespace asmplan::app

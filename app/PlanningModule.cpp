@@ -8,7 +8,8 @@ extern "C" __attribute__((visibility("default"))) int asmplan_main(int argc, cha
     const FullModuleServices none;
     std::vector<Command> commands{addGraphCommand(cli),        addPartsCommand(cli),   addCountCommand(cli),
                                   addExplainCommand(cli),      addBlockingCommand(cli), addClusterCommand(cli),
-                                  addImportCommand(cli, none), addPlanCommand(cli),    addScheduleCommand(cli, none)};
+                                  addImportCommand(cli, none), addPlanCommand(cli),    addScheduleCommand(cli, none),
+                                  addBatchCommand(cli, none)};
     for (const auto& c : kFullModuleCommands) commands.push_back(addFullModuleStub(cli, c));
     return commands;
   });

@@ -71,6 +71,9 @@ add_library(asmplan_core STATIC
   animation/StepMotions.cpp
   animation/StoryCaption.cpp
   animation/Storyboard.cpp
+  batch/BatchList.cpp
+  batch/BatchResults.cpp
+  batch/BatchSummary.cpp
   io/BlockingJson.cpp
   io/ExplanationJson.cpp
   io/GraphJson.cpp

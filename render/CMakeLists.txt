@@ -22,6 +22,8 @@ add_library(asmplan_render STATIC
   picture/ProductScene.cpp
   picture/Thumbnails.cpp
   diagram/BarChart.cpp
+  diagram/ChartTicks.cpp
+  diagram/ScatterPlot.cpp
   diagram/Diagram.cpp
   diagram/DiagramLayout.cpp
   diagram/LayoutCrossings.cpp

@@ -20,6 +20,8 @@ set(ASMPLAN_TEST_ENVIRONMENT "ASMPLAN_CACHE=${CMAKE_BINARY_DIR}/test-cache")
 # Core tests: no GL, no binaries; the sanitizer build runs these (label core).
 add_executable(asmplan_core_tests
   core/AndOrGraphTest.cpp
+  core/BatchListTest.cpp
+  core/BatchResultsTest.cpp
   core/BlockingCacheTest.cpp
   core/ClusterProposalTest.cpp
   core/HierarchyTest.cpp
@@ -91,7 +93,7 @@ add_dependencies(asmplan_cad_tests asmplan-make-step)
 gtest_discover_tests(asmplan_cad_tests PROPERTIES LABELS cad DISCOVERY_TIMEOUT 60)
 
 # Tests of the executables and the committed assets.
-add_executable(asmplan_app_tests app/CliTest.cpp app/CacheCliTest.cpp app/HugePagesTest.cpp app/CliConventionsTest.cpp app/PaperReportTest.cpp app/ClusterCliTest.cpp app/ErrorCatalogueTest.cpp app/ReproducibleOutputTest.cpp app/InterruptTest.cpp app/DocsTest.cpp assets/SimpleProductMeshesTest.cpp assets/BoltedPlatesTest.cpp)
+add_executable(asmplan_app_tests app/CliTest.cpp app/CacheCliTest.cpp app/HugePagesTest.cpp app/CliConventionsTest.cpp app/PaperReportTest.cpp app/ClusterCliTest.cpp app/ErrorCatalogueTest.cpp app/ReproducibleOutputTest.cpp app/InterruptTest.cpp app/BatchCliTest.cpp app/DocsTest.cpp assets/SimpleProductMeshesTest.cpp assets/BoltedPlatesTest.cpp)
 target_link_libraries(asmplan_app_tests PRIVATE asmplan_test_support GTest::gtest_main)
 target_compile_options(asmplan_app_tests PRIVATE ${ASMPLAN_TEST_OPT})
 target_compile_definitions(asmplan_app_tests PRIVATE

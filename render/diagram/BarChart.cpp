@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "render/diagram/ChartTicks.hpp"
 #include "render/diagram/Diagram.hpp"
 #include "render/picture/Picture.hpp"
 #include "render/picture/PictureOsg.hpp"
@@ -20,25 +21,8 @@ namespace {
 // The diagrams' margin and colours (render/picture/Style.hpp); a chart's
 // own text sizes.
 using style::kGrey, style::kInk, style::kMargin, style::kNote, style::kWhite;
-constexpr double kScale = 1.5, kTick = 8.5, kText = 9, kNameLine = 11;
-const Colour kGrid{226, 226, 226};
-
-// A round step near `raw`: 1, 2, 2.5 or 5 times a power of ten, and the
-// decimals its multiples need.
-std::pair<double, int> roundStep(double raw) {
-  const double power = std::floor(std::log10(raw));
-  const double unit = std::pow(10.0, power), m = raw / unit;
-  const double mantissa = m <= 1 ? 1 : m <= 2 ? 2 : m <= 2.5 ? 2.5 : m <= 5 ? 5 : 10;
-  const int decimals = std::max(0, static_cast<int>(-power) + (mantissa == 2.5 ? 1 : 0) - (mantissa == 10 ? 1 : 0));
-  return {mantissa * unit, decimals};
-}
-
-std::string fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  std::string s = buf;
-  return s == "-0" ? "0" : s;
-}
+using style::kChartScale, style::kChartTick, style::kChartText, style::kChartGrid;
+constexpr double kNameLine = 11;
 
 // Words into lines of at most `width` points (a word longer than that gets
 // a line of its own).
@@ -93,7 +77,7 @@ Image renderBarChart(const BarChart& c, int width, int height, int antialias) {
   const double hi = *std::max_element(c.values.begin(), c.values.end());
   double yMax = c.yMax;
   if (yMax != 0 && !(yMax > c.yMin))
-    throw std::invalid_argument("a bar chart's y range is empty: from " + fixed(c.yMin, 3) + " to " + fixed(yMax, 3));
+    throw std::invalid_argument("a bar chart's y range is empty: from " + fixedText(c.yMin, 3) + " to " + fixedText(yMax, 3));
   const double span = yMax != 0 ? yMax - c.yMin : hi > c.yMin ? hi - c.yMin : 1;
   const auto [step, decimals] = roundStep(span / 5);
   if (yMax == 0) yMax = c.yMin + std::max(1.0, std::ceil(span / step - 1e-9)) * step;
@@ -101,8 +85,8 @@ Image renderBarChart(const BarChart& c, int width, int height, int antialias) {
   for (double t = std::ceil(c.yMin / step - 1e-9) * step; t <= yMax + step * 1e-9; t += step) ticks.push_back(t);
 
   Picture pic;
-  pic.width = width / kScale;
-  pic.height = height / kScale;
+  pic.width = width / kChartScale;
+  pic.height = height / kChartScale;
   const std::size_t n = c.categories.size();
 
   // The frame: title and subtitle on top, the y label over the axis, the
@@ -113,24 +97,24 @@ Image renderBarChart(const BarChart& c, int width, int height, int antialias) {
     top -= 18;
   }
   if (!c.subtitle.empty()) {
-    pic.items.push_back(Picture::Text{kMargin, top - 10, c.subtitle, kText, kNote, Picture::Align::Left, false});
+    pic.items.push_back(Picture::Text{kMargin, top - 10, c.subtitle, kChartText, kNote, Picture::Align::Left, false});
     top -= 14;
   }
   top -= 12;  // room between the heading and the y label
   double tickW = 0;
-  for (double t : ticks) tickW = std::max(tickW, textWidth(fixed(t, decimals), kTick));
+  for (double t : ticks) tickW = std::max(tickW, textWidth(fixedText(t, decimals), kChartTick));
   const double left = kMargin + tickW + 8, right = pic.width - kMargin;
   if (!c.yLabel.empty()) {
     pic.items.push_back(
-        Picture::Text{left - tickW - 8, top - kText, c.yLabel, kText, kNote, Picture::Align::Left, false});
-    top -= kText + 6;
+        Picture::Text{left - tickW - 8, top - kChartText, c.yLabel, kChartText, kNote, Picture::Align::Left, false});
+    top -= kChartText + 6;
   }
   const double plotTop = top - 14;  // the value labels above the highest bars
   const double slot = (right - left) / static_cast<double>(n);
   std::vector<std::vector<std::string>> names;
   std::size_t nameLines = 1;
   for (const auto& cat : c.categories) {
-    names.push_back(wrapWords(cat, slot - 8, kText));
+    names.push_back(wrapWords(cat, slot - 8, kChartText));
     nameLines = std::max(nameLines, names.back().size());
   }
   const double bottom = kMargin + kNameLine * static_cast<double>(nameLines) + 4;
@@ -144,10 +128,10 @@ Image renderBarChart(const BarChart& c, int width, int height, int antialias) {
   // Grid, ticks and axes.
   for (double t : ticks) {
     const double y = yAt(t);
-    if (std::abs(t - c.yMin) > step * 1e-6) pic.items.push_back(Picture::Line{{{left, y}, {right, y}}, kGrid, 0.8});
+    if (std::abs(t - c.yMin) > step * 1e-6) pic.items.push_back(Picture::Line{{{left, y}, {right, y}}, kChartGrid, 0.8});
     pic.items.push_back(Picture::Line{{{left - 3, y}, {left, y}}, kGrey, 1.0});
     pic.items.push_back(
-        Picture::Text{left - 5, y - kTick * 0.35, fixed(t, decimals), kTick, kInk, Picture::Align::Right, false});
+        Picture::Text{left - 5, y - kChartTick * 0.35, fixedText(t, decimals), kChartTick, kInk, Picture::Align::Right, false});
   }
 
   // Bars, their labels and names.
@@ -157,20 +141,20 @@ Image renderBarChart(const BarChart& c, int width, int height, int antialias) {
     if (y > bottom) pic.items.push_back(Picture::Rect{cx - barW / 2, bottom, barW, y - bottom, barColour(i), kInk, 0});
     if (!c.valueLabels.empty()) {
       // On a white patch, which keeps the grid lines out of the text.
-      const double w = textWidth(c.valueLabels[i], kText, true) + 4;
-      pic.items.push_back(Picture::Rect{cx - w / 2, y + 2, w, kText + 3, kWhite, kInk, 0});
-      pic.items.push_back(Picture::Text{cx, y + 5, c.valueLabels[i], kText, kInk, Picture::Align::Centre, true});
+      const double w = textWidth(c.valueLabels[i], kChartText, true) + 4;
+      pic.items.push_back(Picture::Rect{cx - w / 2, y + 2, w, kChartText + 3, kWhite, kInk, 0});
+      pic.items.push_back(Picture::Text{cx, y + 5, c.valueLabels[i], kChartText, kInk, Picture::Align::Centre, true});
     }
-    double ny = bottom - 4 - kText;
+    double ny = bottom - 4 - kChartText;
     for (const auto& l : names[i]) {
-      pic.items.push_back(Picture::Text{cx, ny, l, kText, kInk, Picture::Align::Centre, false});
+      pic.items.push_back(Picture::Text{cx, ny, l, kChartText, kInk, Picture::Align::Centre, false});
       ny -= kNameLine;
     }
   }
   pic.items.push_back(Picture::Line{{{left, plotTop}, {left, bottom}, {right, bottom}}, kGrey, 1.0});
 
   const int factor = std::clamp(std::min(antialias, 16384 / std::max(width, height)), 1, 4);
-  Image img = rasterize(pic, kScale, factor);
+  Image img = rasterize(pic, kChartScale, factor);
   if (img.width != width || img.height != height)
     throw std::logic_error("the bar chart came out " + std::to_string(img.width) + "x" + std::to_string(img.height));
   return img;

@@ -22,6 +22,13 @@ inline constexpr double kLabel = 8.5;    // a card's text
 inline constexpr double kLine = 10.5;    // the height of a line of it
 inline constexpr double kArcLabel = 8;   // a hyperarc's or an edge's label
 
+// The charts (bar chart, scatter plot): pixels a point, tick and axis text,
+// grid lines.
+inline constexpr double kChartScale = 1.5;
+inline constexpr double kChartTick = 8.5;
+inline constexpr double kChartText = 9;
+inline constexpr Colour kChartGrid{226, 226, 226};
+
 // The viewer. Its backgrounds and the released part are GL colours (RGB,
 // 0 to 1); the panels' colours are 8-bit, as ImGui takes them.
 inline constexpr std::array<float, 3> kFrameBackground{0.86f, 0.87f, 0.90f};  // behind the columns
