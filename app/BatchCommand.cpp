@@ -29,7 +29,7 @@ struct BatchOptions {
   std::vector<std::string> lists, stages{"import", "cluster", "graph", "plan"};
   std::string out, share, maxMemory;
   double timeout = 0;
-  bool retry = false, listOnly = false, noSummary = false;
+  bool retry = false, listOnly = false, noSummary = false, summaryOnly = false;
 };
 
 BatchStages stagesOf(const std::vector<std::string>& names) {
@@ -108,7 +108,10 @@ Command addBatchCommand(CLI::App& app, const FullModuleServices& full) {
       ->option_text("BYTES (as 8G or 512M; default each command's, 3/4 of the machine's)");
   sub->add_flag("--retry", opts->retry, "run again the products whose last run failed, timed out or crashed");
   sub->add_flag("--list", opts->listOnly, "print the products of the list (one path a line), run nothing");
-  sub->add_flag("--no-summary", opts->noSummary, "do not write DIR/summary.md and DIR/summary.png");
+  auto* noSummary = sub->add_flag("--no-summary", opts->noSummary, "do not write DIR/summary.md and DIR/summary.png");
+  sub->add_flag("--summary-only", opts->summaryOnly,
+                "run nothing: write the summary of the records so far (after the workers of a parallel run)")
+      ->excludes(noSummary);
   return {sub,
           [opts, writePlot = full.writeBatchPlot]() -> int {
             const BatchList list = readBatchList(opts->lists);
@@ -119,7 +122,7 @@ Command addBatchCommand(CLI::App& app, const FullModuleServices& full) {
             }
             if (!list.ignored.empty()) {
               std::cerr << "asmplan: batch: left out " << list.ignored.size()
-                        << (list.ignored.size() == 1 ? " folder" : " folders") << " that hold no product:";
+                        << (list.ignored.size() == 1 ? " folder that holds" : " folders that hold") << " no product:";
               for (const auto& f : list.ignored) std::cerr << " " << f.string();
               std::cerr << "\n";
             }
@@ -146,6 +149,7 @@ Command addBatchCommand(CLI::App& app, const FullModuleServices& full) {
             fs::create_directories(settings.out, ec);
             if (ec) throw InputError(opts->out, "", "cannot be created: " + ec.message());
             const fs::path results = settings.out / "results.jsonl";
+            withBatchResultsLocked(results, [] {});  // a record file that cannot be written says so before any run
 
             // What earlier runs finished is not run again.
             std::set<std::string> finished;
@@ -161,6 +165,12 @@ Command addBatchCommand(CLI::App& app, const FullModuleServices& full) {
               std::cout << "batch: " << entries.size() - todo.size() << " of " << entries.size()
                         << " products are done in " << results.string()
                         << (opts->retry ? "" : " (--retry runs again those that failed)") << "\n";
+            if (opts->summaryOnly) {
+              if (!todo.empty())
+                std::cout << "batch: " << todo.size() << " of " << entries.size()
+                          << " products have no record yet (--summary-only runs none)\n";
+              todo.clear();
+            }
 
             catchStopSignals();  // Ctrl-C ends the product in flight, which is not recorded
             std::size_t i = 0;

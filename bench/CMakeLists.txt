@@ -36,3 +36,10 @@ target_link_libraries(asmplan_bench_startup PRIVATE benchmark::benchmark)
 target_compile_definitions(asmplan_bench_startup PRIVATE
   ASMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ASMPLAN_BINARY="$<TARGET_FILE:asmplan>")
 add_dependencies(asmplan_bench_startup asmplan)
+
+# asmplan batch over the real assemblies, with one and two workers.
+add_executable(asmplan_bench_batch BatchBench.cpp)
+target_link_libraries(asmplan_bench_batch PRIVATE benchmark::benchmark)
+target_compile_definitions(asmplan_bench_batch PRIVATE
+  ASMPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ASMPLAN_BINARY="$<TARGET_FILE:asmplan>")
+add_dependencies(asmplan_bench_batch asmplan)

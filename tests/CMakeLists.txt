@@ -76,6 +76,11 @@ add_test(NAME ConsumerOfTheInstalledPackage
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cmake_export/run.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR} "${consumer_flags}")
 set_tests_properties(ConsumerOfTheInstalledPackage PROPERTIES LABELS app COST 21)  # seconds: tests/TestCosts.cmake
 
+# The Slurm scripts of examples/slurm on a one-node Slurm the test starts
+# (skipped without Debian's slurm-wlm, or when not root): tests/slurm.
+add_test(NAME SlurmJobArray COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/run.sh $<TARGET_FILE:asmplan> ${PROJECT_SOURCE_DIR})
+set_tests_properties(SlurmJobArray PROPERTIES LABELS app SKIP_RETURN_CODE 77 TIMEOUT 300)
+
 # Each test is a process of its binary, which loads every shared library the
 # binary links: under the sanitizers, 70 ms with the core's 16, 175 ms with
 # Open CASCADE's too, 375 ms with the renderer's (OSMesa, LLVM, libav, ...).

@@ -199,7 +199,7 @@ TEST(CliBatch, SharesAndListsSplitTheWorkBetweenWorkers) {
   EXPECT_EQ(lines, 5u);
   EXPECT_EQ(r.at("simple")["best_cost"], 11);
   EXPECT_EQ(r.at("chain")["status"], "no-plan");
-  const Outcome summary = run("batch " + list.string() + " --out " + out.string());
+  const Outcome summary = run("batch " + list.string() + " --out " + out.string() + " --summary-only");
   ASSERT_EQ(summary.code, 0) << summary.err;
   EXPECT_NE(summary.out.find("5 of 5 products are done"), std::string::npos);
   EXPECT_NE(test::readFile(out / "summary.md").find("5 products: 3 ok, 1 no plan, 1 failed"), std::string::npos);
@@ -220,6 +220,20 @@ TEST(CliBatch, GnuParallelRunsOneProductAJob) {
   EXPECT_EQ(r.at("simple")["best_cost"], 11);
   EXPECT_EQ(r.at("bolted")["status"], "ok");
   EXPECT_EQ(r.at("broken")["status"], "failed");
+}
+
+TEST(CliBatch, SummaryOnlyRunsNothing) {
+  const fs::path dir = test::tempDir();
+  const fs::path list = fiveProducts(dir);
+  const std::string out = (dir / "runs").string();
+  ASSERT_EQ(run("batch " + test::simple() + " --out " + out + " --no-summary").code, 0);
+  const Outcome o = run("batch " + list.string() + " --out " + out + " --summary-only");
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.out.find("4 of 5 products have no record yet (--summary-only runs none)"), std::string::npos) << o.out;
+  std::size_t lines = 0;
+  records(dir / "runs", &lines);
+  EXPECT_EQ(lines, 1u);
+  EXPECT_NE(test::readFile(dir / "runs" / "summary.md").find("1 product: 1 ok"), std::string::npos);
 }
 
 TEST(CliBatch, CtrlCKeepsWhatFinishedAndTheSameCommandGoesOn) {
