@@ -67,6 +67,7 @@ add_library(asmplan_core STATIC
   scheduling/OnlinePolicy.cpp
   scheduling/PrecedenceDiagram.cpp
   scheduling/RepresentationComparison.cpp
+  scheduling/ScheduleRun.cpp
   scheduling/Workstation.cpp
   animation/StepMotions.cpp
   animation/StoryCaption.cpp
@@ -83,6 +84,7 @@ add_library(asmplan_core STATIC
   io/PoseJson.cpp
   io/ProductImport.cpp
   io/ProductLoader.cpp
+  io/ScheduleJson.cpp
 )
 add_library(asmplan::core ALIAS asmplan_core)
 # The reader through assimp and the collision queries through FCL are archive

@@ -20,5 +20,6 @@ void bindBlocking(ProductClass& product);                       // Product.block
 GraphClass bindGraph(pybind11::module_& m, ProductClass& product);  // Graph (Product.graph): arrays, names, counts
 void bindPlans(pybind11::module_& m, GraphClass& graph);        // PlanResult, Plan, Step (Graph.best_plan, ...)
 void bindStateGraph(pybind11::module_& m, GraphClass& graph);   // StateGraph (Graph.state_graph), Graph.to_json
+void bindSchedule(pybind11::module_& m, GraphClass& graph);     // Schedule (Graph.schedule)
 
 }  // namespace asmplan::python

@@ -14,6 +14,7 @@ pybind11_add_module(asmplan_python MODULE NO_EXTRAS
   GraphBindings.cpp
   PlanBindings.cpp
   StateGraphBindings.cpp
+  ScheduleBindings.cpp
 )
 set_target_properties(asmplan_python PROPERTIES OUTPUT_NAME _asmplan LIBRARY_OUTPUT_DIRECTORY ${ASMPLAN_PYTHON_DIR})
 target_link_libraries(asmplan_python PRIVATE asmplan::core)

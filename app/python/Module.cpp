@@ -11,4 +11,5 @@ PYBIND11_MODULE(_asmplan, m) {
   auto graph = asmplan::python::bindGraph(m, product);
   asmplan::python::bindPlans(m, graph);
   asmplan::python::bindStateGraph(m, graph);
+  asmplan::python::bindSchedule(m, graph);
 }

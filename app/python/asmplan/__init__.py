@@ -8,6 +8,7 @@ counts and its searches (best plan, repair, recovery), from Python.
     best = graph.best_plan(all=True)
     best.cost, best.plans[0].steps
     best.to_json()                 # as `asmplan plan PRODUCT --json --all`
+    graph.schedule().average       # the workstation's least actions, all 24 arrival orders
 
 See docs/python.md.
 """
@@ -22,6 +23,7 @@ from ._asmplan import (
     Plan,
     PlanResult,
     Product,
+    Schedule,
     StateGraph,
     Step,
     import_meshes,
@@ -38,6 +40,7 @@ __all__ = [
     "Plan",
     "PlanResult",
     "Product",
+    "Schedule",
     "StateGraph",
     "Step",
     "import_meshes",
