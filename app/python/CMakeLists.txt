@@ -23,6 +23,20 @@ target_compile_options(asmplan_python PRIVATE ${ASMPLAN_GLUE_OPT})
 # The core's symbols stay inside the extension.
 target_link_options(asmplan_python PRIVATE -Wl,--exclude-libs,ALL)
 
+# The pictures: a second extension, _render, with the renderer, which the
+# package loads at the first picture (app/python/render/RenderModule.cpp).
+pybind11_add_module(asmplan_python_render MODULE NO_EXTRAS
+  render/RenderModule.cpp
+  ${PROJECT_SOURCE_DIR}/app/AnimationRequest.cpp
+  ${PROJECT_SOURCE_DIR}/app/DiagramRequest.cpp
+  ${PROJECT_SOURCE_DIR}/app/PlanSelection.cpp
+)
+set_target_properties(asmplan_python_render PROPERTIES OUTPUT_NAME _render LIBRARY_OUTPUT_DIRECTORY ${ASMPLAN_PYTHON_DIR})
+target_include_directories(asmplan_python_render PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(asmplan_python_render PRIVATE asmplan::render asmplan::core)
+target_compile_options(asmplan_python_render PRIVATE ${ASMPLAN_GLUE_OPT})
+target_link_options(asmplan_python_render PRIVATE -Wl,--exclude-libs,ALL)
+
 # The package's Python files, beside the extension.
 set(asmplan_python_files asmplan/__init__.py)
 foreach(file ${asmplan_python_files})
@@ -30,5 +44,5 @@ foreach(file ${asmplan_python_files})
 endforeach()
 
 set(ASMPLAN_PYTHON_INSTALL_DIR lib/python3/dist-packages/asmplan)
-install(TARGETS asmplan_python LIBRARY DESTINATION ${ASMPLAN_PYTHON_INSTALL_DIR})
+install(TARGETS asmplan_python asmplan_python_render LIBRARY DESTINATION ${ASMPLAN_PYTHON_INSTALL_DIR})
 install(FILES ${asmplan_python_files} DESTINATION ${ASMPLAN_PYTHON_INSTALL_DIR})

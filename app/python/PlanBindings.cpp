@@ -66,6 +66,8 @@ void bindPlans(py::module_& m, GraphClass& graph) {
       .def("__repr__", [](const StepView& s) { return "<asmplan.Step h" + std::to_string(s.hyperarc) + ": " + s.text + ">"; });
 
   py::class_<PlanView>(m, "Plan", "one plan: a tree of hyperarcs, its steps in an executable order")
+      .def_property_readonly("graph", [](const PlanView& v) { return std::const_pointer_cast<GraphHandle>(v.graph); },
+                             "the Graph the plan is a tree of")
       .def_property_readonly("cost", [](const PlanView& v) { return v.plan.cost; })
       .def_property_readonly("hyperarcs", [](const PlanView& v) { return v.plan.hyperarcs; })
       .def_property_readonly("steps",
