@@ -159,7 +159,13 @@ if(ASMPLAN_PYTHON)
     list(APPEND python_test_environment "LD_PRELOAD=${asan_runtime}:${ubsan_runtime}" ASMPLAN_SANITIZED=1
          "ASAN_OPTIONS=detect_leaks=0:intercept_tls_get_addr=0")
   endif()
-  add_test(NAME Python.Module COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
-  set_tests_properties(Python.Module PROPERTIES LABELS app ENVIRONMENT "${python_test_environment}")
-  add_dependencies(asmplan_app_tests asmplan_python)
+  # One ctest test a pytest file, so that ctest -j runs them side by side.
+  file(GLOB python_tests RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/python ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(file ${python_tests})
+    string(REGEX REPLACE "^test_(.*)\\.py$" "\\1" name ${file})
+    add_test(NAME Python.${name} COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${file}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(Python.${name} PROPERTIES LABELS app ENVIRONMENT "${python_test_environment}")
+  endforeach()
+  add_dependencies(asmplan_app_tests asmplan_python asmplan_python_render asmplan_python_cad)
 endif()

@@ -37,6 +37,15 @@ target_link_libraries(asmplan_python_render PRIVATE asmplan::render asmplan::cor
 target_compile_options(asmplan_python_render PRIVATE ${ASMPLAN_GLUE_OPT})
 target_link_options(asmplan_python_render PRIVATE -Wl,--exclude-libs,ALL)
 
+# The STEP and IGES reader: a third extension, _cad, with Open CASCADE,
+# loaded for the first CAD file imported (app/python/cad/CadModule.cpp).
+pybind11_add_module(asmplan_python_cad MODULE NO_EXTRAS cad/CadModule.cpp)
+set_target_properties(asmplan_python_cad PROPERTIES OUTPUT_NAME _cad LIBRARY_OUTPUT_DIRECTORY ${ASMPLAN_PYTHON_DIR})
+target_include_directories(asmplan_python_cad PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(asmplan_python_cad PRIVATE asmplan::cad asmplan::core)
+target_compile_options(asmplan_python_cad PRIVATE ${ASMPLAN_GLUE_OPT})
+target_link_options(asmplan_python_cad PRIVATE -Wl,--exclude-libs,ALL)
+
 # The package's Python files, beside the extension.
 set(asmplan_python_files asmplan/__init__.py)
 foreach(file ${asmplan_python_files})
@@ -44,5 +53,5 @@ foreach(file ${asmplan_python_files})
 endforeach()
 
 set(ASMPLAN_PYTHON_INSTALL_DIR lib/python3/dist-packages/asmplan)
-install(TARGETS asmplan_python asmplan_python_render LIBRARY DESTINATION ${ASMPLAN_PYTHON_INSTALL_DIR})
+install(TARGETS asmplan_python asmplan_python_render asmplan_python_cad LIBRARY DESTINATION ${ASMPLAN_PYTHON_INSTALL_DIR})
 install(FILES ${asmplan_python_files} DESTINATION ${ASMPLAN_PYTHON_INSTALL_DIR})

@@ -1,9 +1,9 @@
 // asmplan.import_meshes(source, out): a product folder from a folder of
 // meshes or a manifest (core/io/ProductImport), written as `asmplan import`
 // writes it (core/io/ImportedFolder), and loaded back as a Product. Its
-// liaisons are guesses from the contacts, each with its evidence. STEP and
-// IGES files need the command line (`asmplan import`), whose full module
-// reads them with Open CASCADE.
+// liaisons are guesses from the contacts, each with its evidence. A STEP or
+// IGES file is read by the extension asmplan._cad (Open CASCADE), loaded at
+// the first one.
 #include <filesystem>
 
 #include <pybind11/stl.h>
@@ -12,6 +12,7 @@
 #include "app/python/Handles.hpp"
 #include "core/io/ImportedFolder.hpp"
 #include "core/io/ProductLoader.hpp"
+#include "core/support/FileKinds.hpp"
 #include "core/support/InputError.hpp"
 #include "core/support/WorkerThreads.hpp"
 
@@ -37,6 +38,12 @@ void bindImport(py::module_& m) {
         o.flatten = flatten;
         o.stability = stability;
         o.threads = threads ? threads : machineThreads();
+        if (isCadFileName(source)) {
+          using Reader = CadAssembly (*)(const std::string&);
+          const auto capsule = py::module_::import("asmplan._cad").attr("reader")().cast<py::capsule>();
+          const auto read = reinterpret_cast<Reader>(capsule.get_pointer());
+          o.readCad = [read](const std::string& file) { return read(file); };
+        }
         auto h = std::make_shared<ProductHandle>();
         h->threads = threads;
         {
@@ -49,9 +56,10 @@ void bindImport(py::module_& m) {
       },
       py::arg("source"), py::arg("out"), py::arg("name") = "", py::arg("tolerance") = 0.0, py::arg("units") = "",
       py::arg("flatten") = false, py::arg("stability") = true, py::arg("replace") = false, py::arg("threads") = 0,
-      "Imports a folder of meshes (or a manifest listing them) into the product folder `out`, as `asmplan import` "
-      "does: liaisons from contacts, fasteners, fits, a gravity direction; returns the product. tolerance: the "
-      "contact tolerance (0: from the product's size); units: the meshes' (mm, cm, m, in).");
+      "Imports a folder of meshes (or a manifest listing them, one multi-mesh file, a STEP or IGES file) into the "
+      "product folder `out`, as `asmplan import` does: liaisons from contacts, fasteners, fits, a gravity direction; "
+      "a CAD file's subassemblies declared unless flatten; returns the product. tolerance: the contact tolerance (0: "
+      "from the product's size); units: the meshes' (mm, cm, m, in).");
 }
 
 }  // namespace asmplan::python

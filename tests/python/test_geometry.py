@@ -68,3 +68,25 @@ def test_an_import_of_nothing_is_an_input_error(tmp_path):
     with pytest.raises(asmplan.InputError):
         asmplan.import_meshes(str(tmp_path / "empty"), str(tmp_path / "out"))
     assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize("file, flatten", [("bracket.step", False), ("nested.step", False), ("nested.step", True), ("simple.igs", False)])
+def test_a_cad_file_imports_as_the_command_line_imports_it(tmp_path, file, flatten):
+    source = str(SOURCE / "assets" / "products" / "step" / file)
+    product = asmplan.import_meshes(source, str(tmp_path / "py"), name="cad", flatten=flatten)
+    run_cli("import", source, "--out", str(tmp_path / "cli"), "--name", "cad", "--no-check", *(["--flatten"] if flatten else []))
+    assert (tmp_path / "py" / "product.json").read_text() == (tmp_path / "cli" / "product.json").read_text()
+    assert len(product) == len(asmplan.load(str(tmp_path / "cli")))
+
+
+def test_the_cad_reader_is_loaded_only_for_a_cad_file():
+    import subprocess
+    import sys
+
+    code = (
+        "import sys, tempfile, asmplan; asmplan.import_meshes(%r, tempfile.mkdtemp() + '/p');"
+        "print('asmplan._cad' in sys.modules)"
+    )
+    for source, loaded in [(BOLTED, "False"), (str(SOURCE / "assets/products/step/bracket.step"), "True")]:
+        out = subprocess.run([sys.executable, "-c", code % source], capture_output=True, text=True, check=True).stdout
+        assert out.strip() == loaded, source
