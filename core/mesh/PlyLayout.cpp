@@ -1,8 +1,9 @@
 #include "core/mesh/PlyLayout.hpp"
 
+#include <cctype>
 #include <cstdio>
-#include <filesystem>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <sstream>
 #include <vector>
@@ -190,7 +191,20 @@ PlyLayout checkPlyLayout(const std::string& path) {
   const bool bigEndian = format == "binary_big_endian";
 
   // A face without vertices: assimp's triangulation aborts the process on
-  // one (found by fuzzing), so it is refused here.
+  // one (found by fuzzing), so it is refused here. So is, in an ASCII file, a
+  // value that is not a number: assimp reads the bytes of a face's list that
+  // are not digits as no index at all, and aborts on the face it drops (found
+  // by fuzzing too).
+  auto isNumber = [](const std::string& t) {
+    char* rest = nullptr;
+    std::strtod(t.c_str(), &rest);
+    return !t.empty() && rest == t.c_str() + t.size();
+  };
+  auto notANumber = [](const std::string& element, std::uint64_t row, const std::string& t) {
+    std::string shown;
+    for (char c : t.substr(0, 40)) shown += std::isprint(static_cast<unsigned char>(c)) ? c : '?';
+    return "the PLY " + element + " " + std::to_string(row + 1) + " has a value \"" + shown + "\" that is not a number";
+  };
   auto emptyFace = [](std::uint64_t row) { return "the PLY face " + std::to_string(row + 1) + " lists no vertices"; };
   Walk walk(f, size, header.size());
   std::string tok;
@@ -243,7 +257,13 @@ PlyLayout checkPlyLayout(const std::string& path) {
           out.problem = ends;
           return out;
         }
-        if (p.countBytes == 0) continue;
+        if (p.countBytes == 0) {
+          if (!isNumber(tok)) {
+            out.problem = notANumber(e.name, row, tok);
+            return out;
+          }
+          continue;
+        }
         char* rest = nullptr;
         const long long length = std::strtoll(tok.c_str(), &rest, 10);
         if (rest == tok.c_str() || *rest != '\0' || length < 0) {
@@ -261,11 +281,16 @@ PlyLayout checkPlyLayout(const std::string& path) {
                         " items, more than the rest of the file holds";
           return out;
         }
-        for (long long k = 0; k < length; ++k)
+        for (long long k = 0; k < length; ++k) {
           if (!walk.token(tok)) {
             out.problem = ends;
             return out;
           }
+          if (!isNumber(tok)) {
+            out.problem = notANumber(e.name, row, tok);
+            return out;
+          }
+        }
       }
   }
   return out;
