@@ -16,7 +16,9 @@ using TightArcs = std::function<std::vector<std::uint32_t>(std::size_t)>;
 using Trees = std::vector<std::vector<std::uint32_t>>;
 
 // Optimal trees below v from its optimal hyperarcs, at most `limit` per
-// node (memoised, so shared subassemblies are listed once).
+// node (memoised, so shared subassemblies are listed once). The list stops
+// at the limit: hyperarcs past it are not explored (on complete:12, whose
+// every tree is optimal, listing 1000 took 12 s when they were).
 const Trees& optimalTrees(const AndOrGraph& g, std::size_t v, const TightArcs& tight, std::size_t limit,
                           std::vector<std::unique_ptr<Trees>>& memo, bool& cut) {
   if (memo[v]) return *memo[v];
@@ -24,27 +26,30 @@ const Trees& optimalTrees(const AndOrGraph& g, std::size_t v, const TightArcs& t
   const auto arcs = tight(v);
   if (arcs.empty()) trees.push_back({});  // a goal node
   for (std::uint32_t h : arcs) {
+    const std::size_t room = limit - trees.size();
+    if (room == 0) {
+      cut = true;
+      break;
+    }
+    // The first `room` trees through h: each child's trees in turn, the
+    // combinations in order (every child has one at least).
     Trees partial{{h}};
     for (std::uint32_t c : g.arcChildren(h)) {
       const Trees& sub = optimalTrees(g, c, tight, limit, memo, cut);
+      if (partial.size() * sub.size() > room) cut = true;
       Trees next;
+      next.reserve(std::min(room, partial.size() * sub.size()));
       for (const auto& a : partial)
         for (const auto& b : sub) {
-          if (next.size() >= limit) break;
-          auto t = a;
+          if (next.size() == room) break;
+          auto& t = next.emplace_back();
+          t.reserve(a.size() + b.size());
+          t.insert(t.end(), a.begin(), a.end());
           t.insert(t.end(), b.begin(), b.end());
-          next.push_back(std::move(t));
         }
-      if (next.size() >= limit && partial.size() * sub.size() > limit) cut = true;
       partial = std::move(next);
     }
-    for (auto& t : partial) {
-      if (trees.size() >= limit) {
-        cut = true;
-        break;
-      }
-      trees.push_back(std::move(t));
-    }
+    for (auto& t : partial) trees.push_back(std::move(t));
   }
   memo[v] = std::make_unique<Trees>(std::move(trees));
   return *memo[v];

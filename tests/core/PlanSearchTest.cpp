@@ -355,6 +355,18 @@ TEST(PlanSearch, AoStarMatchesExhaustiveOnRandomProductsAndFamilies) {
     for (const auto& plan : res.plans) got.insert(plan.hyperarcs);
     EXPECT_EQ(got, optimalSet(brute));
     EXPECT_EQ(res.optimalTrees, BigInt(got.size()));
+    EXPECT_TRUE(res.listedAll);
+    // A shorter list: the first trees of the whole one, cut when it is.
+    for (std::size_t limit : {1, 2, 3, 5}) {
+      PlanOptions few = o;
+      few.maxListed = limit;
+      const PlanResult cut = bestAssemblyPlans(r.graph, p, few);
+      ASSERT_EQ(cut.plans.size(), std::min(limit, res.plans.size())) << "limit " << limit;
+      for (std::size_t i = 0; i < cut.plans.size(); ++i)
+        EXPECT_EQ(cut.plans[i].hyperarcs, res.plans[i].hyperarcs) << "limit " << limit << ", plan " << i;
+      EXPECT_EQ(cut.listedAll, res.plans.size() <= limit) << "limit " << limit;
+      EXPECT_EQ(cut.optimalTrees, res.optimalTrees);
+    }
     // k-best: the cost list of every tree, in order.
     PlanOptions ko;
     ko.k = brute.size() + 3;
