@@ -24,11 +24,15 @@ void run(benchmark::State& state, const Product& p, bool exhaustive) {
   const BuildResult r = a.buildGraph();
   PlanOptions o;
   if (exhaustive) o.k = 1;  // k-best runs the exhaustive programme
+  PlanResult res;
   for (auto _ : state) {
-    const PlanResult res = bestAssemblyPlans(r.graph, a.product(), o);
-    state.counters["cost"] = static_cast<double>(res.cost);
-    state.counters["expanded"] = static_cast<double>(res.expanded);
+    res = bestAssemblyPlans(r.graph, a.product(), o);
+    benchmark::DoNotOptimize(res);
   }
+  // (Counters set once: a counter is a map lookup by name, which the loop
+  // would otherwise time along with the search.)
+  state.counters["cost"] = static_cast<double>(res.cost);
+  state.counters["expanded"] = static_cast<double>(res.expanded);
   state.counters["nodes"] = static_cast<double>(r.graph.nodeCount());
 }
 
@@ -57,12 +61,14 @@ BENCHMARK_CAPTURE(BM_SimpleProduct, exhaustive, true)->Unit(benchmark::kMicrosec
 // relation, its graph, the best plan (what bench/python_overhead.py times
 // from Python beside it).
 void BM_SimpleProductFromFolder(benchmark::State& state) {
+  Cost cost = 0;
   for (auto _ : state) {
     ProductAnalysis a(loadProduct(ASMPLAN_SOURCE_DIR "/assets/products/simple"));
     const BuildResult r = a.buildGraph();
-    const PlanResult res = bestAssemblyPlans(r.graph, a.product(), PlanOptions{});
-    state.counters["cost"] = static_cast<double>(res.cost);
+    cost = bestAssemblyPlans(r.graph, a.product(), PlanOptions{}).cost;
+    benchmark::DoNotOptimize(cost);
   }
+  state.counters["cost"] = static_cast<double>(cost);
 }
 BENCHMARK(BM_SimpleProductFromFolder)->Unit(benchmark::kMillisecond);
 

@@ -2,13 +2,22 @@
 """The Python module's overhead per call, side by side with the same calls
 in C++ (asmplan_bench_search): the simple product's best plan on a built
 graph (AO*), and the whole question from the product folder (load, blocking
-relation, graph, best plan). Each Python figure is the median of 15 timings
-of a loop of calls; the C++ ones are Google Benchmark's.
+relation, graph, best plan).
+
+Both run on one core (this process pinned to it, the C++ benchmark its
+child): the two cores of a shared machine can differ in speed (on this
+project's, one ran the C++ benchmark in 1.75 us, the other in 3.1 us). And
+they are timed in turns, fifteen rounds of a C++ run and a Python run each,
+as the speed of a core also drifts. A Python figure is
+the median of 5 timings of a loop of calls, a C++ one Google Benchmark's
+mean over at least 0.3 s; the overhead printed is the median of the
+rounds' ratios.
 
     PYTHONPATH=build/python /usr/bin/python3 bench/python_overhead.py [build]
 """
 
 import json
+import os
 import pathlib
 import statistics
 import subprocess
@@ -19,11 +28,12 @@ import asmplan
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 SIMPLE = str(ROOT / "assets" / "products" / "simple")
+ROUNDS = 15
 
 
 def per_call(fn, calls):
     timings = []
-    for _ in range(15):
+    for _ in range(5):
         start = time.perf_counter()
         for _ in range(calls):
             fn()
@@ -31,28 +41,32 @@ def per_call(fn, calls):
     return statistics.median(timings)
 
 
-def cpp(build):
+def cpp(build, name):
     out = subprocess.run(
-        [str(build / "bin" / "asmplan_bench_search"), "--benchmark_filter=BM_SimpleProduct(/aostar|FromFolder)",
-         "--benchmark_format=json", "--benchmark_repetitions=5", "--benchmark_report_aggregates_only=true"],
+        [str(build / "bin" / "asmplan_bench_search"), f"--benchmark_filter=^{name}$", "--benchmark_format=json",
+         "--benchmark_min_time=0.3"],
         capture_output=True, text=True, check=True).stdout
     unit = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1}
-    return {b["run_name"]: b["real_time"] * unit[b["time_unit"]]
-            for b in json.loads(out)["benchmarks"] if b.get("aggregate_name") == "median"}
+    (bench,) = json.loads(out)["benchmarks"]
+    return bench["real_time"] * unit[bench["time_unit"]]
 
 
 def main(argv):
     build = pathlib.Path(argv[1]) if len(argv) > 1 else ROOT / "build"
-    c = cpp(build)
+    os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
     graph = asmplan.load(SIMPLE).graph()
-    rows = [
-        ("best plan on the built graph", c["BM_SimpleProduct/aostar"], per_call(graph.best_plan, 20000)),
-        ("load, graph and best plan", c["BM_SimpleProductFromFolder"],
-         per_call(lambda: asmplan.load(SIMPLE).graph().best_plan(), 50)),
+    calls = [
+        ("best plan on the built graph", "BM_SimpleProduct/aostar", graph.best_plan, 20000),
+        ("load, graph and best plan", "BM_SimpleProductFromFolder",
+         lambda: asmplan.load(SIMPLE).graph().best_plan(), 50),
     ]
     print(f"{'call':32} {'C++':>12} {'Python':>12} {'overhead':>10}")
-    for name, native, python in rows:
-        print(f"{name:32} {native * 1e6:10.2f}us {python * 1e6:10.2f}us {100 * (python / native - 1):9.1f}%")
+    for name, bench, fn, count in calls:
+        rounds = [(cpp(build, bench), per_call(fn, count)) for _ in range(ROUNDS)]
+        native = statistics.median(c for c, _ in rounds)
+        python = statistics.median(p for _, p in rounds)
+        overhead = statistics.median(p / c - 1 for c, p in rounds)
+        print(f"{name:32} {native * 1e6:10.2f}us {python * 1e6:10.2f}us {100 * overhead:9.1f}%")
     return 0
 
 

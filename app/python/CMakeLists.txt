@@ -13,6 +13,7 @@ pybind11_add_module(asmplan_python MODULE NO_EXTRAS
   BlockingBindings.cpp
   GraphBindings.cpp
   PlanBindings.cpp
+  PlanResultObject.cpp
   StateGraphBindings.cpp
   ScheduleBindings.cpp
 )

@@ -1,6 +1,6 @@
 // What the Python objects hold: a product with its analysis (computed at
 // the first question that needs the geometry), a graph with the analysis
-// it was built from, a search's result with its graph. Shared pointers: a
+// it was built from. Shared pointers: a
 // plan keeps its graph alive, a graph its product, whatever Python frees
 // first.
 #pragma once
@@ -29,12 +29,6 @@ struct GraphHandle {
   bool assemblable = true;  // false: the whole product cannot be taken apart
   std::string reason;       // why not
   const Product& product() const { return analysis->product(); }
-};
-
-struct PlanResultHandle {
-  std::shared_ptr<const GraphHandle> graph;
-  PlanResult result;
-  bool ties = false;  // the search listed every optimal plan
 };
 
 }  // namespace asmplan::python

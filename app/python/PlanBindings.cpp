@@ -1,16 +1,16 @@
-// The searches on a Graph (best_plan, release, recover) and what they give:
-// a PlanResult with its plans, each with its steps, and to_json(), the same
-// text as the command line's `plan --json` (core/io/PlanJson). The
-// searches release the GIL.
-#include <sstream>
+// The searches on a Graph (best_plan, release, recover), each giving a
+// PlanResult (app/python/PlanResultObject), and the Plan and Step objects
+// of its plans. A search on a large graph releases the GIL.
+#include <array>
 
 #include <pybind11/stl.h>
 
 #include "app/python/Bindings.hpp"
 #include "app/python/Handles.hpp"
-#include "app/python/PythonValues.hpp"
+#include "app/python/NativeCalls.hpp"
+#include "app/python/PlanResultObject.hpp"
+#include "app/python/PlanViews.hpp"
 #include "core/graph/ConfigurationNodes.hpp"
-#include "core/io/PlanJson.hpp"
 #include "core/model/PartSetSyntax.hpp"
 
 namespace py = pybind11;
@@ -19,20 +19,12 @@ namespace asmplan::python {
 
 namespace {
 
-struct PlanView {
-  std::shared_ptr<const GraphHandle> graph;
-  Plan plan;
-  PlanDirection direction;
-};
-
-struct StepView {
-  std::uint32_t hyperarc;
-  int level;
-  Cost weight;
-  std::uint32_t parent;
-  std::vector<std::uint32_t> children;
-  std::string operation, text;
-};
+// A search on a graph of this many hyperarcs or more lets other threads
+// run meanwhile. On a smaller one the best plan takes under 50 us (the
+// simple product's 15 hyperarcs: 1.7 us, to which letting go of the GIL
+// and taking it back would add up to 0.1 us), far below the interpreter's
+// 5 ms switch interval.
+constexpr std::size_t kLongSearchArcs = 4096;
 
 PlanOptions options(bool all, std::size_t k, std::size_t maxListed) {
   PlanOptions o;
@@ -43,14 +35,47 @@ PlanOptions options(bool all, std::size_t k, std::size_t maxListed) {
 }
 
 template <typename Search>
-std::shared_ptr<PlanResultHandle> search(const std::shared_ptr<GraphHandle>& g, bool all, Search&& run) {
-  auto r = std::make_shared<PlanResultHandle>();
-  r->graph = g;
-  r->ties = all;
+PlanResult searched(const GraphHandle& g, Search&& run) {
+  if (g.graph->hyperarcCount() < kLongSearchArcs) return run();
   py::gil_scoped_release released;
-  r->result = run();
-  return r;
+  return run();
 }
+
+const py::detail::type_info* graphType = nullptr;
+
+const GraphHandle& graphOf(PyObject* self) {
+  auto held = reinterpret_cast<py::detail::instance*>(self)->get_value_and_holder(graphType);
+  if (!held.holder_constructed()) throw py::type_error("best_plan(): the Graph was never made (asmplan.Graph has no constructor)");
+  return *held.holder<std::shared_ptr<GraphHandle>>();
+}
+
+// Graph.best_plan, called by CPython itself: on the simple product the
+// pybind11 dispatcher, its arguments' casts and a pybind11 result object
+// took 0.3 us more than the search's 1.8 us (docs/python.md, Speed).
+PyObject* bestPlan(PyObject* self, PyObject* const* args, Py_ssize_t nargs, PyObject* kwnames) {
+  static constexpr std::array<const char*, 3> names{"all", "k", "max_listed"};
+  std::array<PyObject*, 3> given{};
+  if (!matchArguments("best_plan", names, args, nargs, kwnames, given)) return nullptr;
+  const int all = flagArgument(given[0], false);
+  if (all < 0) return nullptr;
+  const Py_ssize_t k = countArgument("best_plan", "k", given[1], 0);
+  if (k < 0) return nullptr;
+  const Py_ssize_t maxListed = countArgument("best_plan", "max_listed", given[2], 1000);
+  if (maxListed < 0) return nullptr;
+  return translated([&] {
+    const GraphHandle& g = graphOf(self);
+    const PlanOptions o = options(all != 0, static_cast<std::size_t>(k), static_cast<std::size_t>(maxListed));
+    return newPlanResult(self, all != 0, [&] {
+             return searched(g, [&] { return bestAssemblyPlans(*g.graph, g.product(), o); });
+           }).release().ptr();
+  });
+}
+
+PyMethodDef bestPlanMethod = {
+    "best_plan", reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)()>(bestPlan)), METH_FASTCALL | METH_KEYWORDS,
+    "best_plan($self, /, all=False, k=0, max_listed=1000)\n--\n\n"
+    "the cheapest assembly plan (AO*); all=True: every optimal one (ties); k: the k cheapest in cost order; "
+    "max_listed: at most this many plans listed"};
 
 }  // namespace
 
@@ -93,78 +118,32 @@ void bindPlans(py::module_& m, GraphClass& graph) {
         return "<asmplan.Plan cost " + std::to_string(v.plan.cost) + ", " + std::to_string(v.plan.steps.size()) + " steps>";
       });
 
-  py::class_<PlanResultHandle, std::shared_ptr<PlanResultHandle>>(m, "PlanResult", "the outcome of a plan search")
-      .def_property_readonly("solved", [](const PlanResultHandle& r) { return r.result.status == PlanStatus::Solved; })
-      .def_property_readonly("reason", [](const PlanResultHandle& r) { return r.result.reason; }, "why no plan, when not solved")
-      .def_property_readonly("direction",
-                             [](const PlanResultHandle& r) {
-                               return r.result.direction == PlanDirection::Assembly ? "assembly" : "disassembly";
-                             })
-      .def_property_readonly("cost", [](const PlanResultHandle& r) { return r.result.cost; })
-      .def_property_readonly("plans",
-                             [](const PlanResultHandle& r) {
-                               std::vector<PlanView> out;
-                               for (const Plan& p : r.result.plans) out.push_back({r.graph, p, r.result.direction});
-                               return out;
-                             })
-      .def_property_readonly("optimal_plans",
-                             [](const PlanResultHandle& r) -> py::object {
-                               if (!r.ties) return py::none();
-                               return pythonInt(r.result.optimalTrees);
-                             },
-                             "with all=True: how many plans reach the optimum (a Python int); else None")
-      .def_property_readonly("listed_all", [](const PlanResultHandle& r) { return r.result.listedAll; })
-      .def_property_readonly("method", [](const PlanResultHandle& r) { return r.result.method; })
-      .def_property_readonly("expanded", [](const PlanResultHandle& r) { return r.result.expanded; })
-      .def(
-          "to_json",
-          [](const PlanResultHandle& r, bool sequences, std::size_t maxSequences) {
-            PlanJsonOptions o;
-            o.motions = r.result.direction == PlanDirection::Assembly ? MotionKind::Assembly : MotionKind::Disassembly;
-            o.ties = r.ties;
-            o.sequences = sequences;
-            o.maxSequences = maxSequences;
-            std::ostringstream out;
-            {
-              py::gil_scoped_release released;
-              writePlanJson(out, *r.graph->graph, r.graph->product(), r.result, o);
-            }
-            return out.str();
-          },
-          py::arg("sequences") = false, py::arg("max_sequences") = 100,
-          "the result as the command line's plan --json prints it (docs/plan-json.md)")
-      .def("__bool__", [](const PlanResultHandle& r) { return r.result.status == PlanStatus::Solved; })
-      .def("__repr__", [](const PlanResultHandle& r) {
-        return r.result.status == PlanStatus::Solved
-                   ? "<asmplan.PlanResult cost " + std::to_string(r.result.cost) + ", " +
-                         std::to_string(r.result.plans.size()) + " plans>"
-                   : "<asmplan.PlanResult no plan: " + r.result.reason + ">";
-      });
-
+  bindPlanResult(m);
+  graphType = py::detail::get_type_info(typeid(GraphHandle));
+  graph.attr("best_plan") =
+      py::reinterpret_steal<py::object>(PyDescr_NewMethod(reinterpret_cast<PyTypeObject*>(graph.ptr()), &bestPlanMethod));
   graph
       .def(
-          "best_plan",
-          [](const std::shared_ptr<GraphHandle>& g, bool all, std::size_t k, std::size_t maxListed) {
-            return search(g, all, [&] { return bestAssemblyPlans(*g->graph, g->product(), options(all, k, maxListed)); });
-          },
-          py::arg("all") = false, py::arg("k") = 0, py::arg("max_listed") = 1000,
-          "the cheapest assembly plan (AO*); all=True: every optimal one (ties); k: the k cheapest in cost order")
-      .def(
           "release",
-          [](const std::shared_ptr<GraphHandle>& g, const std::string& parts, bool all, std::size_t k,
-             std::size_t maxListed) {
-            const PartSet release = parsePartSet(g->product(), parts, "release", "\"" + parts + "\"");
-            return search(g, all, [&] { return releasePlans(*g->graph, g->product(), release, options(all, k, maxListed)); });
+          [](const py::object& self, const std::string& parts, bool all, std::size_t k, std::size_t maxListed) {
+            const auto& g = self.cast<const GraphHandle&>();
+            const PartSet release = parsePartSet(g.product(), parts, "release", "\"" + parts + "\"");
+            return newPlanResult(self.ptr(), all, [&] {
+              return searched(g, [&] { return releasePlans(*g.graph, g.product(), release, options(all, k, maxListed)); });
+            });
           },
           py::arg("parts"), py::arg("all") = false, py::arg("k") = 0, py::arg("max_listed") = 1000,
           "the cheapest disassembly that frees the parts \"a+b\" (for a repair)")
       .def(
           "recover",
-          [](const std::shared_ptr<GraphHandle>& g, const std::string& configuration, bool all, std::size_t k,
+          [](const py::object& self, const std::string& configuration, bool all, std::size_t k,
              std::size_t maxListed) {
+            const auto& g = self.cast<const GraphHandle&>();
             const auto blocks =
-                configurationNodes(*g->graph, g->product(), configuration, "recover", "\"" + configuration + "\"");
-            return search(g, all, [&] { return recoveryPlans(*g->graph, g->product(), blocks, options(all, k, maxListed)); });
+                configurationNodes(*g.graph, g.product(), configuration, "recover", "\"" + configuration + "\"");
+            return newPlanResult(self.ptr(), all, [&] {
+              return searched(g, [&] { return recoveryPlans(*g.graph, g.product(), blocks, options(all, k, maxListed)); });
+            });
           },
           py::arg("configuration"), py::arg("all") = false, py::arg("k") = 0, py::arg("max_listed") = 1000,
           "the cheapest joins that finish the product from the configuration \"a+b,c,d\" (after an execution error)");

@@ -6,6 +6,8 @@ import json
 import os
 import pathlib
 import subprocess
+import threading
+import time
 
 import pytest
 
@@ -20,6 +22,25 @@ def run_cli(*args, check=True):
     if check and r.returncode != 0:
         raise AssertionError(f"asmplan {' '.join(args)} exited {r.returncode}: {r.stderr}")
     return r.returncode, r.stdout, r.stderr
+
+
+def ticks_while(work):
+    """How many times this thread woke (every millisecond) while work() ran
+    in another: only a few when work holds the GIL all along."""
+    done = threading.Event()
+    ticks = 0
+
+    def run():
+        work()
+        done.set()
+
+    worker = threading.Thread(target=run)
+    worker.start()
+    while not done.is_set():
+        ticks += 1  # pure Python: runs only while work has let go of the GIL
+        time.sleep(0.001)
+    worker.join()
+    return ticks
 
 
 def cli_json(*args):

@@ -9,7 +9,7 @@ import time
 import pytest
 
 import asmplan
-from conftest import SIMPLE, run_cli
+from conftest import SIMPLE, run_cli, ticks_while
 
 
 def test_the_simple_product_over_its_24_arrival_orders(simple_graph):
@@ -93,20 +93,7 @@ def test_a_sequence_and_a_diagram_given_need_no_plan():
 
 def test_the_schedule_lets_go_of_the_gil_and_ctrl_c_stops_it():
     graph = asmplan.synthetic("star:10").graph()
-    done = threading.Event()
-    ticks = 0
-
-    def work():
-        graph.schedule(orders="sample:300:1")
-        done.set()
-
-    worker = threading.Thread(target=work)
-    worker.start()
-    while not done.is_set():
-        ticks += 1
-        time.sleep(0.001)
-    worker.join()
-    assert ticks > 20
+    assert ticks_while(lambda: graph.schedule(orders="sample:300:1")) > 20
 
     timer = threading.Timer(0.2, lambda: os.kill(os.getpid(), signal.SIGINT))
     start = time.monotonic()

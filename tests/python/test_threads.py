@@ -9,25 +9,12 @@ import time
 import pytest
 
 import asmplan
-from conftest import SIMPLE
+from conftest import SIMPLE, ticks_while
 
 
 def test_another_thread_runs_while_a_large_graph_builds():
     product = asmplan.synthetic("complete:15")
-    done = threading.Event()
-    ticks = 0
-
-    def build():
-        product.graph().counts()
-        done.set()
-
-    worker = threading.Thread(target=build)
-    worker.start()
-    while not done.is_set():
-        ticks += 1  # pure Python: runs only while the build has let go of the GIL
-        time.sleep(0.001)
-    worker.join()
-    assert ticks > 20
+    assert ticks_while(lambda: product.graph().counts()) > 20
 
 
 def test_progress_is_reported_during_a_long_build():
@@ -81,3 +68,8 @@ def test_many_calls_do_not_leak():
     for k in range(100):
         once(k)
     assert resident_kb() - before < 2_000
+
+
+def test_another_thread_runs_during_a_long_search():
+    graph = asmplan.synthetic("complete:13").graph()  # 788,970 hyperarcs; the 20,000 cheapest plans take 0.3 s
+    assert ticks_while(lambda: graph.best_plan(k=20000)) > 20
