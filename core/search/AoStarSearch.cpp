@@ -1,7 +1,6 @@
 #include "core/search/AoStarSearch.hpp"
 
 #include <algorithm>
-#include <queue>
 #include <stdexcept>
 
 #include "core/search/ExhaustiveSearch.hpp"
@@ -16,7 +15,7 @@ AoStarSearch::AoStarSearch(const AndOrGraph& g, const ArcCosts& arcCost, const s
   state_.assign(n, 0);
   solved_.assign(n, 0);
   marked_.assign(n, -1);
-  parents_.resize(n);
+  parentHead_.assign(n, kNoLink);
 }
 
 void AoStarSearch::touch(std::size_t v) {
@@ -39,7 +38,8 @@ void AoStarSearch::expand(std::size_t v) {
   for (std::uint32_t h = g_.firstArc(v); h < g_.lastArc(v); ++h)
     for (std::uint32_t c : g_.arcChildren(h)) {
       touch(c);
-      parents_[c].push_back(static_cast<std::uint32_t>(v));
+      parentLink_.emplace_back(static_cast<std::uint32_t>(v), parentHead_[c]);
+      parentHead_[c] = static_cast<std::uint32_t>(parentLink_.size() - 1);
     }
 }
 
@@ -49,7 +49,7 @@ void AoStarSearch::expand(std::size_t v) {
 // hyperarc holds the node. Children have larger ids: the largest pending id
 // goes first, so every node is revised after its children.
 void AoStarSearch::revise(std::size_t start) {
-  std::priority_queue<std::size_t> pending;
+  auto& pending = pending_;  // (empty between calls)
   pending.push(start);
   while (!pending.empty()) {
     const std::size_t v = pending.top();
@@ -76,7 +76,8 @@ void AoStarSearch::revise(std::size_t start) {
     f_[v] = revised;
     marked_[v] = bestArc;
     solved_[v] = nowSolved;
-    for (std::uint32_t p : parents_[v]) {
+    for (std::uint32_t link = parentHead_[v]; link != kNoLink; link = parentLink_[link].second) {
+      const std::uint32_t p = parentLink_[link].first;
       if (state_[p] != 2 || solved_[p] || marked_[p] < 0) continue;
       const auto kids = g_.arcChildren(static_cast<std::size_t>(marked_[p]));
       if (std::find(kids.begin(), kids.end(), static_cast<std::uint32_t>(v)) != kids.end()) pending.push(p);
@@ -86,7 +87,8 @@ void AoStarSearch::revise(std::size_t start) {
 
 // An unexpanded, unsolved node of the current best partial plan below root.
 long long AoStarSearch::findTip(std::size_t root) {
-  std::vector<std::size_t> stack{root};
+  auto& stack = tips_;
+  stack.assign(1, root);
   while (!stack.empty()) {
     const std::size_t v = stack.back();
     stack.pop_back();

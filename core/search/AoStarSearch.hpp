@@ -6,6 +6,7 @@
 #pragma once
 
 #include <functional>
+#include <queue>
 #include <vector>
 
 #include "core/graph/AndOrGraph.hpp"
@@ -53,8 +54,15 @@ class AoStarSearch {
   std::vector<std::uint8_t> state_;  // 0 unseen, 1 seen, 2 expanded
   std::vector<std::uint8_t> solved_;
   std::vector<std::int64_t> marked_;  // best hyperarc, -1 none
-  std::vector<std::vector<std::uint32_t>> parents_;  // of expanded nodes' children
+  // The parents of expanded nodes' children, a list per child in one
+  // array: parentLink_[parentHead_[v]] = (a parent of v, the next link).
+  static constexpr std::uint32_t kNoLink = 0xFFFFFFFFu;
+  std::vector<std::uint32_t> parentHead_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> parentLink_;
   std::size_t expanded_ = 0;
+  // Kept between calls, for their memory: revise's queue, findTip's stack.
+  std::priority_queue<std::size_t> pending_;
+  std::vector<std::size_t> tips_;
 };
 
 }  // namespace asmplan

@@ -18,11 +18,15 @@ ArcCosts hyperarcCosts(const AndOrGraph& g, const Product& p, CostKind kind) { r
 
 PlanHeuristic::PlanHeuristic(const AndOrGraph& g, const Product& p, CostKind kind, bool goalsAreSingletons)
     : g_(g), singletons_(goalsAreSingletons), arity_(std::max(2, g.maxArity())) {
-  upward_.resize(p.parts.size());
+  upwardStart_.assign(p.parts.size() + 1, 0);
+  for (const auto& l : p.liaisons) ++upwardStart_[static_cast<std::size_t>(std::min(l.a, l.b)) + 1];
+  for (std::size_t i = 1; i < upwardStart_.size(); ++i) upwardStart_[i] += upwardStart_[i - 1];
+  upward_.resize(p.liaisons.size());
+  std::vector<std::uint32_t> next(upwardStart_.begin(), upwardStart_.end() - 1);
   for (const auto& l : p.liaisons) {
     const auto& op = p.operations[l.operation];
     const int c = kind == CostKind::Assembly ? op.complexity : op.disassemblyComplexity;
-    upward_[std::min(l.a, l.b)].push_back({std::max(l.a, l.b), c});
+    upward_[next[static_cast<std::size_t>(std::min(l.a, l.b))]++] = {std::max(l.a, l.b), c};
   }
   // Disassembly weights use the operation of the most complex liaison by
   // assembly complexity, so per-liaison disassembly values only bound it
@@ -34,10 +38,11 @@ Cost PlanHeuristic::operator()(std::size_t node) const {
   const PartSet s = g_.nodeParts(node);
   const int size = s.count();
   if (size <= 1) return 0;
-  std::vector<int> inside;
+  std::vector<int>& inside = inside_;
+  inside.clear();
   s.forEach([&](int i) {
-    for (auto [j, c] : upward_[i])
-      if (s.test(j)) inside.push_back(c);
+    for (std::uint32_t k = upwardStart_[static_cast<std::size_t>(i)]; k < upwardStart_[static_cast<std::size_t>(i) + 1]; ++k)
+      if (s.test(upward_[k].first)) inside.push_back(upward_[k].second);
   });
   if (inside.empty()) return 0;
   std::sort(inside.begin(), inside.end());

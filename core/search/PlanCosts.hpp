@@ -48,10 +48,15 @@ class PlanHeuristic {
 
  private:
   const AndOrGraph& g_;
-  // Per part, its liaisons to parts of larger index: (other part, complexity).
-  std::vector<std::vector<std::pair<int, int>>> upward_;
+  // Per part i, its liaisons to parts of larger index, (other part,
+  // complexity): upward_[upwardStart_[i], upwardStart_[i + 1]).
+  std::vector<std::uint32_t> upwardStart_;
+  std::vector<std::pair<int, int>> upward_;
   bool singletons_;
   int arity_;
+  // The complexities inside the node asked about, kept between calls (so
+  // one heuristic serves one search at a time).
+  mutable std::vector<int> inside_;
 };
 
 }  // namespace asmplan
