@@ -24,15 +24,18 @@ void run(benchmark::State& state, const Product& p, bool exhaustive) {
   const BuildResult r = a.buildGraph();
   PlanOptions o;
   if (exhaustive) o.k = 1;  // k-best runs the exhaustive programme
-  PlanResult res;
+  Cost cost = 0;
+  std::size_t expanded = 0;
   for (auto _ : state) {
-    res = bestAssemblyPlans(r.graph, a.product(), o);
+    const PlanResult res = bestAssemblyPlans(r.graph, a.product(), o);
+    cost = res.cost;
+    expanded = res.expanded;
     benchmark::DoNotOptimize(res);
   }
   // (Counters set once: a counter is a map lookup by name, which the loop
   // would otherwise time along with the search.)
-  state.counters["cost"] = static_cast<double>(res.cost);
-  state.counters["expanded"] = static_cast<double>(res.expanded);
+  state.counters["cost"] = static_cast<double>(cost);
+  state.counters["expanded"] = static_cast<double>(expanded);
   state.counters["nodes"] = static_cast<double>(r.graph.nodeCount());
 }
 

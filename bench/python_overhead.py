@@ -4,14 +4,14 @@ in C++ (asmplan_bench_search): the simple product's best plan on a built
 graph (AO*), and the whole question from the product folder (load, blocking
 relation, graph, best plan).
 
-Both run on one core (this process pinned to it, the C++ benchmark its
-child): the two cores of a shared machine can differ in speed (on this
-project's, one ran the C++ benchmark in 1.75 us, the other in 3.1 us). And
-they are timed in turns, fifteen rounds of a C++ run and a Python run each,
-as the speed of a core also drifts. A Python figure is
-the median of 5 timings of a loop of calls, a C++ one Google Benchmark's
-mean over at least 0.3 s; the overhead printed is the median of the
-rounds' ratios.
+Both run on one core (this process pinned to it, the timings its
+children): the two cores of a shared machine can differ in speed (on this
+project's, one ran the C++ benchmark in 1.75 us, the other in 3.1 us). They
+are timed in turns, fifteen rounds of a C++ process and a Python process
+each, as the speed of a core drifts and a process's memory layout alone
+moves a microsecond call by a few percent. A Python figure is the median of
+5 timings of a loop of calls, a C++ one Google Benchmark's mean over at
+least 0.3 s; the overhead printed is the median of the rounds' ratios.
 
     PYTHONPATH=build/python /usr/bin/python3 bench/python_overhead.py [build]
 """
@@ -51,22 +51,37 @@ def cpp(build, name):
     return bench["real_time"] * unit[bench["time_unit"]]
 
 
+def python_call(name):
+    """The call of the row `name` and how many times to loop it."""
+    if name == "best":
+        return asmplan.load(SIMPLE).graph().best_plan, 20000
+    return (lambda: asmplan.load(SIMPLE).graph().best_plan()), 50
+
+
+def python(name):
+    out = subprocess.run([sys.executable, __file__, "--time", name], capture_output=True, text=True, check=True).stdout
+    return float(out)
+
+
 def main(argv):
+    if len(argv) == 3 and argv[1] == "--time":
+        print(repr(per_call(*python_call(argv[2]))))
+        return 0
     build = pathlib.Path(argv[1]) if len(argv) > 1 else ROOT / "build"
     os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
-    graph = asmplan.load(SIMPLE).graph()
-    calls = [
-        ("best plan on the built graph", "BM_SimpleProduct/aostar", graph.best_plan, 20000),
-        ("load, graph and best plan", "BM_SimpleProductFromFolder",
-         lambda: asmplan.load(SIMPLE).graph().best_plan(), 50),
+    rows = [
+        ("best plan on the built graph", "BM_SimpleProduct/aostar", "best"),
+        ("load, graph and best plan", "BM_SimpleProductFromFolder", "whole"),
     ]
     print(f"{'call':32} {'C++':>12} {'Python':>12} {'overhead':>10}")
-    for name, bench, fn, count in calls:
-        rounds = [(cpp(build, bench), per_call(fn, count)) for _ in range(ROUNDS)]
+    for title, bench, name in rows:
+        rounds = [(cpp(build, bench), python(name)) for _ in range(ROUNDS)]
         native = statistics.median(c for c, _ in rounds)
-        python = statistics.median(p for _, p in rounds)
+        py = statistics.median(p for _, p in rounds)
         overhead = statistics.median(p / c - 1 for c, p in rounds)
-        print(f"{name:32} {native * 1e6:10.2f}us {python * 1e6:10.2f}us {100 * overhead:9.1f}%")
+        spread = sorted(p / c - 1 for c, p in rounds)
+        print(f"{title:32} {native * 1e6:10.2f}us {py * 1e6:10.2f}us {100 * overhead:9.1f}%"
+              f"   (rounds: {100 * spread[0]:.1f}% to {100 * spread[-1]:.1f}%)")
     return 0
 
 

@@ -21,7 +21,7 @@ namespace {
 
 // A search on a graph of this many hyperarcs or more lets other threads
 // run meanwhile. On a smaller one the best plan takes under 50 us (the
-// simple product's 15 hyperarcs: 1.7 us, to which letting go of the GIL
+// simple product's 15 hyperarcs: 1.3 us, to which letting go of the GIL
 // and taking it back would add up to 0.1 us), far below the interpreter's
 // 5 ms switch interval.
 constexpr std::size_t kLongSearchArcs = 4096;
@@ -51,7 +51,7 @@ const GraphHandle& graphOf(PyObject* self) {
 
 // Graph.best_plan, called by CPython itself: on the simple product the
 // pybind11 dispatcher, its arguments' casts and a pybind11 result object
-// took 0.3 us more than the search's 1.8 us (docs/python.md, Speed).
+// took 0.3 us more than the search, then 1.8 us (docs/python.md, Speed).
 PyObject* bestPlan(PyObject* self, PyObject* const* args, Py_ssize_t nargs, PyObject* kwnames) {
   static constexpr std::array<const char*, 3> names{"all", "k", "max_listed"};
   std::array<PyObject*, 3> given{};

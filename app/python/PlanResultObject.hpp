@@ -1,7 +1,7 @@
 // asmplan.PlanResult, the outcome of a search, as a type of the CPython API
 // rather than a pybind11 class: a pybind11 object costs a registration in
 // its instance map on creation and on deletion, which on the simple
-// product's best plan (1.7 us) was a tenth of the call. The object holds
+// product's best plan was 0.15 us of a 2.3 us call. The object holds
 // the PlanResult itself and a reference to its Graph object.
 #pragma once
 
